@@ -1,0 +1,8 @@
+# The gnc command line. Subcommands are the cmd_*.cpp files here; the libraries they need are
+# collected in the global property GNC_CLI_LIBS, which library folders append to:
+#   set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_ocp)
+find_package(CLI11 REQUIRED)
+file(GLOB cmd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(gnc main.cpp ${cmd_sources})
+get_property(cli_libs GLOBAL PROPERTY GNC_CLI_LIBS)
+target_link_libraries(gnc PRIVATE CLI11::CLI11 ${cli_libs})

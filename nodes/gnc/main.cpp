@@ -1,0 +1,18 @@
+// gnc: the project's one command-line entry point. Each subcommand lives in a cmd_*.cpp file
+// of this folder and registers itself (gnc/cli/registry.hpp).
+#include <CLI/CLI.hpp>
+
+#include "registry.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Mars entry GNC simulation: launch scenarios, prepare catalogs, run campaigns"};
+  app.require_subcommand(1);
+  int rc = 0;
+  for (const gnc::cli::Command& c : gnc::cli::commands()) c.add(app, rc);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return rc;
+}
