@@ -37,11 +37,16 @@ enable_testing()
 # Every library, node and test folder carries its own CMakeLists.txt; they are added in
 # sorted order. Targets may link targets defined in a later folder (CMake resolves them at
 # generate time).
+# GNC_ONLY (developer aid while several folders are in progress): a regular expression; only
+# folders whose path matches it are added, e.g. -DGNC_ONLY="msg|bus|models".
+set(GNC_ONLY "" CACHE STRING "Regular expression of folders to add (empty: all)")
 foreach(area libs nodes tests)
   file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR} ${area}/*/CMakeLists.txt)
   list(SORT children)
   foreach(child ${children})
     get_filename_component(dir ${child} DIRECTORY)
-    add_subdirectory(${dir})
+    if(GNC_ONLY STREQUAL "" OR dir MATCHES "${GNC_ONLY}")
+      add_subdirectory(${dir})
+    endif()
   endforeach()
 endforeach()
