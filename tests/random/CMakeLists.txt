@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(gnc_random_tests random_source_test.cpp)
+target_link_libraries(gnc_random_tests PRIVATE gnc_random GTest::gtest_main)
+gtest_discover_tests(gnc_random_tests)
