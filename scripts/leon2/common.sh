@@ -1,0 +1,19 @@
+# Shared settings of the LEON2 scripts (sourced, not run).
+# LEON2 is a 32-bit SPARC V8 core: -mcpu=leon (not leon3: that emits CASA), no PIC, no SSP.
+LEON2_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+LEON2_ROOT=$(cd "$LEON2_DIR/../.." && pwd)
+LEON2_BUILD=${LEON2_BUILD:-$LEON2_ROOT/build-leon2}
+LEON2_NEWLIB=${LEON2_NEWLIB:-$LEON2_BUILD/newlib}
+LEON2_CC=${LEON2_CC:-sparc64-linux-gnu-gcc-12}
+LEON2_CXX=${LEON2_CXX:-sparc64-linux-gnu-g++-12}
+LEON2_BINPFX=sparc64-linux-gnu-
+# The cross compiler targets Linux: drop the Linux/Unix predefines so that newlib and the
+# libstdc++ headers take their bare-metal paths.
+LEON2_UNDEF="-U__linux__ -U__linux -Ulinux -U__gnu_linux__ -U__unix__ -U__unix -Uunix"
+LEON2_ARCH="-m32 -mcpu=leon -fno-pie -fno-pic -fno-stack-protector -ffp-contract=off"
+LEON2_GCC_INC=$($LEON2_CC -m32 -print-file-name=include 2>/dev/null || true)
+
+# Exits with a message naming the Debian package when a tool is missing.
+leon2_need() { # tool package
+  command -v "$1" >/dev/null 2>&1 || { echo "leon2: '$1' not found: install the Debian package $2" >&2; exit 2; }
+}
