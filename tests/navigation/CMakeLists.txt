@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(gnc_navigation_tests parameter_ekf_test.cpp)
+target_link_libraries(gnc_navigation_tests PRIVATE gnc_navigation gnc_random GTest::gtest_main)
+gtest_discover_tests(gnc_navigation_tests)
