@@ -1,0 +1,13 @@
+# Drag-tracking guidance (portable: std + Eigen + gnc_models + gnc_msg).
+add_library(gnc_guidance STATIC
+  src/bank_magnitude.cpp
+  src/drag_law.cpp
+  src/drag_tracker.cpp
+  src/drag_tracker_config.cpp
+  src/guidance_model.cpp
+  src/lateral_logic.cpp
+  src/natural_spline.cpp
+  src/reference_profile.cpp
+  src/tracking_gains.cpp)
+target_include_directories(gnc_guidance PUBLIC include)
+target_link_libraries(gnc_guidance PUBLIC gnc_models gnc_msg Eigen3::Eigen)

@@ -1,0 +1,38 @@
+// Configuration of the drag tracker (docs/drag_tracking.md). Plain values with documented
+// defaults so that the scenario parser can fill it; angles in radians, SI units elsewhere.
+#pragma once
+
+#include "gnc/guidance/lateral_logic.hpp"
+
+namespace gnc::guidance {
+
+struct DragTrackerConfig {
+  // Error dynamics in the energy domain (tracking_gains.hpp): natural frequency per J/kg of
+  // flight energy, damping ratio, and the integral pole as a fraction of omega.
+  double omega_per_jkg = 1.0e-6;
+  double damping = 0.7;
+  double integral_pole_ratio = 0.25;
+
+  // Bank-magnitude limits (3.42-3.43 with the margin s of Section 3.1.4).
+  double bank_min_rad = 10.0 * 3.14159265358979323846 / 180.0;
+  double bank_max_rad = 170.0 * 3.14159265358979323846 / 180.0;
+
+  // Below this sensed drag the law is not engaged (a and b are singular as D -> 0): the command
+  // is the reference feedforward u_ref(E), the integral is not accumulated.
+  double engage_drag_mps2 = 1.0;
+
+  // Heading-error deadband for bank reversals (Section 3.1.4), narrowing with velocity.
+  DeadbandConfig deadband{6.0 * 3.14159265358979323846 / 180.0,   // half-width at high speed
+                          1.5 * 3.14159265358979323846 / 180.0,   // half-width at low speed
+                          5000.0,                                 // high-speed point [m/s]
+                          1500.0};                                // low-speed point [m/s]
+
+  // Parachute-opening target (Table 6.1: 11.3 deg E, 23.3 deg N).
+  double target_longitude_rad = 11.3 * 3.14159265358979323846 / 180.0;
+  double target_latitude_rad = 23.3 * 3.14159265358979323846 / 180.0;
+};
+
+// Empty string if the configuration is usable, else the name of the first bad field.
+const char* check_config(const DragTrackerConfig& c);
+
+}  // namespace gnc::guidance

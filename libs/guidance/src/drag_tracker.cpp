@@ -1,0 +1,93 @@
+#include "gnc/guidance/drag_tracker.hpp"
+
+#include <cmath>
+
+namespace gnc::guidance {
+
+DragTracker::DragTracker(const DragTrackerConfig& config, const GuidanceModel& model)
+    : config_(config),
+      model_(model),
+      gains_(tracking_gains(config.omega_per_jkg, config.damping, config.integral_pole_ratio)) {}
+
+ReferenceError DragTracker::set_reference(const msg::ReferenceTrajectory& ref, bool keep_integral) {
+  const ReferenceError err = check_reference(ref);
+  if (err != ReferenceError::None) return err;
+  profile_ = ReferenceProfile(ref);
+  ref_seq_ = ref.seq;
+  if (!keep_integral) {  // synchronous mode (Section 6.4): the accumulated error starts anew
+    integral_ = 0.0;
+    have_previous_ = false;
+  }
+  return ReferenceError::None;
+}
+
+msg::BankCommand DragTracker::step(const msg::NavEstimate& nav) {
+  TrackingTerms t;
+  t.energy_jkg = nav.energy_jkg;
+  t.drag_sensed_mps2 = nav.drag_mps2;
+
+  // Model at the estimated state, scaled by the EKF factors.
+  const ModelSample s = model_point(model_, nav.altitude_m, nav.velocity_mps);
+  t.drag_model_mps2 = nav.drag_factor / nav.mass_factor * s.drag;
+  t.lod_model = nav.lift_factor / nav.drag_factor * s.cl / s.point.cd;
+  DragLawInput in;
+  in.drag = t.drag_model_mps2;
+  in.altitude = nav.altitude_m;
+  in.velocity = nav.velocity_mps;
+  in.flight_path = nav.flight_path_rad;
+  in.mu = model_.planet.mu;
+  in.radius = model_.planet.radius;
+  t.law = drag_law_terms(s.point, in);
+
+  if (has_reference()) {
+    t.ref = profile_.at(nav.energy_jkg);
+    t.lod_feedforward = t.ref.lod_vertical;
+  }
+  t.drag_error = nav.drag_mps2 - t.ref.drag_mps2;
+  t.drag_error_d1 = t.law.drag_d1 - t.ref.drag_d1;
+  t.engaged = has_reference() && nav.drag_mps2 >= config_.engage_drag_mps2;
+
+  // Integral of dD over energy (3.33), trapezoidal between calls; not accumulated while the
+  // law is disengaged or the previous command was saturated (anti-windup).
+  if (t.engaged && have_previous_ && !previous_saturated_) {
+    integral_ += 0.5 * (t.drag_error + previous_error_) * (nav.energy_jkg - previous_energy_);
+  }
+  t.drag_error_integral = integral_;
+
+  t.nu = -gains_.kp * t.drag_error - gains_.kd * t.drag_error_d1 - gains_.ki * integral_;  // (3.33)
+  t.lod_linearising = (-t.law.a + t.ref.drag_d2) / t.law.b;  // l of (6.35)
+  t.lod_feedback = t.nu / t.law.b;                           // o of (6.35)
+  const double u_law = t.lod_linearising + t.lod_feedback;   // (3.34)
+  t.lod_cmd = t.engaged && std::isfinite(u_law) ? u_law : t.lod_feedforward;
+  t.bank = bank_magnitude(t.lod_cmd, t.lod_model, config_.bank_min_rad, config_.bank_max_rad);
+
+  // Lateral logic: bank sign from the heading error to the target (Section 3.1.4).
+  t.bearing_rad = bearing_to(nav.longitude_rad, nav.latitude_rad, config_.target_longitude_rad,
+                             config_.target_latitude_rad);
+  t.heading_error_rad = wrap_angle(nav.heading_rad - t.bearing_rad);
+  t.deadband_rad = deadband_half_width(config_.deadband, nav.velocity_mps);
+  t.bank_sign = sign_logic_.update(t.heading_error_rad, t.deadband_rad);
+
+  if (t.engaged) {
+    have_previous_ = true;
+    previous_energy_ = nav.energy_jkg;
+    previous_error_ = t.drag_error;
+    previous_saturated_ = t.bank.saturation != 0;
+  } else {
+    have_previous_ = false;
+  }
+  last_ = t;
+
+  msg::BankCommand cmd;
+  cmd.tick = nav.tick;
+  cmd.time_s = nav.time_s;
+  cmd.bank_cmd_rad = t.bank_sign * t.bank.bank_rad;
+  cmd.lod_cmd = t.bank.lod_vertical;
+  cmd.drag_ref_mps2 = t.ref.drag_mps2;
+  cmd.drag_error_mps2 = t.drag_error;
+  cmd.ref_seq = ref_seq_;
+  cmd.reversals = sign_logic_.reversals();
+  return cmd;
+}
+
+}  // namespace gnc::guidance

@@ -1,0 +1,44 @@
+#include "gnc/guidance/lateral_logic.hpp"
+
+#include <cmath>
+
+namespace gnc::guidance {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double deadband_half_width(const DeadbandConfig& c, double v) {
+  if (v >= c.velocity_high_mps) return c.width_high_rad;
+  if (v <= c.velocity_low_mps) return c.width_low_rad;
+  const double s = (v - c.velocity_low_mps) / (c.velocity_high_mps - c.velocity_low_mps);
+  return c.width_low_rad + s * (c.width_high_rad - c.width_low_rad);
+}
+
+double bearing_to(double lon, double lat, double lon_t, double lat_t) {
+  const double dlon = lon_t - lon;
+  const double y = std::sin(dlon) * std::cos(lat_t);
+  const double x = std::cos(lat) * std::sin(lat_t) - std::sin(lat) * std::cos(lat_t) * std::cos(dlon);
+  return std::atan2(y, x);
+}
+
+double wrap_angle(double a) {
+  double w = std::fmod(a + kPi, 2.0 * kPi);
+  if (w <= 0.0) w += 2.0 * kPi;
+  return w - kPi;
+}
+
+int BankSignLogic::update(double e, double half_width) {
+  if (sign_ == 0) {
+    sign_ = e > 0.0 ? -1 : 1;
+  } else if (sign_ > 0 && e > half_width) {  // turning right and too far right: reverse
+    sign_ = -1;
+    ++reversals_;
+  } else if (sign_ < 0 && e < -half_width) {  // turning left and too far left: reverse
+    sign_ = 1;
+    ++reversals_;
+  }
+  return sign_;
+}
+
+}  // namespace gnc::guidance
