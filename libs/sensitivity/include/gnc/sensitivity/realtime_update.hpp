@@ -1,0 +1,64 @@
+// Real-time solution approximation, thesis Algorithm 1: the Taylor step (5.13b) followed by
+// the feasibility corrector (5.17), with the abort criteria of Section 5.5.3 and the
+// control-bound heuristic of Remark 5.30. Portable: std + Eigen, no exceptions.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "gnc/sensitivity/constraint_function.hpp"
+#include "gnc/sensitivity/sensitivity_data.hpp"
+
+namespace gnc::sensitivity {
+
+struct RealtimeOptions {
+  double tolerance = 1e-6;        // eps_inf of Algorithm 1, on max |g_a|
+  int max_iterations = 15;        // iterates z[1..max_iterations] (criterion 1)
+  bool check_contraction = true;  // relaxed contraction (5.28) (criterion 3)
+  double contraction_factor = 0.5;// r in ]0, 1[: stop when r |g_a[k+1]| >= |g_a[k]|
+  bool check_defects = true;      // stop when all per-state defect norms grew (5.29) (criterion 4)
+  bool clamp_control_bounds = true;  // Remark 5.30 for newly violated control bounds
+  bool stop_on_deactivation = true;  // multiplier of an active inequality turned negative
+  double activity_tolerance = 1e-9;  // an inactive inequality counts as violated above this
+};
+
+enum class RealtimeStatus {
+  Converged,            // max |g_a| <= tolerance
+  IterationLimit,       // criterion 1
+  ActiveSetChanged,     // criterion 2: an inactive constraint/bound became violated
+  Deactivated,          // criterion 2: an active inequality's multiplier estimate became < 0
+  ContractionViolated,  // criterion 3 (5.28)
+  DefectsDiverged,      // criterion 4 (5.29)
+  BadInput              // dimensions of data, p or g do not match
+};
+
+const char* to_string(RealtimeStatus s);
+
+struct RealtimeIterate {
+  int k = 0;                     // 1 = Taylor step, k+1 = after k corrector steps
+  double error = 0.0;            // max |g_a(z[k], p)|
+  Eigen::VectorXd defect_norms;  // 2-norm of the defects of each state (5.29)
+};
+
+struct RealtimeResult {
+  RealtimeStatus status = RealtimeStatus::BadInput;
+  Eigen::VectorXd z;             // last iterate (the returned approximation)
+  Eigen::VectorXd mu;            // multiplier estimate (5.18f)
+  std::vector<RealtimeIterate> history;
+  int culprit = -1;              // constraint index m (ActiveSetChanged on g, Deactivated) or
+                                 // variable index (ActiveSetChanged on a bound), else -1
+  std::vector<int> clamped;      // controls fixed on their bound (Remark 5.30)
+};
+
+// Runs Algorithm 1 for parameter p.
+RealtimeResult realtime_update(const SensitivityData& data, const ConstraintFunction& g,
+                               const Eigen::VectorXd& p, const RealtimeOptions& options);
+
+// Active constraint values g_a(z, p) for a full constraint vector g, in active-set order.
+Eigen::VectorXd active_values(const SensitivityData& data, const Eigen::VectorXd& z,
+                              const Eigen::VectorXd& g);
+
+// Per-state 2-norms of the defects in g (5.29).
+Eigen::VectorXd defect_norms(const SensitivityData& data, const Eigen::VectorXd& g);
+
+}  // namespace gnc::sensitivity

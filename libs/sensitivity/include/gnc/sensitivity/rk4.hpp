@@ -1,0 +1,38 @@
+// One classical Runge-Kutta step of the normalised dynamics x' = t_d f(x, u, p) (4.73b) with
+// linearly interpolated controls (Remark 4.84): u(tau_i + h/2) = (u_i + u_{i+1}) / 2. The
+// Lagrange term is integrated as an extra quadrature state q' = t_d l(x, u, p) by the same
+// step, so the objective is consistent with the integrated trajectory.
+#pragma once
+
+#include <array>
+
+#include "gnc/sensitivity/problem.hpp"
+
+namespace gnc::sensitivity {
+
+template <class Problem, class T>
+void rk4_step(const Problem& pb, const T* x, const T* u0, const T* u1, const T* p, const T& td,
+              double h, T* x_next, T& q_inc) {
+  const int nx = pb.nx;
+  const int nu = pb.nu;
+  std::array<T, kMaxDim> um, xs, f1, f2, f3, f4;
+  for (int j = 0; j < nu; ++j) um[j] = (u0[j] + u1[j]) * 0.5;
+  const T a = td * (0.5 * h);
+  const T b = td * h;
+  pb.dynamics(x, u0, p, f1.data());
+  const T l1 = pb.lagrange(x, u0, p);
+  for (int j = 0; j < nx; ++j) xs[j] = x[j] + a * f1[j];
+  pb.dynamics(xs.data(), um.data(), p, f2.data());
+  const T l2 = pb.lagrange(xs.data(), um.data(), p);
+  for (int j = 0; j < nx; ++j) xs[j] = x[j] + a * f2[j];
+  pb.dynamics(xs.data(), um.data(), p, f3.data());
+  const T l3 = pb.lagrange(xs.data(), um.data(), p);
+  for (int j = 0; j < nx; ++j) xs[j] = x[j] + b * f3[j];
+  pb.dynamics(xs.data(), u1, p, f4.data());
+  const T l4 = pb.lagrange(xs.data(), u1, p);
+  const T c = td * (h / 6.0);
+  for (int j = 0; j < nx; ++j) x_next[j] = x[j] + c * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j]);
+  q_inc = c * (l1 + 2.0 * l2 + 2.0 * l3 + l4);
+}
+
+}  // namespace gnc::sensitivity
