@@ -1,0 +1,32 @@
+// Quantities derived from a validated scenario, so that every node computes them alike.
+#pragma once
+
+#include <cstdint>
+
+#include "gnc/scenario/scenario.hpp"
+
+namespace gnc::scenario {
+
+// Specific energy (2.20) with the Table 2.2 constants, J/kg (zero potential at the surface).
+double specific_energy_jkg(double altitude_m, double velocity_mps);
+
+// stop.energy_jkg if given, else E(target.altitude_m, target.velocity_mps).
+double stop_energy_jkg(const Scenario& s);
+
+// Lockstep step 1 / simulation.rate_hz, s.
+double step_s(const Scenario& s);
+
+// Ticks per trajectory update (period_s / step), latency in ticks (>= 1) and ticks per
+// tracking cycle (simulation.rate_hz / tracking.rate_hz); validation makes them whole.
+uint32_t update_period_ticks(const Scenario& s);
+uint32_t update_latency_ticks(const Scenario& s);
+uint32_t tracking_every_ticks(const Scenario& s);
+
+// Entry state and mass with the perturbation offsets added.
+Entry perturbed_entry(const Scenario& s);
+double perturbed_mass_kg(const Scenario& s);
+
+// The open-loop bank command at time t, deg.
+double open_loop_bank_deg(const OpenLoop& o, double time_s);
+
+}  // namespace gnc::scenario

@@ -1,0 +1,219 @@
+// A run described by a scenario YAML (docs/scenario.md): plain structs with the documented
+// defaults. SI units as the field names say; angles in degrees where the name says _deg.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gnc::scenario {
+
+// Entry interface point, Table 6.1 (EIP).
+struct Entry {
+  double altitude_m = 120000.0;
+  double longitude_deg = 0.0;
+  double latitude_deg = 25.0;
+  double velocity_mps = 5440.8;
+  double flight_path_deg = -14.5;
+  double heading_deg = 97.4;
+};
+
+// Parachute opening target, Table 6.1 (POC) and the 430 m/s terminal-velocity target.
+struct Target {
+  double altitude_m = 10000.0;
+  double longitude_deg = 11.3;
+  double latitude_deg = 23.3;
+  double velocity_mps = 430.0;
+};
+
+// The run ends at the first tick whose estimated energy is at or below the stop energy
+// (derived.hpp: stop_energy_jkg), or below altitude_floor_m, or after max_time_s.
+struct Stop {
+  std::optional<double> energy_jkg;  // unset: E(target.altitude_m, target.velocity_mps) by (2.20)
+  double altitude_floor_m = 5000.0;
+  double max_time_s = 2000.0;
+};
+
+struct Planet {
+  bool rotation = true;  // Omega_M of Table 2.2 in the truth dynamics
+  bool j2 = true;        // J2 = 1.96045e-3 in the truth gravity
+};
+
+// Table 2.1.
+struct Vehicle {
+  double mass_kg = 1050.0;
+  double reference_area_m2 = 6.1575;
+  double nose_radius_m = 0.7;
+};
+
+enum class AtmosphereVariant { Nominal, ColdClear, WarmDusty };
+
+// Density factor 1 + a(h) sin(2 pi h / wavelength + phase); a is interpolated linearly in
+// altitude from amplitude_entry (at entry.altitude_m) to amplitude_chute (at target.altitude_m).
+struct DensitySine {
+  double amplitude_entry = 0.0;
+  double amplitude_chute = 0.0;
+  double wavelength_m = 20000.0;
+  double phase_deg = 0.0;
+};
+
+struct Atmosphere {
+  std::string table = "builtin";  // "builtin" or an absolute CSV path (resolved at load)
+  AtmosphereVariant variant = AtmosphereVariant::Nominal;
+  double blend = 0.0;  // effective blend: -1 cold-clear, 0 nominal, +1 warm-dusty
+  DensitySine density_sine;
+};
+
+enum class WindModel { None, Constant, Table };
+
+struct Wind {
+  WindModel model = WindModel::None;
+  double north_mps = 0.0;  // constant model only
+  double east_mps = 0.0;   // constant model only
+  std::string table;       // table model only: absolute CSV path (altitude_m, north_mps, east_mps)
+};
+
+// Coefficient factor 1 + amplitude sin(2 pi M / wavelength_mach + phase).
+struct MachSine {
+  double amplitude = 0.0;
+  double wavelength_mach = 5.0;
+  double phase_deg = 0.0;
+};
+
+struct Aerodynamics {
+  std::string table = "builtin";  // "builtin" or an absolute CSV path (mach, cd, cl)
+  double cd_scale = 1.0;
+  double cl_scale = 1.0;
+  MachSine cd_sine;
+  MachSine cl_sine;
+};
+
+// Offsets added to the entry state and the vehicle mass.
+struct Perturbations {
+  double altitude_m = 0.0;
+  double longitude_deg = 0.0;
+  double latitude_deg = 0.0;
+  double velocity_mps = 0.0;
+  double flight_path_deg = 0.0;
+  double heading_deg = 0.0;
+  double mass_kg = 0.0;
+};
+
+// 1-sigma white noise on the sensed accelerations.
+struct Imu {
+  double drag_noise_mps2 = 0.0;
+  double lift_noise_mps2 = 0.0;
+};
+
+struct Ekf {
+  bool enabled = true;
+  double process_noise = 1e-6;
+  double measurement_noise_mps2 = 0.01;
+  double initial_variance = 0.01;
+};
+
+// 1-sigma white noise added to the truth state by the navigation node.
+struct Navigation {
+  double altitude_noise_m = 0.0;
+  double position_noise_deg = 0.0;  // longitude and latitude
+  double velocity_noise_mps = 0.0;
+  double angle_noise_deg = 0.0;     // flight-path and heading angles
+  Ekf ekf;
+};
+
+// Bank-angle PID loop: bank acceleration = kp e + ki int(e) + kd de/dt (e in rad), limited.
+struct Attitude {
+  double kp = 2.0;  // 1/s^2
+  double ki = 0.0;  // 1/s^3
+  double kd = 1.5;  // 1/s
+  double max_rate_deg_s = 15.0;
+  double max_accel_deg_s2 = 5.0;
+  double initial_bank_deg = 0.0;
+};
+
+enum class GuidanceTarget { Native, Leon2Qemu };
+enum class UpdateMode { Fixed, OpenLoop, Sensitivity };
+
+struct TrajectoryUpdate {
+  UpdateMode mode = UpdateMode::Fixed;
+  double period_s = 10.0;
+  double latency_s = 0.1;
+};
+
+struct BankPoint {
+  double time_s = 0.0;
+  double bank_deg = 0.0;
+};
+
+// Open-loop bank: constant_bank_deg if schedule is empty, else the schedule interpolated
+// linearly in time and held beyond its ends (derived.hpp: open_loop_bank_deg).
+struct OpenLoop {
+  double constant_bank_deg = 0.0;
+  std::vector<BankPoint> schedule;
+};
+
+struct Tracking {
+  double rate_hz = 10.0;
+  std::map<std::string, double> parameters;  // drag-tracker parameters (docs/drag_tracking.md)
+};
+
+struct Guidance {
+  GuidanceTarget target = GuidanceTarget::Native;
+  TrajectoryUpdate trajectory_update;
+  OpenLoop open_loop;
+  Tracking tracking;
+};
+
+struct Simulation {
+  double rate_hz = 10.0;  // lockstep step = 1 / rate_hz
+  double rtol = 1e-10;
+  double atol = 1e-8;
+  double realtime_factor = 0.0;  // 0 = as fast as possible, 1 = wall clock
+};
+
+struct Transport {
+  std::optional<uint32_t> domain_id;  // unset = "auto" (the launcher picks a free one)
+  std::vector<std::string> interfaces;  // IPv4; empty = loopback only
+  std::vector<std::string> peers;       // IPv4
+  double timeout_s = 30.0;
+};
+
+struct Output {
+  std::string dir;     // default "out/<name>"; relative to the working directory
+  std::string record;  // empty = no recording; a relative path is relative to dir
+};
+
+struct Scenario {
+  std::string name;  // default: the scenario file's stem
+  uint64_t seed = 1;
+  Entry entry;
+  Target target;
+  Stop stop;
+  Planet planet;
+  Vehicle vehicle;
+  Atmosphere atmosphere;
+  Wind wind;
+  Aerodynamics aerodynamics;
+  Perturbations perturbations;
+  Imu imu;
+  Navigation navigation;
+  Attitude attitude;
+  Guidance guidance;
+  Simulation simulation;
+  Transport transport;
+  Output output;
+};
+
+// Field-by-field equality (doubles compared exactly).
+bool operator==(const Scenario& a, const Scenario& b);
+inline bool operator!=(const Scenario& a, const Scenario& b) { return !(a == b); }
+
+// YAML spellings of the enumerations ("cold_clear", "leon2-qemu", ...).
+const char* to_string(AtmosphereVariant v);
+const char* to_string(WindModel m);
+const char* to_string(GuidanceTarget t);
+const char* to_string(UpdateMode m);
+
+}  // namespace gnc::scenario

@@ -1,0 +1,62 @@
+#include "gnc/scenario/derived.hpp"
+
+#include <cmath>
+
+namespace gnc::scenario {
+namespace {
+// Table 2.2 (the same values as libs/models).
+constexpr double kMarsRadius_m = 3393940.0;
+constexpr double kMarsMu_m3s2 = 4.28282829e13;
+
+uint32_t round_ticks(double x) { return static_cast<uint32_t>(std::llround(x)); }
+}  // namespace
+
+double specific_energy_jkg(double altitude_m, double velocity_mps) {
+  // (2.20)
+  return 0.5 * velocity_mps * velocity_mps - (kMarsMu_m3s2 / (kMarsRadius_m + altitude_m) - kMarsMu_m3s2 / kMarsRadius_m);
+}
+
+double stop_energy_jkg(const Scenario& s) {
+  return s.stop.energy_jkg ? *s.stop.energy_jkg : specific_energy_jkg(s.target.altitude_m, s.target.velocity_mps);
+}
+
+double step_s(const Scenario& s) { return 1.0 / s.simulation.rate_hz; }
+
+uint32_t update_period_ticks(const Scenario& s) {
+  return round_ticks(s.guidance.trajectory_update.period_s * s.simulation.rate_hz);
+}
+
+uint32_t update_latency_ticks(const Scenario& s) {
+  return round_ticks(s.guidance.trajectory_update.latency_s * s.simulation.rate_hz);
+}
+
+uint32_t tracking_every_ticks(const Scenario& s) {
+  return round_ticks(s.simulation.rate_hz / s.guidance.tracking.rate_hz);
+}
+
+Entry perturbed_entry(const Scenario& s) {
+  const Perturbations& p = s.perturbations;
+  Entry e = s.entry;
+  e.altitude_m += p.altitude_m;
+  e.longitude_deg += p.longitude_deg;
+  e.latitude_deg += p.latitude_deg;
+  e.velocity_mps += p.velocity_mps;
+  e.flight_path_deg += p.flight_path_deg;
+  e.heading_deg += p.heading_deg;
+  return e;
+}
+
+double perturbed_mass_kg(const Scenario& s) { return s.vehicle.mass_kg + s.perturbations.mass_kg; }
+
+double open_loop_bank_deg(const OpenLoop& o, double time_s) {
+  const std::vector<BankPoint>& p = o.schedule;
+  if (p.empty()) return o.constant_bank_deg;
+  if (time_s <= p.front().time_s) return p.front().bank_deg;
+  if (time_s >= p.back().time_s) return p.back().bank_deg;
+  size_t i = 1;
+  while (p[i].time_s < time_s) ++i;
+  const double w = (time_s - p[i - 1].time_s) / (p[i].time_s - p[i - 1].time_s);
+  return p[i - 1].bank_deg + w * (p[i].bank_deg - p[i - 1].bank_deg);
+}
+
+}  // namespace gnc::scenario

@@ -1,0 +1,47 @@
+#include "enum_names.hpp"
+
+namespace gnc::scenario {
+
+const std::vector<std::pair<std::string, AtmosphereVariant>>& variant_names() {
+  static const std::vector<std::pair<std::string, AtmosphereVariant>> n{
+      {"nominal", AtmosphereVariant::Nominal},
+      {"cold_clear", AtmosphereVariant::ColdClear},
+      {"warm_dusty", AtmosphereVariant::WarmDusty}};
+  return n;
+}
+
+const std::vector<std::pair<std::string, WindModel>>& wind_model_names() {
+  static const std::vector<std::pair<std::string, WindModel>> n{
+      {"none", WindModel::None}, {"constant", WindModel::Constant}, {"table", WindModel::Table}};
+  return n;
+}
+
+const std::vector<std::pair<std::string, GuidanceTarget>>& guidance_target_names() {
+  static const std::vector<std::pair<std::string, GuidanceTarget>> n{
+      {"native", GuidanceTarget::Native}, {"leon2-qemu", GuidanceTarget::Leon2Qemu}};
+  return n;
+}
+
+const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names() {
+  static const std::vector<std::pair<std::string, UpdateMode>> n{
+      {"fixed", UpdateMode::Fixed},
+      {"open_loop", UpdateMode::OpenLoop},
+      {"sensitivity", UpdateMode::Sensitivity}};
+  return n;
+}
+
+namespace {
+template <class E>
+const char* name_of(const std::vector<std::pair<std::string, E>>& names, E v) {
+  for (const auto& [name, e] : names)
+    if (e == v) return name.c_str();
+  return "?";
+}
+}  // namespace
+
+const char* to_string(AtmosphereVariant v) { return name_of(variant_names(), v); }
+const char* to_string(WindModel m) { return name_of(wind_model_names(), m); }
+const char* to_string(GuidanceTarget t) { return name_of(guidance_target_names(), t); }
+const char* to_string(UpdateMode m) { return name_of(update_mode_names(), m); }
+
+}  // namespace gnc::scenario

@@ -1,0 +1,17 @@
+// The YAML spellings of the scenario enumerations, in documented order.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gnc/scenario/scenario.hpp"
+
+namespace gnc::scenario {
+
+const std::vector<std::pair<std::string, AtmosphereVariant>>& variant_names();
+const std::vector<std::pair<std::string, WindModel>>& wind_model_names();
+const std::vector<std::pair<std::string, GuidanceTarget>>& guidance_target_names();
+const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names();
+
+}  // namespace gnc::scenario

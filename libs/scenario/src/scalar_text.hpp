@@ -1,0 +1,23 @@
+// Strict reading of YAML scalar text as numbers, and shortest round-trip number text.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace gnc::scenario::detail {
+
+// A decimal number ("-14.5", "1e-6", "120000"); nullopt for anything else, also hex, ".nan",
+// "inf" and values beyond the double range.
+std::optional<double> parse_decimal(const std::string& text);
+
+// True for the spellings of NaN and infinity (".nan", ".inf", "-.Inf", "nan", "inf", ...).
+bool is_nonfinite_text(const std::string& text);
+
+// Digits only, within uint64_t; nullopt otherwise.
+std::optional<uint64_t> parse_unsigned(const std::string& text);
+
+// Shortest text that reads back as exactly v (std::to_chars).
+std::string format_number(double v);
+
+}  // namespace gnc::scenario::detail

@@ -1,0 +1,118 @@
+#include "validate.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <filesystem>
+
+#include "gnc/scenario/derived.hpp"
+#include "scalar_text.hpp"
+
+namespace gnc::scenario::detail {
+namespace {
+
+class Checker {
+ public:
+  Checker(const Context& ctx) : ctx_(ctx) {}
+
+  // The first of the keys the scenario gave (else the first key, at its nearest given parent).
+  std::string pick(std::initializer_list<const char*> keys) const {
+    for (const char* k : keys)
+      if (ctx_.places().count(k)) return k;
+    return *keys.begin();
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    ctx_.fail(place(key), key, message + (ctx_.places().count(key) ? "" : " (default)"));
+  }
+
+ private:
+  Place place(std::string key) const {
+    while (true) {
+      auto it = ctx_.places().find(key);
+      if (it != ctx_.places().end()) return it->second;
+      size_t dot = key.rfind('.');
+      if (dot == std::string::npos) return Place{1, 1};
+      key.resize(dot);
+    }
+  }
+  const Context& ctx_;
+};
+
+// n if x is within 1e-9 (relative) of a whole number n >= 1, else 0.
+long whole_steps(double x) {
+  double n = std::round(x);
+  return n >= 1.0 && std::fabs(x - n) <= 1e-9 * n ? static_cast<long>(n) : 0;
+}
+
+std::string num(double v) { return format_number(v); }
+
+void check_timing(const Checker& c, const Scenario& s) {
+  const double rate = s.simulation.rate_hz;
+  const std::string step_text = " (" + num(1.0 / rate) + " s at simulation.rate_hz " + num(rate) + ")";
+  const TrajectoryUpdate& u = s.guidance.trajectory_update;
+  if (u.mode == UpdateMode::Sensitivity)
+    c.fail("guidance.trajectory_update.mode",
+           "sensitivity is not available yet (it comes with the sensitivity engine); use fixed or open_loop");
+  if (!whole_steps(u.period_s * rate))
+    c.fail(c.pick({"guidance.trajectory_update.period_s", "simulation.rate_hz"}),
+           "the trajectory-update period must be a whole number of simulation steps" + step_text + ", got " +
+               num(u.period_s) + " s");
+  if (u.latency_s * rate < 1.0 - 1e-9)
+    c.fail(c.pick({"guidance.trajectory_update.latency_s", "simulation.rate_hz"}),
+           "the trajectory-update latency must be at least one simulation step" + step_text + ", got " +
+               num(u.latency_s) + " s");
+  if (!whole_steps(u.latency_s * rate))
+    c.fail(c.pick({"guidance.trajectory_update.latency_s", "simulation.rate_hz"}),
+           "the trajectory-update latency must be a whole number of simulation steps" + step_text + ", got " +
+               num(u.latency_s) + " s");
+  if (!whole_steps(rate / s.guidance.tracking.rate_hz))
+    c.fail(c.pick({"guidance.tracking.rate_hz", "simulation.rate_hz"}),
+           "the tracking rate must divide simulation.rate_hz " + num(rate) + " into whole steps, got " +
+               num(s.guidance.tracking.rate_hz) + " Hz");
+}
+
+void check_states(const Checker& c, const Scenario& s) {
+  const Entry e = perturbed_entry(s);
+  if (!(e.altitude_m > 0.0 && e.altitude_m <= 200000.0))
+    c.fail(c.pick({"perturbations.altitude_m", "entry.altitude_m"}),
+           "entry altitude plus perturbation must be > 0 and <= 200000, got " + num(e.altitude_m) + " m");
+  if (!(e.velocity_mps > 0.0))
+    c.fail(c.pick({"perturbations.velocity_mps", "entry.velocity_mps"}),
+           "entry velocity plus perturbation must be > 0, got " + num(e.velocity_mps) + " m/s");
+  if (!(perturbed_mass_kg(s) > 0.0))
+    c.fail(c.pick({"perturbations.mass_kg", "vehicle.mass_kg"}),
+           "mass plus perturbation must be > 0, got " + num(perturbed_mass_kg(s)) + " kg");
+  if (!(s.target.altitude_m < e.altitude_m))
+    c.fail(c.pick({"target.altitude_m", "entry.altitude_m", "perturbations.altitude_m"}),
+           "target altitude must be below the entry altitude " + num(e.altitude_m) + " m, got " +
+               num(s.target.altitude_m) + " m");
+  if (!(s.stop.altitude_floor_m < s.target.altitude_m))
+    c.fail(c.pick({"stop.altitude_floor_m", "target.altitude_m"}),
+           "the altitude floor must be below target.altitude_m " + num(s.target.altitude_m) + " m, got " +
+               num(s.stop.altitude_floor_m) + " m");
+  const double e0 = specific_energy_jkg(e.altitude_m, e.velocity_mps);
+  if (!(stop_energy_jkg(s) < e0))
+    c.fail(c.pick({"stop.energy_jkg", "target.velocity_mps", "target.altitude_m"}),
+           "the stop energy " + num(stop_energy_jkg(s)) + " J/kg must be below the entry energy " + num(e0) +
+               " J/kg");
+}
+
+void check_file(const Checker& c, const std::string& key, const std::string& path) {
+  if (path.empty() || path == "builtin") return;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) c.fail(key, "table file not found: " + path);
+  if (!std::ifstream(path)) c.fail(key, "table file cannot be read: " + path);
+}
+
+}  // namespace
+
+void validate(const Context& ctx, const Scenario& s) {
+  Checker c(ctx);
+  check_timing(c, s);
+  check_states(c, s);
+  check_file(c, "atmosphere.table", s.atmosphere.table);
+  check_file(c, "aerodynamics.table", s.aerodynamics.table);
+  check_file(c, "wind.table", s.wind.table);
+}
+
+}  // namespace gnc::scenario::detail
