@@ -1,0 +1,89 @@
+// Aerodynamic coefficients CD(M), CL(M) of the capsule at the trim angle of attack (-12.5 deg),
+// tabulated against Mach and interpolated with not-a-knot cubic splines (held constant outside
+// the table). AeroTable::representative() is the project's 70-degree sphere-cone table
+// (aero_table.cpp, docs/models.md).
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gnc/models/constants.hpp"
+#include "gnc/models/cubic_spline.hpp"
+
+namespace gnc::models {
+
+template <class S>
+struct AeroValue {
+  S cd;      // drag coefficient
+  S cl;      // lift coefficient
+  S dcd_dm;  // dCD/dM
+  S dcl_dm;  // dCL/dM
+};
+
+class AeroTable {
+ public:
+  AeroTable() = default;
+
+  // Mach strictly increasing, >= 4 rows, cd > 0. False and *error on invalid input.
+  bool fit(const std::vector<double>& mach, const std::vector<double>& cd,
+           const std::vector<double>& cl, std::string* error = nullptr);
+
+  // The representative 70-degree sphere-cone table (L/D about 0.2 hypersonic/supersonic).
+  static AeroTable representative();
+
+  bool empty() const { return cd_.empty(); }
+  const std::vector<double>& machs() const { return cd_.knots(); }
+
+  template <class S>
+  AeroValue<S> eval(const S& mach) const {
+    const SplineValue<S> d = cd_.eval(mach);
+    const SplineValue<S> l = cl_.eval(mach);
+    return {d.f, l.f, d.df, l.df};
+  }
+
+ private:
+  CubicSpline cd_, cl_;
+};
+
+// Perturbed coefficients: C_p(M) = scale * C(M) * (1 + amplitude sin(2 pi M / wavelength + phase)),
+// separately for CD and CL.
+struct AeroPerturbation {
+  double cd_scale = 1.0;
+  double cd_amplitude = 0.0;
+  double cd_wavelength = 5.0;  // in Mach, > 0
+  double cd_phase = 0.0;       // [rad]
+  double cl_scale = 1.0;
+  double cl_amplitude = 0.0;
+  double cl_wavelength = 5.0;
+  double cl_phase = 0.0;
+};
+
+class PerturbedAero {
+ public:
+  PerturbedAero() = default;
+  PerturbedAero(const AeroTable& table, const AeroPerturbation& p) : table_(table), p_(p) {}
+
+  const AeroPerturbation& perturbation() const { return p_; }
+
+  template <class S>
+  AeroValue<S> eval(const S& mach) const {
+    using std::cos;
+    using std::sin;
+    const AeroValue<S> a = table_.eval(mach);
+    const double kd = 2.0 * kPi / p_.cd_wavelength;
+    const double kl = 2.0 * kPi / p_.cl_wavelength;
+    const S sd = sin(kd * mach + p_.cd_phase), cd_ = cos(kd * mach + p_.cd_phase);
+    const S sl = sin(kl * mach + p_.cl_phase), cl_ = cos(kl * mach + p_.cl_phase);
+    const S fd = 1.0 + p_.cd_amplitude * sd, fl = 1.0 + p_.cl_amplitude * sl;
+    const S dfd = p_.cd_amplitude * kd * cd_, dfl = p_.cl_amplitude * kl * cl_;
+    return {p_.cd_scale * a.cd * fd, p_.cl_scale * a.cl * fl,
+            p_.cd_scale * (a.dcd_dm * fd + a.cd * dfd), p_.cl_scale * (a.dcl_dm * fl + a.cl * dfl)};
+  }
+
+ private:
+  AeroTable table_;
+  AeroPerturbation p_;
+};
+
+}  // namespace gnc::models

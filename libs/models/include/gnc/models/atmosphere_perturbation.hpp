@@ -1,0 +1,97 @@
+// Perturbed atmosphere for simulation and Monte Carlo:
+//  1. blend b in [-1, 1] between cold (-1), nominal (0) and warm (+1), linear in ln(rho) and
+//     in the speed of sound on each side of nominal:
+//       ln rho_b = ln rho_n + b (ln rho_w - ln rho_n)  (b >= 0),
+//       ln rho_b = ln rho_n - b (ln rho_c - ln rho_n)  (b < 0);
+//  2. a sinusoidal density factor f(h) = 1 + A(h) sin(2 pi h / wavelength + phase), with A(h)
+//     linear in h from amplitude_entry at altitude_entry to amplitude_chute at altitude_chute
+//     (held constant beyond both), so rho_p = rho_b f; derivatives by the product rule.
+#pragma once
+
+#include <cmath>
+
+#include "gnc/models/atmosphere.hpp"
+#include "gnc/models/constants.hpp"
+
+namespace gnc::models {
+
+struct AtmospherePerturbation {
+  double blend = 0.0;            // b in [-1, 1]
+  double amplitude_entry = 0.0;  // A at altitude_entry (relative, e.g. 0.1 = 10 %)
+  double amplitude_chute = 0.0;  // A at altitude_chute
+  double altitude_entry = 120e3; // [m]
+  double altitude_chute = 10e3;  // [m]
+  double wavelength = 10e3;      // [m], > 0
+  double phase = 0.0;            // [rad]
+};
+
+class PerturbedAtmosphere {
+ public:
+  PerturbedAtmosphere() = default;
+  PerturbedAtmosphere(const AtmosphereTable& cold, const AtmosphereTable& nominal,
+                      const AtmosphereTable& warm, const AtmospherePerturbation& p)
+      : cold_(cold), nominal_(nominal), warm_(warm), p_(p) {}
+
+  const AtmospherePerturbation& perturbation() const { return p_; }
+
+  // Amplitude A(h) (linear between the two altitudes, held outside) and dA/dh.
+  double amplitude(double h) const;
+
+  template <class S>
+  AtmosphereValue<S> eval(const S& h) const;
+  template <class S>
+  S density(const S& h) const { return eval(h).rho; }
+  template <class S>
+  S sound_speed(const S& h) const { return eval(h).c; }
+
+ private:
+  AtmosphereTable cold_, nominal_, warm_;
+  AtmospherePerturbation p_;
+};
+
+inline double PerturbedAtmosphere::amplitude(double h) const {
+  const double h0 = p_.altitude_chute, h1 = p_.altitude_entry;
+  if (h1 == h0) return p_.amplitude_entry;
+  double t = (h - h0) / (h1 - h0);
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return p_.amplitude_chute + t * (p_.amplitude_entry - p_.amplitude_chute);
+}
+
+template <class S>
+AtmosphereValue<S> PerturbedAtmosphere::eval(const S& h) const {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  // 1. blend (linear in ln rho and c between nominal and the chosen side).
+  const double b = p_.blend;
+  const AtmosphereTable& side = b >= 0.0 ? warm_ : cold_;
+  const double w = b >= 0.0 ? b : -b;
+  const SplineValue<S> ln = nominal_.log_density(h);
+  const SplineValue<S> cn = nominal_.sound_speed_spline(h);
+  SplineValue<S> l = ln, c = cn;
+  if (w != 0.0) {
+    const SplineValue<S> ls = side.log_density(h);
+    const SplineValue<S> cs = side.sound_speed_spline(h);
+    l = {ln.f + w * (ls.f - ln.f), ln.df + w * (ls.df - ln.df), ln.d2f + w * (ls.d2f - ln.d2f)};
+    c = {cn.f + w * (cs.f - cn.f), cn.df + w * (cs.df - cn.df), cn.d2f + w * (cs.d2f - cn.d2f)};
+  }
+  const S rho_b = exp(l.f);
+  const S drho_b = rho_b * l.df;
+  const S d2rho_b = rho_b * (l.d2f + l.df * l.df);
+  // 2. sinusoidal factor f = 1 + A(h) sin(k h + phase), A linear in h between the altitudes.
+  const double hv = value_of(h);
+  const double h0 = p_.altitude_chute, h1 = p_.altitude_entry;
+  const bool inside = h1 != h0 && ((hv - h0) * (hv - h1) < 0.0);
+  const double slope = inside ? (p_.amplitude_entry - p_.amplitude_chute) / (h1 - h0) : 0.0;
+  const S A = inside ? S(p_.amplitude_chute + slope * (h - h0)) : S(amplitude(hv) + 0.0 * h);
+  const double k = 2.0 * kPi / p_.wavelength;
+  const S arg = k * h + p_.phase;
+  const S sn = sin(arg), cs = cos(arg);
+  const S f = 1.0 + A * sn;
+  const S df = slope * sn + A * k * cs;
+  const S d2f = 2.0 * slope * k * cs - A * k * k * sn;
+  return {rho_b * f, drho_b * f + rho_b * df, d2rho_b * f + 2.0 * drho_b * df + rho_b * d2f,
+          c.f, c.df, c.d2f};
+}
+
+}  // namespace gnc::models

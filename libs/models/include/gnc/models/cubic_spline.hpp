@@ -1,0 +1,89 @@
+// Interpolating cubic spline with not-a-knot end conditions (reproduces any cubic exactly),
+// evaluated for any scalar type S: the interval is located with value_of(x), the cubic is
+// evaluated in S, so derivatives propagate through AD types.
+//
+// Extrapolation outside [x_0, x_{n-1}] (chosen per spline):
+//   Linear: value and slope of the end point continued as a straight line (second derivative 0);
+//   Clamp:  the end value held constant (first and second derivative 0).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "gnc/models/scalar.hpp"
+
+namespace gnc::models {
+
+enum class Extrapolation { Linear, Clamp };
+
+template <class S>
+struct SplineValue {
+  S f;    // value
+  S df;   // first derivative
+  S d2f;  // second derivative
+};
+
+class CubicSpline {
+ public:
+  CubicSpline() = default;
+
+  // Fits the spline through (x_i, y_i). Needs at least 4 points, strictly increasing finite x
+  // and finite y. On failure returns false, leaves the spline empty and (if error is non-null)
+  // describes the problem naming the offending index.
+  bool fit(const std::vector<double>& x, const std::vector<double>& y,
+           Extrapolation extrapolation, std::string* error = nullptr);
+
+  bool empty() const { return x_.empty(); }
+  std::size_t size() const { return x_.size(); }
+  const std::vector<double>& knots() const { return x_; }
+  Extrapolation extrapolation() const { return extrapolation_; }
+
+  // Index i of the interval [x_i, x_{i+1}] holding x (clamped to the first/last interval).
+  std::size_t interval(double x) const;
+
+  template <class S>
+  SplineValue<S> eval(const S& x) const;
+  template <class S>
+  S value(const S& x) const { return eval(x).f; }
+  template <class S>
+  S derivative(const S& x) const { return eval(x).df; }
+  template <class S>
+  S second_derivative(const S& x) const { return eval(x).d2f; }
+
+ private:
+  // On interval i, with t = x - x_i: y = a_i + b_i t + c_i t^2 + d_i t^3.
+  std::vector<double> x_, a_, b_, c_, d_;
+  Extrapolation extrapolation_ = Extrapolation::Linear;
+};
+
+template <class S>
+SplineValue<S> CubicSpline::eval(const S& x) const {
+  const double xv = value_of(x);
+  const std::size_t n = x_.size();
+  if (xv < x_.front() || xv > x_.back()) {
+    const bool low = xv < x_.front();
+    const std::size_t k = low ? 0 : n - 1;
+    double yk, dyk;
+    if (low) {
+      yk = a_[0];
+      dyk = b_[0];
+    } else {
+      const double h = x_[n - 1] - x_[n - 2];
+      yk = a_[n - 2] + h * (b_[n - 2] + h * (c_[n - 2] + h * d_[n - 2]));
+      dyk = b_[n - 2] + h * (2.0 * c_[n - 2] + 3.0 * h * d_[n - 2]);
+    }
+    // Constants are formed as x * 0 + c so that AD derivative vectors have the size of x's.
+    const S zero = x * 0.0;
+    if (extrapolation_ == Extrapolation::Clamp) return {S(zero + yk), zero, zero};
+    return {S(yk + dyk * (x - x_[k])), S(zero + dyk), zero};
+  }
+  const std::size_t i = interval(xv);
+  const S t = x - x_[i];
+  const S f = a_[i] + t * (b_[i] + t * (c_[i] + t * d_[i]));
+  const S df = b_[i] + t * (2.0 * c_[i] + t * (3.0 * d_[i]));
+  const S d2f = 2.0 * c_[i] + t * (6.0 * d_[i]);
+  return {f, df, d2f};
+}
+
+}  // namespace gnc::models

@@ -1,0 +1,21 @@
+// Convenience header: the whole portable models library.
+#pragma once
+
+#include "gnc/models/aero_accelerations.hpp"
+#include "gnc/models/aerodynamics.hpp"
+#include "gnc/models/atmosphere.hpp"
+#include "gnc/models/atmosphere_model.hpp"
+#include "gnc/models/atmosphere_perturbation.hpp"
+#include "gnc/models/constant_bank.hpp"
+#include "gnc/models/constants.hpp"
+#include "gnc/models/cubic_spline.hpp"
+#include "gnc/models/energy.hpp"
+#include "gnc/models/entry_model.hpp"
+#include "gnc/models/eom_energy.hpp"
+#include "gnc/models/eom_time.hpp"
+#include "gnc/models/gravity.hpp"
+#include "gnc/models/path_constraints.hpp"
+#include "gnc/models/rk4.hpp"
+#include "gnc/models/scalar.hpp"
+#include "gnc/models/state.hpp"
+#include "gnc/models/vehicle.hpp"
