@@ -1,0 +1,94 @@
+// The Bus over Fast DDS: one participant per process, one writer and one reader per topic
+// used. Per-topic QoS: docs/topics.md (topic_qos.hpp).
+//
+// Writers are created by advertise() or, lazily, by the first publish(); readers by the first
+// subscribe(). A node creates every endpoint it needs up front, then calls wait_matched()
+// before it reports Ready: a sample written on a volatile topic before the remote reader is
+// matched is never delivered to it.
+//
+// Delivery: samples from other participants are queued by Fast DDS's listener thread in one
+// FIFO; poll() hands them to the handlers on the caller's thread, one at a time, in arrival
+// order. The bus's own publications are delivered to its own subscribers exactly once,
+// locally (queued in the same FIFO at publish()), never through DDS: the readers drop samples
+// whose writer belongs to this participant.
+#pragma once
+
+#include <array>
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "gnc/bus/bus.hpp"
+#include "gnc/dds/dds_config.hpp"
+
+namespace eprosima::fastdds::dds {
+class DomainParticipant;
+class Publisher;
+class Subscriber;
+}  // namespace eprosima::fastdds::dds
+
+namespace gnc::dds {
+
+namespace detail {
+struct TopicEndpoints;
+}
+
+class DdsBus final : public bus::Bus {
+ public:
+  // Creates the participant (participant_qos(cfg, name)); throws std::runtime_error on failure.
+  explicit DdsBus(const DdsConfig& cfg, const std::string& name = "gnc");
+  // Waits up to cfg.timeout_s for every writer's samples to be acknowledged, then deletes all
+  // entities and the participant (which removes its shared-memory files).
+  ~DdsBus() override;
+  DdsBus(const DdsBus&) = delete;
+  DdsBus& operator=(const DdsBus&) = delete;
+
+  // Writes m to DDS and queues it for this bus's own subscribers of its topic. Throws
+  // std::runtime_error when the write fails (e.g. blocked longer than cfg.timeout_s).
+  void publish(const msg::Message& m) override;
+  void subscribe(msg::Topic t, bus::Handler h) override;
+  void advertise(msg::Topic t);  // creates the topic's writer now
+
+  // Dispatches the oldest queued message to the handlers of its topic and returns true, or
+  // returns false when nothing arrives within timeout_s (0: do not wait).
+  bool poll(double timeout_s);
+  std::size_t pending() const;
+
+  // Blocks until, for every topic in `topics`, this bus's writer (if any) is matched with at
+  // least n readers of other participants and its reader (if any) with at least n writers of
+  // other participants. Returns false on timeout. Throws std::logic_error for a topic with
+  // neither writer nor reader.
+  bool wait_matched(const std::vector<msg::Topic>& topics, int n, double timeout_s);
+  // Remote endpoints currently matched with the topic's writer (readers) / reader (writers).
+  int matched_readers(msg::Topic t) const;
+  int matched_writers(msg::Topic t) const;
+
+  // Waits until every sample written so far is acknowledged by all matched readers.
+  bool flush(double timeout_s);
+
+  int domain_id() const { return cfg_.domain_id; }
+
+ private:
+  detail::TopicEndpoints& endpoints(msg::Topic t);
+  void push(msg::Message m);  // called by the listeners (any thread) and publish()
+
+  DdsConfig cfg_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::array<std::unique_ptr<detail::TopicEndpoints>, msg::kTopicCount> topics_;
+  std::array<std::vector<bus::Handler>, msg::kTopicCount> handlers_;
+
+  mutable std::mutex mutex_;  // guards queue_, matched_cv_ waits
+  std::condition_variable arrived_;
+  std::condition_variable matched_;
+  std::deque<msg::Message> queue_;
+
+  friend struct detail::TopicEndpoints;
+};
+
+}  // namespace gnc::dds

@@ -1,0 +1,39 @@
+// Transport configuration of a DDS participant and the QoS built from it.
+//
+// Default (interfaces and peers empty): nothing leaves the host. The builtin transports are
+// off; the participant has a shared-memory transport and a UDPv4 transport whitelisted to
+// 127.0.0.1; discovery (metatraffic) is unicast on 127.0.0.1 with initial peers 127.0.0.1 for
+// participant ids 0..kMaxInitialPeersRange-1; there is no multicast locator at all.
+// Opt-in multi-host: `interfaces` (IPv4 addresses of local interfaces) replace 127.0.0.1 in
+// the whitelist and the discovery locators, `peers` (IPv4 addresses) replace the initial peer.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace gnc::dds {
+
+// Domain ids usable with the UDP port arithmetic (7400 + 250 * domain + offsets < 65536).
+inline constexpr int kMaxDomainId = 232;
+// Participant ids each initial peer address is probed for (participants per host and domain).
+inline constexpr unsigned kMaxInitialPeersRange = 16;
+
+struct DdsConfig {
+  int domain_id = 0;
+  std::vector<std::string> interfaces;  // empty: 127.0.0.1 only
+  std::vector<std::string> peers;       // empty: 127.0.0.1 only
+  double timeout_s = 10.0;              // longest blocking write / flush on shutdown
+};
+
+// Checks the configuration; throws std::invalid_argument naming the offending key and value.
+void validate(const DdsConfig& cfg);
+
+// The participant QoS for cfg (validated). Starts from a default-constructed QoS, so XML
+// profiles (FASTRTPS_DEFAULT_PROFILES_FILE, DEFAULT_FASTRTPS_PROFILES.xml) cannot change the
+// transports.
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& cfg,
+                                                             const std::string& name);
+
+}  // namespace gnc::dds

@@ -1,0 +1,65 @@
+#include "gnc/dds/topic_qos.hpp"
+
+#include <cmath>
+
+namespace gnc::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+
+struct Policy {
+  fdds::DurabilityQosPolicyKind durability;
+  fdds::HistoryQosPolicyKind history;
+  int depth;  // KEEP_LAST depth; KEEP_ALL: sample limit
+};
+
+Policy policy(msg::Topic t) {
+  switch (t) {
+    case msg::Topic::ReferenceTrajectory:
+      return {fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, kReferenceDepth};
+    case msg::Topic::NodeStatus:
+      return {fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, kStatusDepth};
+    case msg::Topic::RunResult:
+      return {fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 1};
+    default:
+      return {fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_ALL_HISTORY_QOS, kStreamSampleLimit};
+  }
+}
+
+eprosima::fastrtps::Duration_t duration(double s) {
+  const double whole = std::floor(s);
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole),
+                                        static_cast<uint32_t>((s - whole) * 1e9));
+}
+
+template <typename Qos>
+void apply(Qos& q, msg::Topic t) {
+  const Policy p = policy(t);
+  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = p.durability;
+  q.history().kind = p.history;
+  q.history().depth = p.depth;
+  q.resource_limits().max_samples = p.depth;
+  q.resource_limits().max_samples_per_instance = p.depth;
+  q.resource_limits().max_instances = 1;  // keyless topics
+  q.resource_limits().allocated_samples = p.depth < 100 ? p.depth : 100;
+  q.data_sharing().off();
+}
+
+}  // namespace
+
+fdds::DataWriterQos writer_qos(msg::Topic t, double timeout_s) {
+  fdds::DataWriterQos q;
+  apply(q, t);
+  q.reliability().max_blocking_time = duration(timeout_s);
+  q.reliable_writer_qos().times.heartbeatPeriod = duration(kHeartbeatPeriod_s);
+  return q;
+}
+
+fdds::DataReaderQos reader_qos(msg::Topic t) {
+  fdds::DataReaderQos q;
+  apply(q, t);
+  return q;
+}
+
+}  // namespace gnc::dds
