@@ -1,0 +1,54 @@
+#include "input_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "gnc/mcap/error.hpp"
+
+namespace gnc::mcap {
+
+InputFile::InputFile(const std::string& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    throw Error(path + ": cannot stat: " + std::strerror(err));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    throw Error(path + ": not a regular file");
+  }
+  size_ = static_cast<uint64_t>(st.st_size);
+}
+
+InputFile::~InputFile() { ::close(fd_); }
+
+std::vector<uint8_t> InputFile::read(uint64_t offset, uint64_t length, const char* what) const {
+  if (offset > size_ || length > size_ - offset)
+    throw Error(path_ + ": offset " + std::to_string(offset) + ": " + what + " of " +
+                std::to_string(length) + " bytes runs past the end of the file (" +
+                std::to_string(size_) + " bytes): file truncated or corrupt");
+  std::vector<uint8_t> buf(static_cast<size_t>(length));
+  size_t done = 0;
+  while (done < buf.size()) {
+    const ssize_t n = ::pread(fd_, buf.data() + done, buf.size() - done,
+                              static_cast<off_t>(offset + done));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw Error(path_ + ": read failed at offset " + std::to_string(offset + done) + ": " +
+                  std::strerror(errno));
+    }
+    if (n == 0) throw Error(path_ + ": file shrank while reading at offset " +
+                            std::to_string(offset + done));
+    done += static_cast<size_t>(n);
+  }
+  return buf;
+}
+
+}  // namespace gnc::mcap
