@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <system_error>
 
 namespace gnc::scenario::detail {
@@ -67,9 +68,12 @@ std::optional<uint64_t> parse_unsigned(const std::string& text) {
 }
 
 std::string format_number(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  (void)ec;  // 64 characters always suffice for a double
+  char buf[400];
+  // Whole numbers below 1e15 in plain digits ("200000", not "2e+05"); else the shortest form.
+  bool whole = std::fabs(v) < 1e15 && v == std::floor(v);
+  auto [end, ec] = whole ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
+                         : std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;  // 400 characters always suffice for a double
   return std::string(buf, end);
 }
 

@@ -17,7 +17,8 @@ bool is_nonfinite_text(const std::string& text);
 // Digits only, within uint64_t; nullopt otherwise.
 std::optional<uint64_t> parse_unsigned(const std::string& text);
 
-// Shortest text that reads back as exactly v (std::to_chars).
+// Shortest text that reads back as exactly v (std::to_chars); whole numbers below 1e15 in
+// plain digits.
 std::string format_number(double v);
 
 }  // namespace gnc::scenario::detail

@@ -14,7 +14,8 @@ class Checker {
  public:
   Checker(const Context& ctx) : ctx_(ctx) {}
 
-  // The first of the keys the scenario gave (else the first key, at its nearest given parent).
+  // The first of the keys the scenario gave (else the first key, reported at its nearest given
+  // parent).
   std::string pick(std::initializer_list<const char*> keys) const {
     for (const char* k : keys)
       if (ctx_.places().count(k)) return k;
@@ -22,7 +23,12 @@ class Checker {
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-    ctx_.fail(place(key), key, message + (ctx_.places().count(key) ? "" : " (default)"));
+    ctx_.fail(place(key), key, message);
+  }
+
+  // The value's text, marked " (default)" when the scenario did not give the key.
+  std::string value(const std::string& key, const std::string& text) const {
+    return text + (ctx_.places().count(key) ? "" : " (default)");
   }
 
  private:
@@ -56,19 +62,19 @@ void check_timing(const Checker& c, const Scenario& s) {
   if (!whole_steps(u.period_s * rate))
     c.fail(c.pick({"guidance.trajectory_update.period_s", "simulation.rate_hz"}),
            "the trajectory-update period must be a whole number of simulation steps" + step_text + ", got " +
-               num(u.period_s) + " s");
+               c.value("guidance.trajectory_update.period_s", num(u.period_s) + " s"));
   if (u.latency_s * rate < 1.0 - 1e-9)
     c.fail(c.pick({"guidance.trajectory_update.latency_s", "simulation.rate_hz"}),
            "the trajectory-update latency must be at least one simulation step" + step_text + ", got " +
-               num(u.latency_s) + " s");
+               c.value("guidance.trajectory_update.latency_s", num(u.latency_s) + " s"));
   if (!whole_steps(u.latency_s * rate))
     c.fail(c.pick({"guidance.trajectory_update.latency_s", "simulation.rate_hz"}),
            "the trajectory-update latency must be a whole number of simulation steps" + step_text + ", got " +
-               num(u.latency_s) + " s");
+               c.value("guidance.trajectory_update.latency_s", num(u.latency_s) + " s"));
   if (!whole_steps(rate / s.guidance.tracking.rate_hz))
     c.fail(c.pick({"guidance.tracking.rate_hz", "simulation.rate_hz"}),
            "the tracking rate must divide simulation.rate_hz " + num(rate) + " into whole steps, got " +
-               num(s.guidance.tracking.rate_hz) + " Hz");
+               c.value("guidance.tracking.rate_hz", num(s.guidance.tracking.rate_hz) + " Hz"));
 }
 
 void check_states(const Checker& c, const Scenario& s) {
@@ -79,6 +85,12 @@ void check_states(const Checker& c, const Scenario& s) {
   if (!(e.velocity_mps > 0.0))
     c.fail(c.pick({"perturbations.velocity_mps", "entry.velocity_mps"}),
            "entry velocity plus perturbation must be > 0, got " + num(e.velocity_mps) + " m/s");
+  if (!(e.latitude_deg >= -90.0 && e.latitude_deg <= 90.0))
+    c.fail(c.pick({"perturbations.latitude_deg", "entry.latitude_deg"}),
+           "entry latitude plus perturbation must be in [-90, 90], got " + num(e.latitude_deg) + " deg");
+  if (!(e.flight_path_deg >= -90.0 && e.flight_path_deg <= 90.0))
+    c.fail(c.pick({"perturbations.flight_path_deg", "entry.flight_path_deg"}),
+           "entry flight-path angle plus perturbation must be in [-90, 90], got " + num(e.flight_path_deg) + " deg");
   if (!(perturbed_mass_kg(s) > 0.0))
     c.fail(c.pick({"perturbations.mass_kg", "vehicle.mass_kg"}),
            "mass plus perturbation must be > 0, got " + num(perturbed_mass_kg(s)) + " kg");

@@ -1,0 +1,3 @@
+# Bad input: a table file that does not exist (relative to this folder).
+atmosphere:
+  table: tables/no_such_atmosphere.csv

@@ -1,0 +1,3 @@
+# Bad input: NaN.
+entry:
+  velocity_mps: .nan

@@ -1,0 +1,4 @@
+# Bad input: the sensitivity trajectory update is not available yet.
+guidance:
+  trajectory_update:
+    mode: sensitivity

@@ -1,0 +1,3 @@
+# Bad input: text where a number belongs.
+vehicle:
+  mass_kg: heavy
