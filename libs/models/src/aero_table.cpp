@@ -27,10 +27,13 @@ bool AeroTable::fit(const std::vector<double>& mach, const std::vector<double>& 
 }
 
 AeroTable AeroTable::representative() {
-  // Placeholder shape, calibrated in docs/models.md.
+  // Representative 70-degree sphere-cone at trim (-12.5 deg): CD rising from subsonic to a
+  // hypersonic plateau of 1.655, L/D = CL/CD near 0.2 from Mach 1.5 up (0.14-0.18 below).
+  // Shape after public MSL/Phoenix-class data; the level of CD is calibrated together with the
+  // atmosphere for the corridor margin (docs/models.md).
   static const std::vector<double> mach = {0.5, 0.8, 1.0, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0, 20.0, 30.0};
-  static const std::vector<double> cd = {1.05, 1.15, 1.30, 1.42, 1.50, 1.55, 1.60, 1.63, 1.65, 1.66, 1.66};
-  static const std::vector<double> cl = {0.16, 0.20, 0.24, 0.28, 0.30, 0.31, 0.32, 0.326, 0.33, 0.332, 0.332};
+  static const std::vector<double> cd = {1.04, 1.14, 1.29, 1.41, 1.49, 1.54, 1.59, 1.62, 1.645, 1.655, 1.655};
+  static const std::vector<double> cl = {0.15, 0.19, 0.23, 0.27, 0.30, 0.31, 0.32, 0.325, 0.329, 0.331, 0.331};
   AeroTable t;
   t.fit(mach, cd, cl);
   return t;

@@ -40,15 +40,22 @@ double AtmosphereModel::temperature_at(double h) const {
 
 AtmosphereModel atmosphere_model(AtmosphereVariant v) {
   AtmosphereModel m;
-  // Nominal: temperature nodes (km, K) shaped after a mean low-latitude Martian profile.
-  m.surface_pressure_pa = 560.0;
-  m.temperature = {{0e3, 227.0},  {10e3, 198.0}, {25e3, 166.0}, {45e3, 134.0},
-                   {60e3, 143.0}, {70e3, 146.0}, {90e3, 122.0}, {100e3, 118.0},
-                   {115e3, 135.0}, {130e3, 150.0}};
+  // Nominal: temperature nodes every 10 km, calibrated (least squares in ln rho, with a
+  // smoothness penalty) so that the density follows the Mars-GRAM-derived mean profile within a
+  // few percent from 0 to 125 km (surface pressure fitted too; docs/models.md).
+  m.surface_pressure_pa = 547.0;
+  m.temperature = {{0e3, 218.0},   {10e3, 192.0},  {20e3, 176.0},  {30e3, 161.0},
+                   {40e3, 150.0},  {50e3, 156.0},  {60e3, 185.0},  {70e3, 145.0},
+                   {80e3, 118.0},  {90e3, 110.0},  {100e3, 114.0}, {110e3, 122.0},
+                   {120e3, 142.0}, {130e3, 156.0}};
+  // Cold-clear / warm-dusty: the whole profile 4 % colder / warmer at the same surface pressure.
+  // The density at 10 km barely moves (there h is close to one scale height, where the 1/T of the
+  // gas law and the longer scale height cancel) while the density aloft changes strongly
+  // (x0.54 / x1.75 at 120 km).
   if (v == AtmosphereVariant::ColdClear) {
-    for (TemperatureNode& n : m.temperature) n.temperature_k *= 0.93;
+    for (TemperatureNode& n : m.temperature) n.temperature_k *= 0.96;
   } else if (v == AtmosphereVariant::WarmDusty) {
-    for (TemperatureNode& n : m.temperature) n.temperature_k *= 1.07;
+    for (TemperatureNode& n : m.temperature) n.temperature_k *= 1.04;
   }
   return m;
 }
@@ -70,7 +77,8 @@ bool build_atmosphere(const AtmosphereModel& m, const Planet& planet, Atmosphere
     return fail("atmosphere model: non-positive parameter");
   const long rows = static_cast<long>(std::floor(m.top_altitude_m / m.table_step_m + 0.5)) + 1;
   const long sub = static_cast<long>(std::ceil(m.table_step_m / m.integration_step_m));
-  // d ln p / dh = -g(h) / (R T(h)), g = mu/(r_M + h)^2 (2.7); RK4 in h on the fine grid.
+  // d ln p / dh = -g(h) / (R T(h)), g = mu/(r_M + h)^2 (2.7); the right side does not depend
+  // on p, so each fine step is a Simpson quadrature.
   const auto rate = [&](double h) {
     const double r = planet.radius + h;
     return -(planet.mu / (r * r)) / (m.gas_constant * m.temperature_at(h));
@@ -86,8 +94,7 @@ bool build_atmosphere(const AtmosphereModel& m, const Planet& planet, Atmosphere
     const double dh = m.table_step_m / static_cast<double>(sub);
     for (long j = 0; j < sub; ++j) {
       const double z = h + static_cast<double>(j) * dh;
-      const double k1 = rate(z), k2 = rate(z + 0.5 * dh), k3 = k2, k4 = rate(z + dh);
-      ln_p += dh / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      ln_p += dh / 6.0 * (rate(z) + 4.0 * rate(z + 0.5 * dh) + rate(z + dh));
     }
   }
   return out->fit(hs, rho, c, error);
