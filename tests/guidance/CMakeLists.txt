@@ -2,6 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gnc_guidance_tests
   bank_magnitude_test.cpp
+  closed_loop.cpp
+  closed_loop_test.cpp
   drag_law_test.cpp
   lateral_logic_test.cpp
   reference_profile_test.cpp)
