@@ -14,3 +14,4 @@ add_library(gnc_scenario STATIC
   src/validate.cpp)
 target_include_directories(gnc_scenario PUBLIC include PRIVATE src)
 target_link_libraries(gnc_scenario PUBLIC yaml-cpp)
+set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_scenario)

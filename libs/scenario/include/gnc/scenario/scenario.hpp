@@ -170,7 +170,7 @@ struct Simulation {
   double rate_hz = 10.0;  // lockstep step = 1 / rate_hz
   double rtol = 1e-10;
   double atol = 1e-8;
-  double realtime_factor = 0.0;  // 0 = as fast as possible, 1 = wall clock
+  double realtime_factor = 0.0;  // simulated s per wall-clock s; 0 = as fast as possible
 };
 
 struct Transport {
