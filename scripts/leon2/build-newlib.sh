@@ -22,7 +22,7 @@ if [[ -f "$PREFIX/.stamp" && "$(cat "$PREFIX/.stamp")" == "$STAMP" ]]; then
 fi
 
 WORK="$PREFIX.build"
-rm -rf "$WORK" "$PREFIX"; mkdir -p "$WORK/src" "$WORK/obj"
+rm -rf "$WORK"; mkdir -p "$WORK/src" "$WORK/obj"
 tar xf "$TARBALL" -C "$WORK/src"
 SRC=$(find "$WORK/src" -mindepth 1 -maxdepth 1 -type d | head -n1)
 B=$LEON2_BINPFX
@@ -35,7 +35,10 @@ echo "build-newlib: configuring (log: $WORK/obj/build.log)"
   READELF_FOR_TARGET=${B}readelf STRIP_FOR_TARGET=${B}strip >build.log 2>&1
 echo "build-newlib: building libc and libm with -j$JOBS"
 make -j"$JOBS" all-target-newlib >>build.log 2>&1 || { tail -n 40 build.log >&2; exit 1; }
-make install-target-newlib >>build.log 2>&1 || { tail -n 40 build.log >&2; exit 1; }
+# Staged install, then swapped in: a previous install stays usable until the new one is ready.
+make install-target-newlib DESTDIR="$WORK/stage" >>build.log 2>&1 || { tail -n 40 build.log >&2; exit 1; }
+rm -rf "$PREFIX"
+mv "$WORK/stage$PREFIX" "$PREFIX"
 # The install puts the target files in PREFIX/sparc-leon-elf/{include,lib}.
 "$LEON2_DIR/check-v8.sh" "$PREFIX/sparc-leon-elf/lib/libc.a" "$PREFIX/sparc-leon-elf/lib/libm.a"
 echo "$STAMP" >"$PREFIX/.stamp"

@@ -10,10 +10,19 @@ LEON2_BINPFX=sparc64-linux-gnu-
 # The cross compiler targets Linux: drop the Linux/Unix predefines so that newlib and the
 # libstdc++ headers take their bare-metal paths.
 LEON2_UNDEF="-U__linux__ -U__linux -Ulinux -U__gnu_linux__ -U__unix__ -U__unix -Uunix"
-LEON2_ARCH="-m32 -mcpu=leon -fno-pie -fno-pic -fno-stack-protector -ffp-contract=off"
+LEON2_ARCH="-m32 -mcpu=leon -mlong-double-64 -fno-pie -fno-pic -fno-stack-protector -ffp-contract=off"
 LEON2_GCC_INC=$($LEON2_CC -m32 -print-file-name=include 2>/dev/null || true)
 
 # Exits with a message naming the Debian package when a tool is missing.
 leon2_need() { # tool package
   command -v "$1" >/dev/null 2>&1 || { echo "leon2: '$1' not found: install the Debian package $2" >&2; exit 2; }
 }
+
+# Compiler flags of everything in a LEON2 image: newlib headers and the shim headers instead of
+# glibc's, Debian's libstdc++ headers (headers only: no libstdc++.a is linked), no exceptions or
+# RTTI, no vectorisation (bit-identical results with the host build).
+LEON2_CXXINC=/usr/sparc64-linux-gnu/include/c++/12
+LEON2_INCS="-nostdinc -isystem $LEON2_DIR/shim -isystem $LEON2_CXXINC -isystem $LEON2_CXXINC/sparc64-linux-gnu/32 -isystem $LEON2_CXXINC/backward -isystem $LEON2_GCC_INC -isystem $LEON2_NEWLIB/sparc-leon-elf/include"
+LEON2_CFLAGS="$LEON2_ARCH $LEON2_UNDEF $LEON2_INCS -O2 -fno-asynchronous-unwind-tables -DEIGEN_NO_IO -DEIGEN_DONT_VECTORIZE"
+LEON2_CXXFLAGS="$LEON2_CFLAGS -nostdinc++ -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics"
+LEON2_LIBGCC=$($LEON2_CC -m32 -print-libgcc-file-name 2>/dev/null || true)
