@@ -7,6 +7,7 @@ add_executable(gnc_scenario_tests
   test_defaults.cpp
   test_derived.cpp
   test_dump.cpp
+  test_mutations.cpp
   test_paths.cpp
   test_scalar_text.cpp
   test_shipped_scenarios.cpp)

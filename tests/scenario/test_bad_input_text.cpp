@@ -167,6 +167,15 @@ TEST(BadInputText, StopEnergyAboveEntryEnergy) {
   EXPECT_NE(std::string(e.what()).find("must be below the entry energy"), std::string::npos) << e.what();
 }
 
+TEST(BadInputText, MessagesStayOneLineAndShort) {
+  ScenarioError k = text_error("\"a\\nb\": 1\n");
+  EXPECT_EQ(k.key(), "a\nb");  // the key as given; what() escapes it
+  EXPECT_EQ(std::string(k.what()).rfind("t.yaml:1:1: a\\nb: unknown key; allowed here: name, seed,", 0), 0u) << k.what();
+  ScenarioError e = text_error("vehicle:\n  mass_kg: \"" + std::string(100, 'x') + "\"\n");
+  EXPECT_EQ(std::string(e.what()),
+            "t.yaml:2:12: vehicle.mass_kg: expected a number, got \"" + std::string(40, 'x') + "...\"");
+}
+
 TEST(BadInputText, TabIndentationIsASyntaxError) {
   ScenarioError e = text_error("vehicle:\n\tmass_kg: 1\n");
   EXPECT_EQ(e.key(), "");

@@ -263,7 +263,7 @@ Scenario read_sections(Context& ctx, const YAML::Node& root, const std::string& 
   s.name = default_name;
   top.string("name", s.name);
   if (!valid_name(s.name))
-    top.fail("name", "must be letters, digits, '_', '-' or '.' (it names the output folder), got '" + s.name + "'");
+    top.fail("name", "must be letters, digits, '_', '-' or '.' (it names the output folder), got '" + shorten(s.name) + "'");
   top.unsigned_integer("seed", s.seed, 0, UINT64_MAX);
   read_entry(top.section("entry", {"altitude_m", "longitude_deg", "latitude_deg", "velocity_mps", "flight_path_deg",
                                    "heading_deg"}),

@@ -67,6 +67,10 @@ std::optional<uint64_t> parse_unsigned(const std::string& text) {
   return v;
 }
 
+std::string shorten(const std::string& text, size_t max) {
+  return text.size() <= max ? text : text.substr(0, max) + "...";
+}
+
 std::string format_number(double v) {
   char buf[400];
   // Whole numbers below 1e15 in plain digits ("200000", not "2e+05"); else the shortest form.

@@ -17,6 +17,9 @@ bool is_nonfinite_text(const std::string& text);
 // Digits only, within uint64_t; nullopt otherwise.
 std::optional<uint64_t> parse_unsigned(const std::string& text);
 
+// text cut to at most max characters ("..." marks the cut), for quoting input in messages.
+std::string shorten(const std::string& text, size_t max = 40);
+
 // Shortest text that reads back as exactly v (std::to_chars); whole numbers below 1e15 in
 // plain digits.
 std::string format_number(double v);

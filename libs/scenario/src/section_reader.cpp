@@ -42,7 +42,7 @@ std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Scalar: return n.Tag() == "!" ? "\"" + n.Scalar() + "\"" : n.Scalar();
+    case YAML::NodeType::Scalar: return n.Tag() == "!" ? "\"" + shorten(n.Scalar()) + "\"" : shorten(n.Scalar());
     default: return "nothing";
   }
 }
@@ -62,7 +62,7 @@ Section::Section(Context& ctx, const YAML::Node& node, Place at, std::string pat
     Place kp = place_of(k.Mark());
     if (!k.IsScalar()) ctx_.fail(kp, path_, "keys must be plain names, got " + describe(k));
     const std::string& key = k.Scalar();
-    std::string full = path_of(key);
+    std::string full = path_of(shorten(key));
     if (const Entry* e = find(key))
       ctx_.fail(kp, full, "duplicate key (first given at line " + std::to_string(e->key_place.line) + ")");
     bool known = allowed == nullptr;
@@ -129,8 +129,8 @@ double Section::number_at(const YAML::Node& n, Place at, const std::string& path
   const std::string& text = n.Scalar();
   if (is_nonfinite_text(text)) ctx_.fail(at, path, "must be a finite number, got " + text);
   std::optional<double> v = parse_decimal(text);
-  if (!v) ctx_.fail(at, path, "expected a number, got " + text);
-  if (!r.contains(*v)) ctx_.fail(at, path, r.describe() + ", got " + text);
+  if (!v) ctx_.fail(at, path, "expected a number, got " + shorten(text));
+  if (!r.contains(*v)) ctx_.fail(at, path, r.describe() + ", got " + shorten(text));
   return *v;
 }
 
@@ -154,7 +154,7 @@ void Section::unsigned_integer(const std::string& key, uint64_t& out, uint64_t l
   std::string range = "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!v->IsScalar() || v->Tag() == "!") fail(key, range + ", got " + describe(*v));
   std::optional<uint64_t> i = parse_unsigned(v->Scalar());
-  if (!i || *i < lo || *i > hi) fail(key, range + ", got " + v->Scalar());
+  if (!i || *i < lo || *i > hi) fail(key, range + ", got " + shorten(v->Scalar()));
   out = *i;
 }
 

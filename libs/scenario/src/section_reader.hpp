@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "scalar_text.hpp"
 #include "suggest.hpp"
 
 namespace gnc::scenario::detail {
@@ -125,7 +126,7 @@ void Section::choice(const std::string& key, E& out, const std::vector<std::pair
   }
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  fail(key, "must be one of " + list + "; got '" + text + "'" + did_you_mean(text, names));
+  fail(key, "must be one of " + list + "; got '" + shorten(text) + "'" + did_you_mean(text, names));
 }
 
 }  // namespace gnc::scenario::detail
