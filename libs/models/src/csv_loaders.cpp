@@ -31,12 +31,18 @@ std::vector<std::string> split(const std::string& line) {
   throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
 }
 
-// Reads the named columns of a CSV file with a header line; one vector per column.
-std::vector<std::vector<double>> read_columns(const std::string& path,
-                                              const std::vector<std::string>& names) {
+struct Columns {
+  std::vector<std::vector<double>> values;  // one vector per requested column
+  std::vector<long> lines;                  // file line of each row
+};
+
+// Reads the named columns of a CSV file with a header line.
+Columns read_columns(const std::string& path, const std::vector<std::string>& names) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::vector<std::vector<double>> cols(names.size());
+  Columns out;
+  std::vector<std::vector<double>>& cols = out.values;
+  cols.resize(names.size());
   std::vector<std::size_t> index(names.size());
   bool header = false;
   std::size_t width = 0;
@@ -70,15 +76,30 @@ std::vector<std::vector<double>> read_columns(const std::string& path,
         fail(path, number, "column " + names[k] + ": not a number: '" + c + "'");
       cols[k].push_back(v);
     }
+    out.lines.push_back(number);
   }
   if (!header) throw std::runtime_error(path + ": empty file (header line required)");
-  return cols;
+  return out;
+}
+
+// Row checks with file lines: first column strictly increasing, the listed columns > 0.
+void check_rows(const std::string& path, const Columns& c, const std::vector<std::string>& names,
+                const std::vector<std::size_t>& positive) {
+  const std::vector<double>& x = c.values[0];
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (!(x[i] > x[i - 1])) fail(path, c.lines[i], "column " + names[0] + ": not strictly increasing");
+  for (std::size_t k : positive)
+    for (std::size_t i = 0; i < c.values[k].size(); ++i)
+      if (!(c.values[k][i] > 0.0)) fail(path, c.lines[i], "column " + names[k] + ": must be > 0");
 }
 
 }  // namespace
 
 AtmosphereTable load_atmosphere_csv(const std::string& path) {
-  const auto c = read_columns(path, {"altitude_m", "density_kgm3", "sound_speed_mps"});
+  const std::vector<std::string> names = {"altitude_m", "density_kgm3", "sound_speed_mps"};
+  const Columns cols = read_columns(path, names);
+  check_rows(path, cols, names, {1, 2});
+  const auto& c = cols.values;
   AtmosphereTable t;
   std::string error;
   if (!t.fit(c[0], c[1], c[2], &error)) throw std::runtime_error(path + ": " + error);
@@ -86,7 +107,10 @@ AtmosphereTable load_atmosphere_csv(const std::string& path) {
 }
 
 AeroTable load_aero_csv(const std::string& path) {
-  const auto c = read_columns(path, {"mach", "cd", "cl"});
+  const std::vector<std::string> names = {"mach", "cd", "cl"};
+  const Columns cols = read_columns(path, names);
+  check_rows(path, cols, names, {1});
+  const auto& c = cols.values;
   AeroTable t;
   std::string error;
   if (!t.fit(c[0], c[1], c[2], &error)) throw std::runtime_error(path + ": " + error);

@@ -1,6 +1,7 @@
 // Eigen::AutoDiffScalar support for the templated models (value_of, nested AD included).
 #pragma once
 
+#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "gnc/models/scalar.hpp"
