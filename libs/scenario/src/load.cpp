@@ -25,7 +25,7 @@ std::string default_name(const std::string& file) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name_for_messages,
-                        const std::string& base_dir) {
+                        const std::string& base_dir, const LoadOptions& options) {
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(yaml_text);
@@ -39,20 +39,20 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
                         "a scenario is one YAML document; found a second one here");
   std::error_code ec;
   std::filesystem::path base = std::filesystem::absolute(base_dir.empty() ? "." : base_dir, ec);
-  detail::Context ctx(file_name_for_messages, base.lexically_normal().string());
+  detail::Context ctx(file_name_for_messages, base.lexically_normal().string(), options.tracking_parameter_names);
   Scenario s = detail::read_sections(ctx, docs.empty() ? YAML::Node() : docs[0], default_name(file_name_for_messages));
   detail::validate(ctx, s);
   return s;
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, 0, 0, "", "cannot open the scenario file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read the scenario file");
   std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scenario(text.str(), path, dir);
+  return parse_scenario(text.str(), path, dir, options);
 }
 
 }  // namespace gnc::scenario

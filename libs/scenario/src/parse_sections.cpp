@@ -203,8 +203,9 @@ void read_open_loop(Section s, OpenLoop& o) {
 
 void read_tracking(Section s, Tracking& t) {
   s.number("rate_hz", t.rate_hz, greater_than(0.0));
-  // The allowed names come with the drag tracker (docs/drag_tracking.md); for now any name.
-  Section p = s.free_section("parameters");
+  // The allowed names come from the drag tracker (docs/drag_tracking.md) through LoadOptions.
+  const std::vector<std::string>& names = s.context().tracking_names();
+  Section p = names.empty() ? s.free_section("parameters") : s.section("parameters", names);
   t.parameters.clear();
   for (const std::string& k : p.keys()) {
     double v = 0.0;

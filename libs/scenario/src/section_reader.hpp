@@ -27,20 +27,23 @@ Place place_of(const YAML::Mark& m);
 // The places of the keys and sections a scenario gave, by key path ("vehicle.mass_kg").
 using SourceMap = std::map<std::string, Place>;
 
-// The file being read: its name for messages, the folder relative paths resolve against, and
-// the places found so far.
+// The file being read: its name for messages, the folder relative paths resolve against, the
+// allowed drag-tracker parameter names (empty = any), and the places found so far.
 class Context {
  public:
-  Context(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+  Context(std::string file, std::string base_dir, std::vector<std::string> tracking_names = {})
+      : file_(std::move(file)), base_dir_(std::move(base_dir)), tracking_names_(std::move(tracking_names)) {}
   [[noreturn]] void fail(Place at, const std::string& key, const std::string& message) const;
   const std::string& file() const { return file_; }
   const std::string& base_dir() const { return base_dir_; }
+  const std::vector<std::string>& tracking_names() const { return tracking_names_; }
   SourceMap& places() { return places_; }
   const SourceMap& places() const { return places_; }
 
  private:
   std::string file_;
   std::string base_dir_;
+  std::vector<std::string> tracking_names_;
   SourceMap places_;
 };
 

@@ -33,7 +33,7 @@ std::string closest_match(const std::string& word, const std::vector<std::string
       best_d = d;
     }
   }
-  if (best.empty() || !(best_d <= 2 || 3 * best_d <= word.size())) return "";
+  if (best.empty() || !(best_d <= 2 || 3 * best_d <= std::max(word.size(), best.size()))) return "";
   if (best_d >= std::max(word.size(), best.size())) return "";  // nothing in common
   return best;
 }

@@ -7,7 +7,7 @@
 namespace gnc::scenario::detail {
 
 // The candidate closest to word (case-insensitive Levenshtein distance) if close enough
-// (distance <= 2, or <= a third of the word's length), else "".
+// (distance <= 2, or <= a third of the longer of the two), else "".
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
 // " (did you mean 'x'?)" or "".
