@@ -20,7 +20,7 @@ Policy policy(msg::Topic t) {
     case msg::Topic::NodeStatus:
       return {fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, kStatusDepth};
     case msg::Topic::RunResult:
-      return {fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 1};
+      return {fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, kResultDepth};
     default:
       return {fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_ALL_HISTORY_QOS, kStreamSampleLimit};
   }

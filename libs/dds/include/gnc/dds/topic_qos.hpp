@@ -4,7 +4,9 @@
 // - ReferenceTrajectory: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST kReferenceDepth: a late joiner
 //   gets every reference of the run;
 // - NodeStatus: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST kStatusDepth (per writer, i.e. per node);
-// - RunResult: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (published once).
+// - RunResult: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST kResultDepth (published once per run;
+//   depth > 1 so that a second result written before the first is acknowledged replaces
+//   nothing).
 // All writers: heartbeat period 100 ms (bounds the repair of a lost sample), blocking write
 // for at most timeout_s, data sharing off (samples always go through the configured SHM/UDP
 // transports).
@@ -19,6 +21,7 @@ namespace gnc::dds {
 
 inline constexpr int kReferenceDepth = 1000;  // > references of any run (one per 10 s)
 inline constexpr int kStatusDepth = 100;
+inline constexpr int kResultDepth = 16;
 inline constexpr int kStreamSampleLimit = 10000;  // KEEP_ALL: unacknowledged samples per writer
 inline constexpr double kHeartbeatPeriod_s = 0.1;
 
