@@ -33,6 +33,7 @@ FlightResult fly(const FlightSetup& s, const std::function<double(const msg::Nav
   FlightResult out;
   State7 x;
   x.head<6>() = models::EntryState{}.vector();
+  x[models::kGamma] += s.entry_flight_path_offset_rad;
   x[6] = 0.0;
   double t = 0.0;
   for (uint32_t tick = 0; t < 2000.0; ++tick) {
@@ -59,6 +60,7 @@ FlightResult fly(const FlightSetup& s, const std::function<double(const msg::Nav
     const double cmd = bank_of(nav);
     out.samples.push_back({t, nav.energy_jkg, nav.altitude_m, nav.velocity_mps, a.drag,
                            a.lift / a.drag * std::cos(x[6]), nav.longitude_rad, nav.latitude_rad,
+                           nav.flight_path_rad, nav.heading_rad,
                            x[6], cmd, 0.0, false, 0});
     if (xs[models::kH] <= s.final_altitude_m || xs[models::kV] <= s.min_velocity_mps) break;
     const auto f = [&](double, const State7& y) {
@@ -89,10 +91,9 @@ FlightResult fly_tracked(const FlightSetup& s, DragTracker& tracker) {
   return out;
 }
 
-FlightResult fly_reference(double bank_rad, double lon_t, double lat_t) {
+FlightResult fly_constant_bank(const FlightSetup& s, double bank_rad, double lon_t, double lat_t) {
   BankSignLogic sign;
-  FlightSetup nominal;
-  return fly(nominal, [&](const msg::NavEstimate& nav) {
+  return fly(s, [&](const msg::NavEstimate& nav) {
     const double e = wrap_angle(nav.heading_rad - bearing_to(nav.longitude_rad, nav.latitude_rad, lon_t, lat_t));
     return sign.update(e, 3.0 * models::kDegToRad) * bank_rad;
   });
@@ -114,6 +115,8 @@ msg::ReferenceTrajectory reference_from(const FlightResult& f, int stride, uint3
     r.longitude_rad.push_back(s.longitude_rad);
     r.latitude_rad.push_back(s.latitude_rad);
     r.velocity_mps.push_back(s.velocity_mps);
+    r.flight_path_rad.push_back(s.flight_path_rad);
+    r.heading_rad.push_back(s.heading_rad);
     r.bank_rad.push_back(s.bank_rad);
   }
   return r;

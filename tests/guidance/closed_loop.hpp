@@ -33,7 +33,7 @@ using TruthModel = models::EntryModel<ScaledAtmosphere, models::PerturbedAero>;
 
 struct Sample {
   double time_s, energy_jkg, altitude_m, velocity_mps, drag_mps2, lod_vertical;
-  double longitude_rad, latitude_rad, bank_rad, bank_cmd_rad;
+  double longitude_rad, latitude_rad, flight_path_rad, heading_rad, bank_rad, bank_cmd_rad;
   double drag_ref_mps2;  // tracker runs only (D_ref at the energy)
   bool engaged;
   int saturation;
@@ -53,6 +53,7 @@ struct FlightSetup {
   double min_velocity_mps = 350.0;
   // Navigation factors as a converged EKF would give them: sensed over model drag and lift.
   bool ideal_factors = true;
+  double entry_flight_path_offset_rad = 0.0;  // added to gamma of Table 6.1
 };
 
 TruthModel truth_model(const FlightSetup& s);
@@ -64,9 +65,9 @@ FlightResult fly(const FlightSetup& s, const std::function<double(const msg::Nav
 // Flies with a tracker; the samples carry the tracker's D_ref and engagement.
 FlightResult fly_tracked(const FlightSetup& s, DragTracker& tracker);
 
-// Reference flight: nominal conditions, constant bank magnitude, sign from the reversal logic
-// towards (lon_t, lat_t) with a fixed 3-degree deadband.
-FlightResult fly_reference(double bank_rad, double lon_t, double lat_t);
+// Constant bank magnitude, sign from the reversal logic towards (lon_t, lat_t) with a fixed
+// 3-degree deadband (a reference flight at nominal conditions, or its open-loop replay).
+FlightResult fly_constant_bank(const FlightSetup& s, double bank_rad, double lon_t, double lat_t);
 
 // A reference trajectory from a flight (every `stride`-th sample, energy decreasing).
 msg::ReferenceTrajectory reference_from(const FlightResult& f, int stride, uint32_t seq);

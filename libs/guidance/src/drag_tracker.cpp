@@ -12,7 +12,7 @@ DragTracker::DragTracker(const DragTrackerConfig& config, const GuidanceModel& m
 ReferenceError DragTracker::set_reference(const msg::ReferenceTrajectory& ref, bool keep_integral) {
   const ReferenceError err = check_reference(ref);
   if (err != ReferenceError::None) return err;
-  profile_ = ReferenceProfile(ref);
+  profile_ = ReferenceProfile(ref, &model_, config_.altitude_window_m);
   ref_seq_ = ref.seq;
   if (!keep_integral) {  // synchronous mode (Section 6.4): the accumulated error starts anew
     integral_ = 0.0;
@@ -27,11 +27,11 @@ msg::BankCommand DragTracker::step(const msg::NavEstimate& nav) {
   t.drag_sensed_mps2 = nav.drag_mps2;
 
   // Model at the estimated state, scaled by the EKF factors.
-  const ModelSample s = model_point(model_, nav.altitude_m, nav.velocity_mps);
+  const ModelSample s = model_point(model_, nav.altitude_m, nav.velocity_mps, config_.altitude_window_m);
   t.drag_model_mps2 = nav.drag_factor / nav.mass_factor * s.drag;
   t.lod_model = nav.lift_factor / nav.drag_factor * s.cl / s.point.cd;
   DragLawInput in;
-  in.drag = t.drag_model_mps2;
+  in.drag = config_.law_uses_sensed_drag ? nav.drag_mps2 : t.drag_model_mps2;
   in.altitude = nav.altitude_m;
   in.velocity = nav.velocity_mps;
   in.flight_path = nav.flight_path_rad;

@@ -9,9 +9,17 @@ namespace gnc::guidance {
 struct DragTrackerConfig {
   // Error dynamics in the energy domain (tracking_gains.hpp): natural frequency per J/kg of
   // flight energy, damping ratio, and the integral pole as a fraction of omega.
-  double omega_per_jkg = 1.0e-6;
+  double omega_per_jkg = 2.0e-6;
   double damping = 0.7;
   double integral_pole_ratio = 0.25;
+
+  // Drag level D in a, b, D' of the law: the sensed drag (true, Appendix D lists D among the
+  // measured inputs) or the model drag scaled by the EKF factors (false).
+  bool law_uses_sensed_drag = true;
+
+  // Altitude window of the central differences that replace the spline curvature of the
+  // atmosphere in the law (guidance_model.hpp); 0: exact spline derivatives.
+  double altitude_window_m = 5000.0;
 
   // Bank-magnitude limits (3.42-3.43 with the margin s of Section 3.1.4).
   double bank_min_rad = 10.0 * 3.14159265358979323846 / 180.0;
@@ -19,7 +27,7 @@ struct DragTrackerConfig {
 
   // Below this sensed drag the law is not engaged (a and b are singular as D -> 0): the command
   // is the reference feedforward u_ref(E), the integral is not accumulated.
-  double engage_drag_mps2 = 1.0;
+  double engage_drag_mps2 = 10.0;
 
   // Heading-error deadband for bank reversals (Section 3.1.4), narrowing with velocity.
   DeadbandConfig deadband{6.0 * 3.14159265358979323846 / 180.0,   // half-width at high speed

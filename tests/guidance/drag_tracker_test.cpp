@@ -1,0 +1,193 @@
+// DragTracker: reference handling (validation, integral reset / keep), engagement, the command
+// message, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "closed_loop.hpp"
+
+namespace gnc::guidance::testing {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+class Tracker : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    flight_ = new FlightResult(fly_constant_bank(FlightSetup{}, 50.0 * kDeg, 11.3 * kDeg, 23.3 * kDeg));
+    ref_ = new msg::ReferenceTrajectory(reference_from(*flight_, 10, 1));
+  }
+  static void TearDownTestSuite() {
+    delete ref_;
+    delete flight_;
+  }
+  // Navigation estimate at sample i of the reference flight with the sensed drag offset by dD.
+  static msg::NavEstimate nav_at(size_t i, double dD = 0.0) {
+    const Sample& s = flight_->samples[i];
+    msg::NavEstimate n;
+    n.tick = static_cast<uint32_t>(i);
+    n.time_s = s.time_s;
+    n.altitude_m = s.altitude_m;
+    n.longitude_rad = s.longitude_rad;
+    n.latitude_rad = s.latitude_rad;
+    n.velocity_mps = s.velocity_mps;
+    n.flight_path_rad = s.flight_path_rad;
+    n.heading_rad = s.heading_rad;
+    n.energy_jkg = s.energy_jkg;
+    n.drag_mps2 = s.drag_mps2 + dD;
+    return n;
+  }
+  static size_t first_with_drag(double d) {
+    size_t i = 0;
+    while (flight_->samples[i].drag_mps2 < d) ++i;
+    return i;
+  }
+  static FlightResult* flight_;
+  static msg::ReferenceTrajectory* ref_;
+};
+FlightResult* Tracker::flight_ = nullptr;
+msg::ReferenceTrajectory* Tracker::ref_ = nullptr;
+
+TEST_F(Tracker, NewReferenceResetsTheIntegralUnlessKept) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  const size_t i0 = first_with_drag(20.0);
+  // J = integral of dD dE (trapezoidal, dE < 0 along the flight) of the reported errors.
+  double expect = 0.0, e_prev = 0.0, d_prev = 0.0;
+  for (size_t i = i0; i < i0 + 20; ++i) {  // about +0.02 m/s^2 error, inside the bank limits
+    tr.step(nav_at(i, 0.02));
+    ASSERT_EQ(tr.last().bank.saturation, 0);
+    const double e = tr.last().energy_jkg, d = tr.last().drag_error;
+    if (i > i0) expect += 0.5 * (d + d_prev) * (e - e_prev);
+    e_prev = e;
+    d_prev = d;
+  }
+  const double j = tr.drag_error_integral();
+  EXPECT_NEAR(j, expect, 1e-6 * std::fabs(expect));
+  EXPECT_LT(j, 0.0);
+
+  msg::ReferenceTrajectory next = *ref_;
+  next.seq = 2;
+  ASSERT_EQ(tr.set_reference(next, /*keep_integral=*/true), ReferenceError::None);
+  EXPECT_EQ(tr.drag_error_integral(), j);
+  EXPECT_EQ(tr.reference_seq(), 2u);
+  next.seq = 3;
+  ASSERT_EQ(tr.set_reference(next), ReferenceError::None);
+  EXPECT_EQ(tr.drag_error_integral(), 0.0);
+  // The first step after the reset starts a new integral (no trapezoid across the reset).
+  tr.step(nav_at(i0 + 20, 0.02));
+  EXPECT_EQ(tr.drag_error_integral(), 0.0);
+  tr.step(nav_at(i0 + 21, 0.02));
+  EXPECT_LT(tr.drag_error_integral(), 0.0);
+}
+
+TEST_F(Tracker, RejectsInvalidReferencesAndKeepsTheCurrentOne) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  const size_t i0 = first_with_drag(20.0);
+  tr.step(nav_at(i0, 0.02));
+  tr.step(nav_at(i0 + 1, 0.02));
+  const double j = tr.drag_error_integral();
+  ASSERT_NE(j, 0.0);
+  msg::ReferenceTrajectory bad = *ref_;
+  bad.seq = 9;
+  bad.valid = false;
+  EXPECT_EQ(tr.set_reference(bad), ReferenceError::NotValid);
+  bad.valid = true;
+  bad.flight_path_rad.pop_back();
+  EXPECT_EQ(tr.set_reference(bad), ReferenceError::StateSizeMismatch);
+  EXPECT_EQ(tr.reference_seq(), 1u);
+  EXPECT_EQ(tr.drag_error_integral(), j);
+  EXPECT_EQ(tr.step(nav_at(i0 + 2)).ref_seq, 1u);
+}
+
+TEST_F(Tracker, WithoutReferenceCommandsLiftNeutral) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  const msg::BankCommand c = tr.step(nav_at(first_with_drag(30.0)));
+  EXPECT_NEAR(std::fabs(c.bank_cmd_rad), 90.0 * kDeg, 1e-12);
+  EXPECT_EQ(c.ref_seq, 0u);
+  EXPECT_FALSE(tr.last().engaged);
+}
+
+TEST_F(Tracker, SaturationFreezesTheIntegral) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  const size_t i0 = first_with_drag(20.0);
+  for (size_t i = i0; i < i0 + 5; ++i) tr.step(nav_at(i, 3.0));  // far too much drag
+  EXPECT_EQ(tr.last().bank.saturation, 1);
+  EXPECT_EQ(tr.drag_error_integral(), 0.0);
+}
+
+TEST_F(Tracker, BelowTheEngageDragFollowsTheFeedforward) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  const size_t i = first_with_drag(3.0);
+  tr.step(nav_at(i, 0.5));
+  EXPECT_FALSE(tr.last().engaged);
+  EXPECT_EQ(tr.last().lod_cmd, tr.last().ref.lod_vertical);
+  EXPECT_EQ(tr.drag_error_integral(), 0.0);
+  tr.step(nav_at(first_with_drag(20.0)));
+  EXPECT_TRUE(tr.last().engaged);
+}
+
+TEST_F(Tracker, OnTheReferenceTheCommandIsTheReferenceControl) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  ASSERT_EQ(tr.reference().derivative_source(), DerivativeSource::Model);
+  // At a reference sample with zero error the linearising part equals u_ref (6.35) and the
+  // feedback part vanishes.
+  for (size_t k = 80; k < ref_->energy_jkg.size(); k += 25) {
+    const size_t i = 10 * k;
+    const msg::BankCommand c = tr.step(nav_at(i));
+    const TrackingTerms& t = tr.last();
+    EXPECT_NEAR(t.lod_linearising, ref_->lod_vertical[k], 1e-9) << "sample " << k;
+    EXPECT_NEAR(t.drag_error, 0.0, 1e-12);
+    EXPECT_NEAR(t.drag_error_d1, 0.0, 1e-15);
+    EXPECT_EQ(c.drag_ref_mps2, t.ref.drag_mps2);
+    EXPECT_EQ(c.lod_cmd, t.bank.lod_vertical);
+    EXPECT_EQ(c.tick, static_cast<uint32_t>(i));
+    EXPECT_NEAR(std::fabs(c.bank_cmd_rad), t.bank.bank_rad, 0.0);
+  }
+}
+
+TEST_F(Tracker, HigherDragThanReferenceCommandsMoreLift) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  const size_t i = first_with_drag(40.0);
+  tr.step(nav_at(i, 2.0));
+  EXPECT_GT(tr.last().lod_feedback, 0.0);  // too much drag: climb (more lift up)
+  DragTracker tr2(DragTrackerConfig{}, guidance_model());
+  tr2.set_reference(*ref_);
+  tr2.step(nav_at(i, -2.0));
+  EXPECT_LT(tr2.last().lod_feedback, 0.0);
+}
+
+TEST_F(Tracker, IsDeterministic) {
+  DragTracker a(DragTrackerConfig{}, guidance_model()), b(DragTrackerConfig{}, guidance_model());
+  a.set_reference(*ref_);
+  b.set_reference(*ref_);
+  for (size_t i = 0; i < flight_->samples.size(); i += 7) {
+    const msg::BankCommand ca = a.step(nav_at(i, 0.3));
+    const msg::BankCommand cb = b.step(nav_at(i, 0.3));
+    ASSERT_EQ(std::memcmp(&ca.bank_cmd_rad, &cb.bank_cmd_rad, sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&ca.lod_cmd, &cb.lod_cmd, sizeof(double)), 0);
+  }
+}
+
+TEST(TrackerConfig, DefaultsAreValidAndBadFieldsAreNamed) {
+  EXPECT_STREQ(check_config(DragTrackerConfig{}), "");
+  DragTrackerConfig c;
+  c.bank_min_rad = 2.0;
+  c.bank_max_rad = 1.0;
+  EXPECT_NE(std::strstr(check_config(c), "bank_min_rad"), nullptr);
+  c = DragTrackerConfig{};
+  c.deadband.velocity_low_mps = 6000.0;
+  EXPECT_NE(std::strstr(check_config(c), "deadband.velocity_low_mps"), nullptr);
+  c = DragTrackerConfig{};
+  c.omega_per_jkg = 0.0;
+  EXPECT_NE(std::strstr(check_config(c), "omega_per_jkg"), nullptr);
+}
+
+}  // namespace
+}  // namespace gnc::guidance::testing
