@@ -16,6 +16,10 @@ CONF=(--target=sparc-leon-elf --prefix="$PREFIX" --disable-multilib --disable-nl
   --disable-newlib-supplied-syscalls --disable-newlib-multithread --disable-newlib-wide-orient
   --enable-newlib-global-atexit --disable-newlib-fvwrite-in-streamio --enable-lite-exit
   --disable-newlib-unbuf-stream-opt --enable-newlib-nano-malloc --disable-libgloss)
+# One build at a time per prefix (parallel test runs of several build trees share the cache).
+mkdir -p "$(dirname "$PREFIX")"
+exec 9>"$PREFIX.lock"
+flock 9
 STAMP="$(basename "$TARBALL") $(stat -c %s "$TARBALL") | $TFLAGS | ${CONF[*]:2}"
 if [[ -f "$PREFIX/.stamp" && "$(cat "$PREFIX/.stamp")" == "$STAMP" ]]; then
   echo "build-newlib: up to date in $PREFIX"; exit 0

@@ -13,6 +13,9 @@ case "$VARIANT" in
   user) SRCS=("${COMMON[@]}" sys_user.c) START=start_user.S ;;
   *) echo "build-rt.sh: unknown variant '$VARIANT' (bare|user)" >&2; exit 2 ;;
 esac
+mkdir -p "$LEON2_BUILD"
+exec 9>"$OUT.lock"
+flock 9 # concurrent builds (parallel tests) wait for the first one
 newest=$(ls -t "$RT"/* "$LEON2_DIR"/common.sh "$LEON2_DIR"/shim/*/* "$0" 2>/dev/null | head -n1)
 if [[ -f "$OUT/libleon2rt.a" && "$OUT/libleon2rt.a" -nt "$newest" && "$OUT/libleon2rt.a" -nt "$LEON2_NEWLIB/.stamp" ]]; then
   exit 0

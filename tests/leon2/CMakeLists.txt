@@ -1,0 +1,54 @@
+# LEON2 (SPARC V8) tool chain, run-time and QEMU harness (scripts/leon2, docs/leon2.md).
+# Host unit tests always run; the image tests need the SPARC cross compiler (and skip with the
+# Debian package named when it or QEMU is missing). The newlib cache is shared between build
+# trees (LEON2_NEWLIB_DIR, default build-leon2/newlib in the source tree; a lock serialises
+# builds); the run-time and the test images go to this build tree.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(LEON2_SCRIPTS ${CMAKE_SOURCE_DIR}/scripts/leon2)
+set(LEON2_NEWLIB_DIR ${CMAKE_SOURCE_DIR}/build-leon2/newlib CACHE PATH "newlib cache for the LEON2 tests")
+set(LEON2_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(LEON2_ENV "LEON2_BUILD=${CMAKE_CURRENT_BINARY_DIR}/rt" "LEON2_NEWLIB=${LEON2_NEWLIB_DIR}")
+
+# V8 helpers against the host's operators, the plugin's instruction classifier.
+add_library(leon2_v8_helpers_host STATIC ${LEON2_SCRIPTS}/rt/v8_helpers.c)
+target_compile_definitions(leon2_v8_helpers_host PRIVATE LEON2_HOST_TEST)
+add_executable(gnc_leon2_host_tests v8_helpers_test.cpp classify_test.cpp)
+target_include_directories(gnc_leon2_host_tests PRIVATE ${LEON2_SCRIPTS}/plugin)
+target_link_libraries(gnc_leon2_host_tests PRIVATE leon2_v8_helpers_host GTest::gtest_main)
+gtest_discover_tests(gnc_leon2_host_tests)
+
+add_test(NAME leon2_cycle_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cycles_test.sh ${LEON2_WORK}/cycles)
+
+find_program(LEON2_CROSS_CXX sparc64-linux-gnu-g++-12)
+if(NOT LEON2_CROSS_CXX)
+  add_test(NAME leon2_toolchain COMMAND sh -c
+    "echo 'sparc64-linux-gnu-g++-12 not found: install the Debian packages g++-12-sparc64-linux-gnu lib32stdc++-12-dev-sparc64-cross libc6-dev-sparc-sparc64-cross newlib-source'; exit 77")
+  set_tests_properties(leon2_toolchain PROPERTIES SKIP_RETURN_CODE 77)
+  return()
+endif()
+
+add_test(NAME leon2_newlib COMMAND ${LEON2_SCRIPTS}/build-newlib.sh ${LEON2_NEWLIB_DIR})
+set_tests_properties(leon2_newlib PROPERTIES FIXTURES_SETUP leon2_newlib TIMEOUT 900 SKIP_RETURN_CODE 2
+  ENVIRONMENT "${LEON2_ENV}")
+
+# (a) the images build and are pure V8 (build.sh checks the image and every input).
+add_test(NAME leon2_images COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-images.sh ${CMAKE_CURRENT_BINARY_DIR}/images)
+set_tests_properties(leon2_images PROPERTIES FIXTURES_SETUP leon2_images FIXTURES_REQUIRED leon2_newlib
+  TIMEOUT 300 ENVIRONMENT "${LEON2_ENV}")
+
+add_test(NAME leon2_check_v8_rejects_v9 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_v8_rejects_v9.sh ${LEON2_WORK}/v9)
+set_tests_properties(leon2_check_v8_rejects_v9 PROPERTIES FIXTURES_REQUIRED leon2_newlib ENVIRONMENT "${LEON2_ENV}")
+
+# The PORTABLE libraries compile with the LEON2 flight configuration.
+add_test(NAME portable_sparc COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-portable.sh ${CMAKE_BINARY_DIR}/build-sparc)
+set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib TIMEOUT 600 SKIP_RETURN_CODE 77
+  ENVIRONMENT "${LEON2_ENV}")
+
+# (b)-(d) and the pipe loop: QEMU runs compared with the host build of the same code.
+add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp)
+target_compile_definitions(gnc_leon2_qemu_tests PRIVATE EIGEN_DONT_VECTORIZE
+  LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}")
+target_link_libraries(gnc_leon2_qemu_tests PRIVATE Eigen3::Eigen GTest::gtest_main)
+gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images ENVIRONMENT "${LEON2_ENV}")
