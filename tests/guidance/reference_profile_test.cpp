@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "closed_loop.hpp"
 #include "gnc/guidance/reference_profile.hpp"
 
 namespace gnc::guidance {
@@ -84,6 +85,52 @@ TEST(ReferenceProfile, PassesThroughTheSamples) {
     EXPECT_NEAR(p.at(r.energy_jkg[i]).drag_mps2, r.drag_mps2[i], 1e-12);
     EXPECT_NEAR(p.at(r.energy_jkg[i]).lod_vertical, r.lod_vertical[i], 1e-12);
   }
+}
+
+TEST(ReferenceProfile, ModelDerivativesAgreeWithSplineWhereTheProfileIsSmooth) {
+  // A flown reference (constant 50-degree bank, samples every 1 s). After the drag peak D(E) is
+  // smooth and densely sampled, so the spline derivatives are accurate there: the model
+  // derivatives (3.25b, 3.30 at the reference states) must agree with them.
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const testing::FlightResult f =
+      testing::fly_constant_bank(testing::FlightSetup{}, 50.0 * kDeg, 11.3 * kDeg, 23.3 * kDeg);
+  const msg::ReferenceTrajectory ref = testing::reference_from(f, 10, 1);
+  const GuidanceModel model = testing::guidance_model();
+  const ReferenceProfile spline(ref);
+  const ReferenceProfile exact(ref, &model);  // exact model sampling (window 0)
+  ASSERT_EQ(spline.derivative_source(), DerivativeSource::Spline);
+  ASSERT_EQ(exact.derivative_source(), DerivativeSource::Model);
+  size_t ipk = 0;
+  for (size_t i = 0; i < ref.drag_mps2.size(); ++i)
+    if (ref.drag_mps2[i] > ref.drag_mps2[ipk]) ipk = i;
+  double max_d1 = 0, max_d2 = 0, scale_d1 = 0, scale_d2 = 0;
+  // Bank reversals of the reference (the lagged bank sweeps through lift-up within ~2 s) are
+  // features the 1 s sampling does not resolve for the spline: skip 4 samples either side.
+  auto near_reversal = [&](size_t i) {
+    for (size_t k = i > 4 ? i - 4 : 0; k + 1 < ref.bank_rad.size() && k < i + 4; ++k)
+      if ((ref.bank_rad[k] > 0) != (ref.bank_rad[k + 1] > 0)) return true;
+    return false;
+  };
+  int compared = 0;
+  for (size_t i = ipk + 5; i + 30 < ref.energy_jkg.size(); ++i) {
+    if (near_reversal(i)) continue;
+    ++compared;
+    const double e = 0.5 * (ref.energy_jkg[i] + ref.energy_jkg[i + 1]);  // between samples
+    const ReferencePoint a = spline.at(e), b = exact.at(e);
+    EXPECT_EQ(a.drag_mps2, b.drag_mps2);
+    EXPECT_EQ(a.lod_vertical, b.lod_vertical);
+    max_d1 = std::fmax(max_d1, std::fabs(a.drag_d1 - b.drag_d1));
+    max_d2 = std::fmax(max_d2, std::fabs(a.drag_d2 - b.drag_d2));
+    scale_d1 = std::fmax(scale_d1, std::fabs(b.drag_d1));
+    scale_d2 = std::fmax(scale_d2, std::fabs(b.drag_d2));
+  }
+  std::printf("model vs spline: D' %.1e, D'' %.1e (relative), %d points\n", max_d1 / scale_d1, max_d2 / scale_d2, compared);
+  EXPECT_GT(compared, 60);
+  EXPECT_LT(max_d1, 2e-3 * scale_d1);
+  EXPECT_LT(max_d2, 2e-2 * scale_d2);
+  // Outside the range both are held.
+  EXPECT_EQ(exact.at(ref.energy_jkg.front() + 1.0).drag_d2, 0.0);
+  EXPECT_EQ(exact.at(ref.energy_jkg.back() - 1.0).drag_d1, 0.0);
 }
 
 TEST(CheckReference, NamesEachDefect) {
