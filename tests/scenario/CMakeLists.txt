@@ -6,6 +6,7 @@ add_executable(gnc_scenario_tests
   test_bad_input_text.cpp
   test_defaults.cpp
   test_derived.cpp
+  test_docs_example.cpp
   test_dump.cpp
   test_mutations.cpp
   test_paths.cpp
@@ -16,5 +17,6 @@ target_link_libraries(gnc_scenario_tests PRIVATE gnc_scenario GTest::gtest_main)
 target_include_directories(gnc_scenario_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../libs/scenario/src)
 target_compile_definitions(gnc_scenario_tests PRIVATE
   GNC_SCENARIO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  GNC_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios")
+  GNC_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios"
+  GNC_DOCS_SCENARIO_MD="${CMAKE_CURRENT_SOURCE_DIR}/../../docs/scenario.md")
 gtest_discover_tests(gnc_scenario_tests)

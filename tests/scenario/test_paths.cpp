@@ -11,11 +11,20 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kData = GNC_SCENARIO_TEST_DATA;
 
+// Runs in another working directory and restores the old one, also on an exception.
+struct InDirectory {
+  explicit InDirectory(const fs::path& dir) : old(fs::current_path()) { fs::current_path(dir); }
+  ~InDirectory() { fs::current_path(old); }
+  fs::path old;
+};
+
 TEST(Paths, RelativeTablesResolveAgainstTheScenarioFolder) {
-  fs::path old = fs::current_path();
-  fs::current_path(fs::temp_directory_path());  // somewhere the tables are not
-  Scenario s = load_scenario(kData + "/relative_tables.yaml");
-  fs::current_path(old);
+  const std::string file = fs::absolute(kData + "/relative_tables.yaml").string();
+  Scenario s;
+  {
+    InDirectory elsewhere(fs::temp_directory_path());  // somewhere the tables are not
+    s = load_scenario(file);
+  }
   fs::path data = fs::absolute(kData).lexically_normal();
   EXPECT_EQ(s.atmosphere.table, (data / "tables/atmosphere.csv").string());
   EXPECT_EQ(s.aerodynamics.table, (data / "tables/aerodynamics.csv").string());
