@@ -4,17 +4,20 @@
 #   --user (default)  qemu-sparc -cpu LEON2 (stdin/stdout are the program's; exit status passed on)
 #   --bare            qemu-system-sparc -M leon3_generic -cpu LEON2 -m 64M with the boot ROM;
 #                     the UART is stdin/stdout; the guest prints "leon2: exit N" at the end
+#   --serial-tcp PORT (bare) connect the UART to a host program listening on 127.0.0.1:PORT
+#                     (TCP_NODELAY: about 0.4 ms per round trip; without it Nagle costs ~40 ms)
 #   --count FILE      load the icount plugin (markers leon2_mark_begin/leon2_mark_end) and write
 #                     its per-interval counts to FILE (see scripts/leon2/cycles.sh)
 # Exit status 77 (CTest: skipped) when QEMU is missing, with the Debian package to install.
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
-MODE=user COUNT=""
+MODE=user COUNT="" PORT=""
 while (($#)); do
   case "$1" in
     --user) MODE=user ;;
     --bare) MODE=bare ;;
     --count) COUNT=$2; shift ;;
+    --serial-tcp) PORT=$2; shift ;;
     -*) echo "run.sh: unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -38,5 +41,10 @@ if [[ $MODE == user ]]; then
   exec qemu-sparc -cpu LEON2 "${PLUGIN[@]}" "$IMAGE"
 fi
 "$LEON2_DIR/build-rt.sh" bare
-exec qemu-system-sparc -M leon3_generic -cpu LEON2 -m 64M -nographic -monitor none \
+if [[ -n "$PORT" ]]; then
+  CONSOLE=(-display none -monitor none -chardev "socket,id=s0,host=127.0.0.1,port=$PORT,nodelay=on" -serial chardev:s0)
+else
+  CONSOLE=(-nographic -monitor none)
+fi
+exec qemu-system-sparc -M leon3_generic -cpu LEON2 -m 64M "${CONSOLE[@]}" \
   -bios "$LEON2_BUILD/rt-bare/rom.bin" -kernel "$IMAGE" "${PLUGIN[@]}"

@@ -47,7 +47,7 @@ set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib TI
   ENVIRONMENT "${LEON2_ENV}")
 
 # (b)-(d) and the pipe loop: QEMU runs compared with the host build of the same code.
-add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp)
+add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp pipe_child.cpp)
 target_compile_definitions(gnc_leon2_qemu_tests PRIVATE EIGEN_DONT_VECTORIZE
   LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}")
 target_link_libraries(gnc_leon2_qemu_tests PRIVATE Eigen3::Eigen GTest::gtest_main)

@@ -18,6 +18,7 @@
 
 #include "demo_workload.hpp"
 #include "frame.hpp"
+#include "pipe_child.hpp"
 
 namespace {
 
@@ -160,84 +161,43 @@ TEST(Leon2Qemu, PluginCountsAgreeInUserModeAndBareMetal) {
   EXPECT_EQ(cu, cm);
 }
 
-// A child process with its stdin and stdout on pipes.
-struct Child {
-  pid_t pid = -1;
-  int to = -1, from = -1;
-  explicit Child(const std::vector<std::string> &argv) {
-    int in[2], out[2];
-    if (pipe(in) != 0 || pipe(out) != 0) return;
-    pid = fork();
-    if (pid == 0) {
-      dup2(in[0], 0);
-      dup2(out[1], 1);
-      close(in[1]);
-      close(out[0]);
-      std::vector<char *> args;
-      for (const auto &a : argv) args.push_back(const_cast<char *>(a.c_str()));
-      args.push_back(nullptr);
-      execvp(args[0], args.data());
-      _exit(127);
-    }
-    close(in[0]);
-    close(out[1]);
-    to = in[1];
-    from = out[0];
+// The same RK4 answers over the framed stdin/stdout loop, request after request.
+void expect_round_trips(int to, int from, int n) {
+  leon2link::Reply r{99, 1.0, 1.0};
+  ASSERT_TRUE(leon2link::read_reply(from, &r));
+  EXPECT_EQ(r.seq, 0u);  // ready message
+  for (std::uint32_t k = 1; k <= static_cast<std::uint32_t>(n); k++) {
+    const leon2demo::Osc s0{0.01 * k, -0.5 + 0.003 * k};
+    const std::uint32_t steps = k % 50 + 1;
+    ASSERT_TRUE(leon2link::send_request(to, k, s0, steps));
+    ASSERT_TRUE(leon2link::read_reply(from, &r)) << "no reply to request " << k;
+    const leon2demo::Osc h = leon2demo::rk4_oscillator(s0, 2.0, 0.05, 0.01, static_cast<int>(steps));
+    ASSERT_EQ(r.seq, k);
+    ASSERT_EQ(std::memcmp(&r.x, &h.x, 8), 0) << k << ": " << r.x << " vs " << h.x;
+    ASSERT_EQ(std::memcmp(&r.v, &h.v, 8), 0) << k << ": " << r.v << " vs " << h.v;
   }
-  bool read_exact(std::uint8_t *p, size_t n) const {
-    while (n > 0) {
-      const ssize_t got = read(from, p, n);
-      if (got <= 0) return false;
-      p += got;
-      n -= static_cast<size_t>(got);
-    }
-    return true;
-  }
-  int finish() {
-    close(to);
-    int st = 0;
-    waitpid(pid, &st, 0);
-    close(from);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  }
-};
-
-bool read_reply(const Child &c, std::uint32_t *seq, double *x, double *v) {
-  std::uint8_t f[leon2frame::kHeader + leon2frame::kReplyLen];
-  if (!c.read_exact(f, sizeof f)) return false;
-  if (f[0] != leon2frame::kMagic0 || f[1] != leon2frame::kMagic1 || leon2frame::get_u16(f + 2) != leon2frame::kReplyLen)
-    return false;
-  *seq = leon2frame::get_u32(f + 4);
-  *x = leon2frame::get_f64(f + 8);
-  *v = leon2frame::get_f64(f + 16);
-  return true;
 }
 
 TEST(Leon2Qemu, PipeRoundTripIsBitIdentical) {
   REQUIRE_TOOL("qemu-sparc", "qemu-user");
-  Child c({"qemu-sparc", "-cpu", "LEON2", kImages + "/pipe_server.elf"});
-  ASSERT_GT(c.pid, 0);
-  std::uint32_t seq = 99;
-  double x = 1, v = 1;
-  ASSERT_TRUE(read_reply(c, &seq, &x, &v));
-  EXPECT_EQ(seq, 0u);  // ready message
-  for (std::uint32_t k = 1; k <= 200; k++) {
-    const leon2demo::Osc s0{0.01 * k, -0.5 + 0.003 * k};
-    const int steps = static_cast<int>(k % 50) + 1;
-    std::uint8_t req[leon2frame::kHeader + leon2frame::kRequestLen];
-    leon2frame::put_header(req, leon2frame::kRequestLen);
-    leon2frame::put_u32(req + 4, k);
-    leon2frame::put_f64(req + 8, s0.x);
-    leon2frame::put_f64(req + 16, s0.v);
-    leon2frame::put_u32(req + 24, static_cast<std::uint32_t>(steps));
-    ASSERT_EQ(write(c.to, req, sizeof req), static_cast<ssize_t>(sizeof req));
-    ASSERT_TRUE(read_reply(c, &seq, &x, &v)) << "no reply to request " << k;
-    const leon2demo::Osc h = leon2demo::rk4_oscillator(s0, 2.0, 0.05, 0.01, steps);
-    ASSERT_EQ(seq, k);
-    ASSERT_EQ(std::memcmp(&x, &h.x, 8), 0) << k << ": " << x << " vs " << h.x;
-    ASSERT_EQ(std::memcmp(&v, &h.v, 8), 0) << k << ": " << v << " vs " << h.v;
-  }
+  leon2link::Child c({"qemu-sparc", "-cpu", "LEON2", kImages + "/pipe_server.elf"});
+  ASSERT_TRUE(c.started());
+  expect_round_trips(c.to(), c.from(), 200);
   EXPECT_EQ(c.finish(), 0);
+}
+
+TEST(Leon2Qemu, UartSocketRoundTripIsBitIdentical) {
+  REQUIRE_TOOL("qemu-system-sparc", "qemu-system-sparc");
+  leon2link::Listener l;
+  ASSERT_GT(l.port(), 0);
+  leon2link::Child c({kScripts + "/run.sh", "--bare", "--serial-tcp", std::to_string(l.port()),
+                      kImages + "/pipe_server_bare.elf"});
+  ASSERT_TRUE(c.started());
+  const int s = l.accept_one(60000);
+  ASSERT_GE(s, 0) << "QEMU did not connect its UART to 127.0.0.1:" << l.port();
+  expect_round_trips(s, s, 50);
+  close(s);
+  c.terminate();  // the bare-metal server has no end of input
 }
 
 TEST(Leon2Workload, Rk4OscillatorMatchesTheAnalyticSolution) {
