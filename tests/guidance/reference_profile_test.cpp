@@ -126,8 +126,8 @@ TEST(ReferenceProfile, ModelDerivativesAgreeWithSplineWhereTheProfileIsSmooth) {
   }
   std::printf("model vs spline: D' %.1e, D'' %.1e (relative), %d points\n", max_d1 / scale_d1, max_d2 / scale_d2, compared);
   EXPECT_GT(compared, 60);
-  EXPECT_LT(max_d1, 2e-3 * scale_d1);
-  EXPECT_LT(max_d2, 2e-2 * scale_d2);
+  EXPECT_LT(max_d1, 2e-4 * scale_d1);
+  EXPECT_LT(max_d2, 5e-3 * scale_d2);
   // Outside the range both are held.
   EXPECT_EQ(exact.at(ref.energy_jkg.front() + 1.0).drag_d2, 0.0);
   EXPECT_EQ(exact.at(ref.energy_jkg.back() - 1.0).drag_d1, 0.0);
