@@ -13,5 +13,5 @@ add_library(gnc_scenario STATIC
   src/suggest.cpp
   src/validate.cpp)
 target_include_directories(gnc_scenario PUBLIC include PRIVATE src)
-target_link_libraries(gnc_scenario PUBLIC yaml-cpp)
+target_link_libraries(gnc_scenario PUBLIC yaml-cpp PRIVATE gnc_models)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_scenario)

@@ -2,18 +2,16 @@
 
 #include <cmath>
 
+#include "gnc/models/energy.hpp"
+
 namespace gnc::scenario {
 namespace {
-// Table 2.2 (the same values as libs/models).
-constexpr double kMarsRadius_m = 3393940.0;
-constexpr double kMarsMu_m3s2 = 4.28282829e13;
 
 uint32_t round_ticks(double x) { return static_cast<uint32_t>(std::llround(x)); }
 }  // namespace
 
 double specific_energy_jkg(double altitude_m, double velocity_mps) {
-  // (2.20)
-  return 0.5 * velocity_mps * velocity_mps - (kMarsMu_m3s2 / (kMarsRadius_m + altitude_m) - kMarsMu_m3s2 / kMarsRadius_m);
+  return models::specific_energy(models::Planet{}, altitude_m, velocity_mps);  // (2.20), Table 2.2
 }
 
 double stop_energy_jkg(const Scenario& s) {

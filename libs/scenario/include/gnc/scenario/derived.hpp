@@ -7,7 +7,8 @@
 
 namespace gnc::scenario {
 
-// Specific energy (2.20) with the Table 2.2 constants, J/kg (zero potential at the surface).
+// Specific energy (2.20) with the Table 2.2 constants (gnc_models), J/kg, zero potential at the
+// surface.
 double specific_energy_jkg(double altitude_m, double velocity_mps);
 
 // stop.energy_jkg if given, else E(target.altitude_m, target.velocity_mps).
