@@ -20,3 +20,8 @@ target_compile_definitions(gnc_scenario_tests PRIVATE
   GNC_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios"
   GNC_DOCS_SCENARIO_MD="${CMAKE_CURRENT_SOURCE_DIR}/../../docs/scenario.md")
 gtest_discover_tests(gnc_scenario_tests)
+
+find_package(benchmark REQUIRED)
+add_executable(gnc_bench_scenario bench_scenario.cpp)
+target_link_libraries(gnc_bench_scenario PRIVATE gnc_scenario benchmark::benchmark)
+target_compile_definitions(gnc_bench_scenario PRIVATE GNC_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios")
