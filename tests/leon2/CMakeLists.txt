@@ -52,3 +52,10 @@ target_compile_definitions(gnc_leon2_qemu_tests PRIVATE EIGEN_DONT_VECTORIZE
   LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}")
 target_link_libraries(gnc_leon2_qemu_tests PRIVATE Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images ENVIRONMENT "${LEON2_ENV}")
+
+# Performance of the two guest-host links (run by hand after the leon2_images test).
+find_package(benchmark REQUIRED)
+add_executable(gnc_bench_leon2_link bench_link.cpp demo_workload.cpp pipe_child.cpp)
+target_compile_definitions(gnc_bench_leon2_link PRIVATE EIGEN_DONT_VECTORIZE
+  LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}")
+target_link_libraries(gnc_bench_leon2_link PRIVATE Eigen3::Eigen benchmark::benchmark_main)
