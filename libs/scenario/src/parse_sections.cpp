@@ -115,10 +115,10 @@ void read_wind(Section s, Wind& w) {
   s.number("north_mps", w.north_mps, any_value());
   s.number("east_mps", w.east_mps, any_value());
   table_path(s, "table", w.table);
-  if (w.model != WindModel::Constant) {
-    for (const char* k : {"north_mps", "east_mps"})
-      if (s.value(k) && (k[0] == 'n' ? w.north_mps : w.east_mps) != 0.0)
-        s.fail(k, std::string("is used with wind.model: constant only (model is ") + to_string(w.model) + ")");
+  if (w.model != WindModel::Constant) {  // non-zero components would be silently ignored
+    const std::string why = std::string("is used with wind.model: constant only (model is ") + to_string(w.model) + ")";
+    if (w.north_mps != 0.0) s.fail("north_mps", why);
+    if (w.east_mps != 0.0) s.fail("east_mps", why);
   }
   if (w.model == WindModel::Table && w.table.empty())
     s.fail("model", "table needs wind.table: a CSV file (altitude_m, north_mps, east_mps)");
