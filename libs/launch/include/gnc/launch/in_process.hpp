@@ -1,0 +1,20 @@
+// `gnc launch --in-process`: the four node classes in one process over an InProcessBus, the
+// same classes and the same lockstep protocol as the distributed run, hence the same results.
+#pragma once
+
+#include <string>
+
+#include "gnc/nodes/run_log.hpp"
+#include "gnc/scenario/scenario.hpp"
+
+namespace gnc::launch {
+
+struct InProcessRun {
+  nodes::RunSummary summary;
+  std::string trajectory_csv;
+  std::string summary_json;  // deterministic part (no transport/nodes)
+};
+
+InProcessRun run_in_process(const scenario::Scenario& s);
+
+}  // namespace gnc::launch

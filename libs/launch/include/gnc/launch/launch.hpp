@@ -1,0 +1,21 @@
+// `gnc launch SCENARIO.yaml [--out DIR] [--in-process]`: validate the scenario before anything
+// starts, run it (four processes over Fast DDS, or in process), write DIR/summary.json and
+// DIR/trajectory.csv, print the result table. Exit codes: 0 completed run, 1 failed run,
+// 2 bad input.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace gnc::launch {
+
+struct LaunchOptions {
+  std::string scenario_path;
+  std::string out_dir;  // empty: the scenario's output.dir
+  bool in_process = false;
+  std::string bin_dir;  // where the node executables are (default: beside gnc)
+};
+
+int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace gnc::launch

@@ -1,0 +1,40 @@
+#include "gnc/nodes/miss_distance.hpp"
+
+#include <cmath>
+
+#include "gnc/models/constants.hpp"
+
+namespace gnc::nodes {
+
+double great_circle_distance(GeoPoint a, GeoPoint b, double r) {
+  const double dlat = b.latitude_rad - a.latitude_rad;
+  const double dlon = b.longitude_rad - a.longitude_rad;
+  const double s = std::sin(dlat / 2) * std::sin(dlat / 2) +
+                   std::cos(a.latitude_rad) * std::cos(b.latitude_rad) * std::sin(dlon / 2) * std::sin(dlon / 2);
+  return 2.0 * r * std::asin(std::sqrt(std::fmin(1.0, s)));
+}
+
+double initial_bearing(GeoPoint a, GeoPoint b) {
+  const double dlon = b.longitude_rad - a.longitude_rad;
+  return std::atan2(std::sin(dlon) * std::cos(b.latitude_rad),
+                    std::cos(a.latitude_rad) * std::sin(b.latitude_rad) -
+                        std::sin(a.latitude_rad) * std::cos(b.latitude_rad) * std::cos(dlon));
+}
+
+Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, GeoPoint terminal,
+                   double terminal_altitude_m) {
+  const double r = models::kMarsRadius;
+  Miss m;
+  const double d = great_circle_distance(target, terminal, r);
+  m.horizontal_km = d / 1000.0;
+  m.altitude_km = (terminal_altitude_m - target_altitude_m) / 1000.0;
+  if (d == 0.0) return m;
+  // Final course of the entry->target great circle = reverse of the bearing target->entry.
+  const double course = initial_bearing(target, entry) + models::kPi;
+  const double to_terminal = initial_bearing(target, terminal);
+  m.downrange_km = m.horizontal_km * std::cos(to_terminal - course);
+  m.crossrange_km = m.horizontal_km * std::sin(to_terminal - course);
+  return m;
+}
+
+}  // namespace gnc::nodes

@@ -1,0 +1,18 @@
+// gnc launch SCENARIO.yaml [--out DIR] [--in-process]
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "gnc/launch/launch.hpp"
+#include "registry.hpp"
+
+namespace {
+gnc::cli::Registrar reg{"launch", [](CLI::App& app, int& rc) {
+  auto opts = std::make_shared<gnc::launch::LaunchOptions>();
+  CLI::App* c = app.add_subcommand("launch", "Fly a scenario end to end (four processes over Fast DDS, or in process)");
+  c->add_option("scenario", opts->scenario_path, "Scenario YAML")->required();
+  c->add_option("--out", opts->out_dir, "Output folder (default: the scenario's output.dir)");
+  c->add_flag("--in-process", opts->in_process, "Run the node classes in one process over an in-memory bus");
+  c->callback([opts, &rc] { rc = gnc::launch::launch(*opts, std::cout, std::cerr); });
+}};
+}  // namespace

@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB nodes_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(gnc_nodes_tests ${nodes_test_sources})
+target_link_libraries(gnc_nodes_tests PRIVATE gnc_nodes_logic gnc_launch GTest::gtest_main)
+target_compile_definitions(gnc_nodes_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(gnc_nodes_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB sim_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(gnc_sim_tests ${sim_test_sources})
+target_link_libraries(gnc_sim_tests PRIVATE gnc_sim GTest::gtest_main)
+gtest_discover_tests(gnc_sim_tests)
