@@ -78,8 +78,10 @@ TEST(DragLaw, TermsMatchFiniteDifferencesAtRandomStates) {
     ASSERT_NEAR(in.drag, drag_at(m, k, x), 1e-12 * in.drag);
 
     const double u1 = -0.15, u2 = 0.15;
-    // Energy step for about 3 m of altitude change (h' = -sin(gamma)/D).
-    const double de = 3.0 * in.drag / std::fmax(std::fabs(std::sin(in.flight_path)), 0.02);
+    // Energy step for about 3 m of altitude change (h' = -sin(gamma)/D), at least 30 J/kg
+    // (round-off of the second difference at low drag). The atmosphere spline's third
+    // derivative jumps at its 1 km knots, which limits the accuracy near a knot to ~1e-4.
+    const double de = std::fmax(3.0 * in.drag / std::fmax(std::fabs(std::sin(in.flight_path)), 0.02), 30.0);
     const FdDerivatives f1 = finite_differences(m, k, u1, x, de);
     const FdDerivatives f2 = finite_differences(m, k, u2, x, de);
     const double b_fd = (f2.d2 - f1.d2) / (u2 - u1);
@@ -92,7 +94,7 @@ TEST(DragLaw, TermsMatchFiniteDifferencesAtRandomStates) {
     worst_a = std::fmax(worst_a, ea);
     worst_b = std::fmax(worst_b, eb);
     worst_d1 = std::fmax(worst_d1, e1);
-    EXPECT_LT(ea, 1e-4) << "trial " << trial << " a=" << t.a << " fd=" << a_fd;
+    EXPECT_LT(ea, 5e-4) << "trial " << trial << " a=" << t.a << " fd=" << a_fd;
     EXPECT_LT(eb, 1e-4) << "trial " << trial << " b=" << t.b << " fd=" << b_fd;
     EXPECT_LT(e1, 1e-4) << "trial " << trial;
     // Control authority has the physical sign: more lift up lowers D'' (u is applied as E

@@ -4,10 +4,12 @@
 // estimate; the integral over energy uses the energy difference between calls (trapezoidal).
 //
 // Model values and the EKF factors (NavEstimate): the law evaluates the on-board model at the
-// estimated state with the model drag D_m = (drag_factor / mass_factor) D_model(h, v) and the
-// model lift-over-drag (L/D)_m = (lift_factor / drag_factor) C_L/C_D(M). D_m feeds a, b, D'
-// (3.25, 3.30); (L/D)_m the bank magnitude (3.41). The error dD = D_sensed - D_ref uses the
-// sensed drag (IMU), dD' = D'_m - D'_ref the model rate (Section 3.1.5).
+// estimated state (altitude derivatives smoothed, guidance_model.hpp). The drag level D of
+// a, b, D' (3.25, 3.30) is the sensed drag (default, config.law_uses_sensed_drag) or the model
+// drag D_m = (drag_factor / mass_factor) D_model(h, v); the bank magnitude (3.41) uses the model
+// lift-over-drag (L/D)_m = (lift_factor / drag_factor) C_L/C_D(M) (the mass cancels). The error
+// dD = D_sensed - D_ref uses the sensed drag (IMU), dD' = D' - D'_ref the model rate at that
+// drag level (Section 3.1.5).
 //
 // The commanded vertical L/D is split as in (6.35): u = l + o with the linearising part
 // l = (-a + D''_ref)/b and the feedback part o = nu/b; the reference feedforward u_ref(E) is
