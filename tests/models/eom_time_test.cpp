@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "gnc/models/autodiff.hpp"
 #include "gnc/models/energy.hpp"
 #include "gnc/models/eom_time.hpp"

@@ -30,6 +30,19 @@
 
 namespace gnc::models {
 
+// Dot and cross products written out in S (Eigen's versions call conj(), which some AD types,
+// e.g. ADOL-C's adouble, do not support).
+template <class S>
+S dot3(const Vector3<S>& a, const Vector3<S>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class S>
+Vector3<S> cross3(const Vector3<S>& a, const Vector3<S>& b) {
+  Vector3<S> c;
+  c << a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0];
+  return c;
+}
+
 // Ground-relative velocity in NED (2.10, with the down sign as above).
 template <class S>
 Vector3<S> ground_velocity_ned(const StateVector<S>& x) {
@@ -48,14 +61,15 @@ Vector3<S> aero_acceleration_ned(const Vector3<S>& v_air, const S& drag, const S
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const S va = sqrt(v_air.squaredNorm());
+  const S va = sqrt(dot3(v_air, v_air));
   const Vector3<S> ea = v_air / va;
   // e_l0 = (u - (u.e_a) e_a) / |...| with u = (0, 0, -1) (up), written out with double constants.
   Vector3<S> p;
   p << ea[2] * ea[0], ea[2] * ea[1], ea[2] * ea[2] - 1.0;
-  const Vector3<S> el0 = p / sqrt(p.squaredNorm());
+  const S pn = sqrt(dot3(p, p));
+  const Vector3<S> el0 = p / pn;
   const S cs = cos(sigma), ss = sin(sigma);
-  const Vector3<S> el = cs * el0 + ss * ea.cross(el0);
+  const Vector3<S> el = cs * el0 + ss * cross3(ea, el0);
   return -drag * ea + lift * el;
 }
 
@@ -105,7 +119,7 @@ AeroState<S> aero_state(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x
   using std::sqrt;
   AeroState<S> s;
   s.v_air = ground_velocity_ned(x) - wind_ned;  // (2.3)
-  s.v_air_norm = sqrt(s.v_air.squaredNorm());
+  s.v_air_norm = sqrt(dot3(s.v_air, s.v_air));
   const auto atm = m.atmosphere.eval(x[kH]);
   s.rho = atm.rho;
   s.mach = s.v_air_norm / atm.c;  // (2.6)
