@@ -27,6 +27,20 @@ TEST(DdsBusTwoProcess, EveryTopicBothDirectionsAllFieldsEqual) {
   EXPECT_EQ(test::wait_child(peer, 30.0), 0);
 }
 
+TEST(DdsBusTwoProcess, LargeReferenceTrajectoriesCrossProcesses) {
+  // 10000 points: 880 kB per reference, above the 64 kB datagram limit and the 512 kB
+  // shared-memory segment: Fast DDS must fragment and reassemble.
+  const int d = test::private_domain();
+  const int peer = test::spawn_peer({"exchange", std::to_string(d), "10000"});
+  std::string error;
+  {
+    DdsBus bus(config(d), "test");
+    error = test::exchange_all_topics(bus, 1, 2, 20.0, 10000);
+  }
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(test::wait_child(peer, 30.0), 0);
+}
+
 TEST(DdsBusTwoProcess, TwoThousandTicksNoneLostOrderKept) {
   const int n = test::kDefaultCount;
   const int d = test::private_domain();

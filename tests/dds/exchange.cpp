@@ -46,7 +46,7 @@ std::string check_origin(const std::vector<msg::Message>& got, const std::vector
 }  // namespace
 
 std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t other,
-                                double timeout_s) {
+                                double timeout_s, std::size_t n_points) {
   std::vector<msg::Message> got;
   int other_done = 0, own_done = 0;
   for (msg::Topic t : kAll) {
@@ -58,7 +58,8 @@ std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t o
     bus.advertise(t);
   }
   if (!bus.wait_matched(kAll, 1, timeout_s)) return "discovery timed out";
-  const std::vector<msg::Message> own = make_samples(mine), theirs = make_samples(other);
+  const std::vector<msg::Message> own = make_samples(mine, n_points),
+                                 theirs = make_samples(other, n_points);
   for (const msg::Message& m : own) bus.publish(m);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (got.size() < own.size() + theirs.size()) {

@@ -13,8 +13,9 @@ namespace gnc::dds::test {
 // other side's samples and their own (locally) exactly once each, in publication order per
 // topic and origin, with every field equal. Ends with a handshake so that neither side leaves
 // before the other has everything. Returns "" on success, else what went wrong.
+// n_points: length of the first ReferenceTrajectory's arrays (make_samples).
 std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t other,
-                                double timeout_s);
+                                double timeout_s, std::size_t n_points = 100);
 
 inline constexpr int kDefaultCount = 2000;
 

@@ -1,5 +1,5 @@
 // gnc_dds_test_peer: the other process of the DDS tests and benchmark.
-//   gnc_dds_test_peer exchange DOMAIN   (exchange_all_topics as origin 2 against origin 1)
+//   gnc_dds_test_peer exchange DOMAIN [POINTS]  (exchange_all_topics, origin 2 against 1)
 //   gnc_dds_test_peer count DOMAIN N    (receives N ticks 0..N-1, reports by NodeStatus)
 //   gnc_dds_test_peer echo DOMAIN       (latency benchmark echo)
 // Exit code 0 on success, 1 on a failed check (reason on stderr), 2 on bad arguments.
@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
   {
     gnc::dds::DdsBus bus(cfg, "gnc_dds_test_peer");
     if (mode == "exchange") {
-      error = gnc::dds::test::exchange_all_topics(bus, 2, 1, kTimeout_s);
+      const std::size_t points = argc >= 4 ? std::strtoul(argv[3], nullptr, 10) : 100;
+      error = gnc::dds::test::exchange_all_topics(bus, 2, 1, kTimeout_s, points);
     } else if (mode == "count" && argc == 4) {
       error = count_ticks(bus, std::atoi(argv[3]));
     } else if (mode == "echo") {
