@@ -11,6 +11,10 @@
 // order. The bus's own publications are delivered to its own subscribers exactly once,
 // locally (queued in the same FIFO at publish()), never through DDS: the readers drop samples
 // whose writer belongs to this participant.
+//
+// Threads: every member function is called from the owner's thread (the node's loop); only
+// the listeners run on Fast DDS's threads, and they touch nothing but the FIFO and the match
+// counters.
 #pragma once
 
 #include <array>
