@@ -46,16 +46,21 @@ add_test(NAME portable_sparc COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-portable.
 set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT "${LEON2_ENV}")
 
+# The QEMU tests and the benchmark set LEON2_BUILD/LEON2_NEWLIB themselves (link_env.cpp; a
+# list-valued ENVIRONMENT does not survive gtest_discover_tests).
+set(LEON2_PATH_DEFS LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}"
+  LEON2_RT_DIR="${CMAKE_CURRENT_BINARY_DIR}/rt" LEON2_NEWLIB_DIR="${LEON2_NEWLIB_DIR}")
+
 # (b)-(d) and the pipe loop: QEMU runs compared with the host build of the same code.
-add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp pipe_child.cpp)
+add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp pipe_child.cpp link_env.cpp)
 target_compile_definitions(gnc_leon2_qemu_tests PRIVATE EIGEN_DONT_VECTORIZE
-  LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}")
+  ${LEON2_PATH_DEFS})
 target_link_libraries(gnc_leon2_qemu_tests PRIVATE Eigen3::Eigen GTest::gtest_main)
-gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images ENVIRONMENT "${LEON2_ENV}")
+gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images)
 
 # Performance of the two guest-host links (run by hand after the leon2_images test).
 find_package(benchmark REQUIRED)
-add_executable(gnc_bench_leon2_link bench_link.cpp demo_workload.cpp pipe_child.cpp)
+add_executable(gnc_bench_leon2_link bench_link.cpp demo_workload.cpp pipe_child.cpp link_env.cpp)
 target_compile_definitions(gnc_bench_leon2_link PRIVATE EIGEN_DONT_VECTORIZE
-  LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}")
+  ${LEON2_PATH_DEFS})
 target_link_libraries(gnc_bench_leon2_link PRIVATE Eigen3::Eigen benchmark::benchmark_main)
