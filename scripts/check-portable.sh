@@ -11,8 +11,12 @@ if ! command -v sparc64-linux-gnu-g++-12 >/dev/null 2>&1; then
   echo "check-portable: sparc64-linux-gnu-g++-12 not found: install the Debian packages g++-12-sparc64-linux-gnu lib32stdc++-12-dev-sparc64-cross (scripts/install-deps.sh --leon2)" >&2
   exit 77
 fi
+if ! ls /usr/src/newlib/newlib-*.tar.* >/dev/null 2>&1; then
+  echo "check-portable: /usr/src/newlib has no newlib source: install the Debian package newlib-source" >&2
+  exit 77
+fi
 "$root/scripts/leon2/build-newlib.sh" >/dev/null
-cmake -S "$root" -B "$out" -DGNC_PORTABLE_ONLY=ON -DCMAKE_BUILD_TYPE=Release \
+cmake -S "$root" -B "$out" -DGNC_PORTABLE_ONLY=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_TOOLCHAIN_FILE="$root/scripts/leon2/sparc-leon.cmake" >"$out.configure.log" 2>&1 ||
   { cat "$out.configure.log" >&2; echo "check-portable: configure failed" >&2; exit 1; }
 cmake --build "$out" -j"${LEON2_JOBS:-2}" >"$out.build.log" 2>&1 ||

@@ -21,6 +21,12 @@ gtest_discover_tests(gnc_leon2_host_tests)
 
 add_test(NAME leon2_cycle_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cycles_test.sh ${LEON2_WORK}/cycles)
 
+# The PORTABLE libraries compile with the LEON2 flight configuration (skips, naming the
+# package, without the cross compiler or newlib-source).
+add_test(NAME portable_sparc COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-portable.sh ${CMAKE_BINARY_DIR}/build-sparc)
+set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib TIMEOUT 600 SKIP_RETURN_CODE 77
+  ENVIRONMENT "${LEON2_ENV}")
+
 find_program(LEON2_CROSS_CXX sparc64-linux-gnu-g++-12)
 if(NOT LEON2_CROSS_CXX)
   add_test(NAME leon2_toolchain COMMAND sh -c
@@ -40,11 +46,6 @@ set_tests_properties(leon2_images PROPERTIES FIXTURES_SETUP leon2_images FIXTURE
 
 add_test(NAME leon2_check_v8_rejects_v9 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_v8_rejects_v9.sh ${LEON2_WORK}/v9)
 set_tests_properties(leon2_check_v8_rejects_v9 PROPERTIES FIXTURES_REQUIRED leon2_newlib ENVIRONMENT "${LEON2_ENV}")
-
-# The PORTABLE libraries compile with the LEON2 flight configuration.
-add_test(NAME portable_sparc COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-portable.sh ${CMAKE_BINARY_DIR}/build-sparc)
-set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib TIMEOUT 600 SKIP_RETURN_CODE 77
-  ENVIRONMENT "${LEON2_ENV}")
 
 # The QEMU tests and the benchmark set LEON2_BUILD/LEON2_NEWLIB themselves (link_env.cpp; a
 # list-valued ENVIRONMENT does not survive gtest_discover_tests).
