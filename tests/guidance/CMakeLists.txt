@@ -15,4 +15,4 @@ gtest_discover_tests(gnc_guidance_tests)
 # Performance figures (not a test): gnc_bench_guidance.
 find_package(benchmark REQUIRED)
 add_executable(gnc_bench_guidance bench_guidance.cpp closed_loop.cpp)
-target_link_libraries(gnc_bench_guidance PRIVATE gnc_guidance benchmark::benchmark_main)
+target_link_libraries(gnc_bench_guidance PRIVATE gnc_guidance gnc_random benchmark::benchmark_main)

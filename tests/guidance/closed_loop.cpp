@@ -7,6 +7,7 @@
 #include "gnc/models/energy.hpp"
 #include "gnc/models/eom_time.hpp"
 #include "gnc/models/rk4.hpp"
+#include "gnc/random/random_source.hpp"
 
 namespace gnc::guidance::testing {
 
@@ -30,6 +31,7 @@ GuidanceModel guidance_model() {
 FlightResult fly(const FlightSetup& s, const std::function<double(const msg::NavEstimate&)>& bank_of) {
   const TruthModel m = truth_model(s);
   const GuidanceModel guidance = guidance_model();
+  random::RandomSource noise(s.seed);
   FlightResult out;
   State7 x;
   x.head<6>() = models::EntryState{}.vector();
@@ -57,7 +59,13 @@ FlightResult fly(const FlightSetup& s, const std::function<double(const msg::Nav
       nav.drag_factor = a.drag / ms.drag;
       nav.lift_factor = a.lift / (ms.drag * ms.cl / ms.point.cd);
     }
-    const double cmd = bank_of(nav);
+    msg::NavEstimate noisy = nav;
+    noisy.drag_mps2 += noise.normal(s.drag_noise_mps2);
+    noisy.altitude_m += noise.normal(s.altitude_noise_m);
+    noisy.velocity_mps += noise.normal(s.velocity_noise_mps);
+    noisy.flight_path_rad += noise.normal(s.flight_path_noise_rad);
+    noisy.energy_jkg = models::specific_energy(m.planet, noisy.altitude_m, noisy.velocity_mps);
+    const double cmd = bank_of(noisy);
     out.samples.push_back({t, nav.energy_jkg, nav.altitude_m, nav.velocity_mps, a.drag,
                            a.lift / a.drag * std::cos(x[6]), nav.longitude_rad, nav.latitude_rad,
                            nav.flight_path_rad, nav.heading_rad,

@@ -54,6 +54,12 @@ struct FlightSetup {
   // Navigation factors as a converged EKF would give them: sensed over model drag and lift.
   bool ideal_factors = true;
   double entry_flight_path_offset_rad = 0.0;  // added to gamma of Table 6.1
+  // White navigation noise (seeded, 1 sigma), as the scenario's imu/navigation noise.
+  double drag_noise_mps2 = 0.0;
+  double altitude_noise_m = 0.0;
+  double velocity_noise_mps = 0.0;
+  double flight_path_noise_rad = 0.0;
+  uint64_t seed = 1;
 };
 
 TruthModel truth_model(const FlightSetup& s);

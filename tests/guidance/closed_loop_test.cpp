@@ -161,5 +161,22 @@ TEST_F(ClosedLoop, ModelDragUsesTheEkfFactors) {
   EXPECT_GT(tracked(s, c, "model drag, factors at 1").max_rel_error_late, 0.05);
 }
 
+TEST_F(ClosedLoop, NavigationNoiseIsTolerated) {
+  // White noise on the estimate (10x the EKF's assumed accelerometer sigma on the drag).
+  FlightSetup s;
+  s.cd_scale = 1.05;
+  s.ideal_factors = false;
+  s.drag_noise_mps2 = 0.1;
+  s.altitude_noise_m = 20.0;
+  s.velocity_noise_mps = 0.2;
+  s.flight_path_noise_rad = 0.1 * kDeg;
+  s.seed = 42;
+  const Metrics m = tracked(s, config(), "CD +5 %, navigation noise");
+  EXPECT_LT(m.max_rel_error_late, 0.02);
+  EXPECT_LT(m.saturated_fraction, 0.3);
+  EXPECT_LT(std::fabs(m.crossrange_m), 1000.0);
+  EXPECT_LT(m.miss_m, 5000.0);
+}
+
 }  // namespace
 }  // namespace gnc::guidance::testing
