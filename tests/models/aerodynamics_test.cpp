@@ -73,3 +73,16 @@ TEST(PathConstraints, FormulasByHand) {
   EXPECT_NEAR(gm::heat_flux(0.01, 4000.0, 0.7), 1.9027e-4 * std::sqrt(0.01 / 0.7) * 6.4e10, 1e-3);
   EXPECT_NEAR(gm::load_factor(30.0, 40.0), 50.0 / 9.80665, 1e-14);  // (2.28)
 }
+
+TEST(Aerodynamics, PerturbationValidateNamesTheBadField) {
+  gm::AeroPerturbation p;
+  std::string err;
+  EXPECT_TRUE(p.validate(&err));
+  p.cl_scale = 0.0;
+  EXPECT_FALSE(p.validate(&err));
+  EXPECT_NE(err.find("cl_scale"), std::string::npos) << err;
+  p.cl_scale = 1.0;
+  p.cd_wavelength = -1.0;
+  EXPECT_FALSE(p.validate(&err));
+  EXPECT_NE(err.find("cd_wavelength"), std::string::npos) << err;
+}

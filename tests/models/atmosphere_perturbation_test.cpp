@@ -82,3 +82,20 @@ TEST(AtmospherePerturbation, DerivativesMatchFiniteDifferencesAndAutoDiff) {
     EXPECT_NEAR(e.rho.derivatives()[0] / v.drho_dh, 1.0, 1e-12) << h;
   }
 }
+
+TEST(AtmospherePerturbation, ValidateNamesTheBadField) {
+  gm::AtmospherePerturbation p;
+  std::string err;
+  EXPECT_TRUE(p.validate(&err));
+  p.blend = 1.5;
+  EXPECT_FALSE(p.validate(&err));
+  EXPECT_NE(err.find("blend"), std::string::npos) << err;
+  p.blend = -1.0;
+  p.wavelength = 0.0;
+  EXPECT_FALSE(p.validate(&err));
+  EXPECT_NE(err.find("wavelength"), std::string::npos) << err;
+  p.wavelength = 5e3;
+  p.amplitude_chute = 1.0;
+  EXPECT_FALSE(p.validate(&err));
+  EXPECT_NE(err.find("amplitude_chute"), std::string::npos) << err;
+}

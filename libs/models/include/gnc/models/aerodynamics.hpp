@@ -57,6 +57,23 @@ struct AeroPerturbation {
   double cl_amplitude = 0.0;
   double cl_wavelength = 5.0;
   double cl_phase = 0.0;
+
+  // True when usable: scales > 0, |amplitudes| < 1, wavelengths > 0, all finite. Otherwise
+  // false and *error names the field.
+  bool validate(std::string* error = nullptr) const {
+    const auto bad = [&](const char* what) {
+      if (error) *error = std::string("aero perturbation: ") + what;
+      return false;
+    };
+    if (!(cd_scale > 0.0) || !std::isfinite(cd_scale)) return bad("cd_scale must be > 0");
+    if (!(cl_scale > 0.0) || !std::isfinite(cl_scale)) return bad("cl_scale must be > 0");
+    if (!(std::fabs(cd_amplitude) < 1.0)) return bad("cd_amplitude must be in (-1, 1)");
+    if (!(std::fabs(cl_amplitude) < 1.0)) return bad("cl_amplitude must be in (-1, 1)");
+    if (!(cd_wavelength > 0.0) || !std::isfinite(cd_wavelength)) return bad("cd_wavelength must be > 0");
+    if (!(cl_wavelength > 0.0) || !std::isfinite(cl_wavelength)) return bad("cl_wavelength must be > 0");
+    if (!std::isfinite(cd_phase) || !std::isfinite(cl_phase)) return bad("phases must be finite");
+    return true;
+  }
 };
 
 class PerturbedAero {

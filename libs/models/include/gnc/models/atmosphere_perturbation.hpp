@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
 #include "gnc/models/atmosphere.hpp"
 #include "gnc/models/constants.hpp"
@@ -23,6 +24,22 @@ struct AtmospherePerturbation {
   double altitude_chute = 10e3;  // [m]
   double wavelength = 10e3;      // [m], > 0
   double phase = 0.0;            // [rad]
+
+  // True when usable: |blend| <= 1, |amplitudes| < 1 (density stays positive), wavelength > 0,
+  // all finite. Otherwise false and *error names the field.
+  bool validate(std::string* error = nullptr) const {
+    const auto bad = [&](const char* what) {
+      if (error) *error = std::string("atmosphere perturbation: ") + what;
+      return false;
+    };
+    if (!(std::fabs(blend) <= 1.0)) return bad("blend must be in [-1, 1]");
+    if (!(std::fabs(amplitude_entry) < 1.0)) return bad("amplitude_entry must be in (-1, 1)");
+    if (!(std::fabs(amplitude_chute) < 1.0)) return bad("amplitude_chute must be in (-1, 1)");
+    if (!std::isfinite(altitude_entry) || !std::isfinite(altitude_chute) || !std::isfinite(phase))
+      return bad("altitudes and phase must be finite");
+    if (!(wavelength > 0.0) || !std::isfinite(wavelength)) return bad("wavelength must be > 0");
+    return true;
+  }
 };
 
 class PerturbedAtmosphere {
