@@ -39,5 +39,11 @@ TEST(BankMagnitude, WithoutMarginIsThesisSaturation) {
   EXPECT_EQ(bank_magnitude(-0.3, 0.2, 0.0, pi).bank_rad, pi);   // (3.43b)
 }
 
+TEST(BankMagnitude, NoLiftAuthorityIsLiftNeutral) {
+  EXPECT_DOUBLE_EQ(bank_magnitude(0.1, 0.0, 10 * kDeg, 170 * kDeg).bank_rad, 90 * kDeg);
+  EXPECT_DOUBLE_EQ(bank_magnitude(std::nan(""), 0.2, 10 * kDeg, 170 * kDeg).bank_rad, 90 * kDeg);
+  EXPECT_EQ(bank_magnitude(0.1, -0.1, 10 * kDeg, 170 * kDeg).saturation, 0);
+}
+
 }  // namespace
 }  // namespace gnc::guidance

@@ -12,7 +12,8 @@ struct BankMagnitude {
   int saturation = 0;         // +1: lift-up limit reached, -1: lift-down limit, 0: inside
 };
 
-// lod_model > 0: the model lift-over-drag ratio; 0 <= bank_min < bank_max <= pi.
+// lod_model: the model lift-over-drag ratio; 0 <= bank_min < bank_max <= pi. Without lift
+// authority (lod_model <= 0 or a non-finite ratio) the magnitude is 90 deg (within the limits).
 BankMagnitude bank_magnitude(double u_cmd, double lod_model, double bank_min_rad, double bank_max_rad);
 
 }  // namespace gnc::guidance
