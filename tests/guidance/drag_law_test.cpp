@@ -119,5 +119,29 @@ TEST(DragLaw, DragCoefficientCurvatureFromAdMatchesFiniteDifference) {
   }
 }
 
+TEST(ModelPoint, AltitudeWindowIsExactForExponentialDensityAndQuadraticSoundSpeed) {
+  // ln(rho) linear and c quadratic in h: the table splines reproduce them, and so do the
+  // central differences of the window, at any window width.
+  std::vector<double> h, rho, c;
+  const double H = 11.1e3;
+  for (double x = 0; x <= 130e3; x += 1e3) {
+    h.push_back(x);
+    rho.push_back(0.02 * std::exp(-x / H));
+    c.push_back(240.0 - 1e-3 * x + 4e-9 * x * x);
+  }
+  GuidanceModel m = nominal_model();
+  ASSERT_TRUE(m.atmosphere.fit(h, rho, c));
+  for (double w : {0.0, 2000.0, 5000.0}) {
+    for (double x : {23.4e3, 50.0e3, 71.7e3}) {
+      const ModelSample s = model_point(m, x, 3000.0, w);
+      const double r = 0.02 * std::exp(-x / H);
+      EXPECT_NEAR(s.point.rho_h, -r / H, 1e-9 * r / H) << "w " << w << " h " << x;
+      EXPECT_NEAR(s.point.rho_hh, r / (H * H), 1e-7 * r / (H * H)) << "w " << w << " h " << x;
+      EXPECT_NEAR(s.point.c_h, -1e-3 + 8e-9 * x, 1e-10);
+      EXPECT_NEAR(s.point.c_hh, 8e-9, 1e-12);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gnc::guidance

@@ -4,7 +4,7 @@
 // All are natural cubic splines in E over the samples of a msg::ReferenceTrajectory; outside
 // the sampled energy range the values are held at the nearest end and the derivatives are zero.
 //
-// Derivatives, two sources (docs/drag_tracking.md, "Reference derivatives"):
+// Derivatives, two sources (docs/drag_tracking.md, "Reference"):
 //  - Model (the reference carries altitude_m, velocity_mps, flight_path_rad, and a model is
 //    given): at every sample i the on-board drag law gives D'_i = D_i q(x_i) (3.25b) and
 //    D''_i = a(x_i) + b(x_i) u_i (3.30) with the sample's drag D_i and control u_i; D' and D''
