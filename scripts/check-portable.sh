@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Compiles every PORTABLE library (libs/*/PORTABLE) with the LEON2 flight configuration:
 # SPARC cross compiler -mcpu=leon, newlib, -fno-exceptions -fno-rtti (scripts/leon2/sparc-leon.cmake),
-# configured with -DGNC_PORTABLE_ONLY=ON, then checks that every archive is pure SPARC V8.
+# configured with -DGNC_PORTABLE_ONLY=ON, then checks that every archive is pure SPARC V8 and
+# that all of their members link into a LEON2 image (no undefined symbols).
 # Usage: scripts/check-portable.sh [BUILD_DIR]   (default build-sparc; LEON2_JOBS=2)
 # Exit status 77 (CTest: skipped) when the cross compiler is missing, naming the package.
 set -euo pipefail
@@ -25,4 +26,10 @@ cmake --build "$out" -j"${LEON2_JOBS:-2}" >"$out.build.log" 2>&1 ||
 libs=$(find "$out" -name '*.a' | sort)
 [[ -n "$libs" ]] || { echo "check-portable: no libraries built in $out" >&2; exit 1; }
 "$root/scripts/leon2/check-v8.sh" $libs >/dev/null
-echo "check-portable: $(echo "$libs" | wc -l) portable libraries compile for LEON2 (pure V8):" $(basename -a $libs)
+# Every member of every library must also link against the LEON2 run-time (newlib, the V8
+# helpers, no libstdc++.a): an undefined symbol here would break the flight image.
+echo 'int main(void) { return 0; }' >"$out/link_main.c"
+"$root/scripts/leon2/build.sh" --user --whole-archive -o "$out/link_check.elf" "$out/link_main.c" $libs >"$out.link.log" 2>&1 ||
+  { grep -E 'undefined reference|multiple definition|error' "$out.link.log" | sort -u | head -n 40 >&2
+    echo "check-portable: FAILED: the portable libraries do not link against the LEON2 run-time (log: $out.link.log)" >&2; exit 1; }
+echo "check-portable: $(echo "$libs" | wc -l) portable libraries compile and link for LEON2 (pure V8):" $(basename -a $libs)

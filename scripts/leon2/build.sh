@@ -4,18 +4,21 @@
 #   --bare  (default) bare metal for qemu-system-sparc -M leon3_generic -cpu LEON2 (also writes
 #           the boot ROM next to the run-time: build-leon2/rt-bare/rom.bin)
 #   --user  Linux user mode for qemu-sparc -cpu LEON2 (stdin/stdout)
+#   --whole-archive  link every member of the archives (no section GC): finds every undefined
+#           symbol of a library, used by scripts/check-portable.sh
 #   FILE    .c .cpp .cc .S sources (compiled here), .o objects, .a archives (e.g. from the
 #           build-sparc CMake tree configured with scripts/leon2/sparc-leon.cmake)
 # Fails unless the image and everything linked is pure V8 (readelf -h: Machine "Sparc").
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 leon2_need "$LEON2_CXX" g++-12-sparc64-linux-gnu
-VARIANT=bare OUT=a.elf
+VARIANT=bare OUT=a.elf WHOLE=0
 EXTRA=() INPUTS=()
 while (($#)); do
   case "$1" in
     --bare) VARIANT=bare ;;
     --user) VARIANT=user ;;
+    --whole-archive) WHOLE=1 ;;
     -o) OUT=$2; shift ;;
     -isystem) EXTRA+=("$1" "$2"); shift ;;
     -*) EXTRA+=("$1") ;;
@@ -40,13 +43,19 @@ for f in "${INPUTS[@]}"; do
   case "$f" in
     *.c|*.S) $LEON2_CC $LEON2_CFLAGS -I"$RT" "${EXTRA[@]}" -c "$f" -o "$o" ;;
     *.cpp|*.cc|*.cxx) $LEON2_CXX $LEON2_CXXFLAGS -I"$RT" "${EXTRA[@]}" -c "$f" -o "$o" ;;
-    *.o|*.a) o=$f ;;
+    *.o) o=$f ;;
+    *.a) o=$f
+      if ((WHOLE)); then LINK+=(-Wl,--whole-archive "$f" -Wl,--no-whole-archive); continue; fi ;;
     *) echo "build.sh: $f: unknown file type" >&2; exit 2 ;;
   esac
   LINK+=("$o")
 done
 # Pure-V8 check of every input before linking, so the offender is named.
-"$LEON2_DIR/check-v8.sh" "${LINK[@]}" >/dev/null
+INFILES=()
+for f in "${LINK[@]}"; do [[ $f == -Wl,* ]] || INFILES+=("$f"); done
+"$LEON2_DIR/check-v8.sh" "${INFILES[@]}" >/dev/null
+GC=-Wl,--gc-sections
+((WHOLE)) && GC=-Wl,--no-gc-sections
 NL=$LEON2_NEWLIB/sparc-leon-elf/lib
 if [[ $VARIANT == bare ]]; then
   LDARGS=(-T "$RT/leon2-bare.ld" "$RTB/start.o")
@@ -54,7 +63,7 @@ else
   LDARGS=(-Wl,-e,_start "$RTB/start.o")
 fi
 # The run-time archive holds the V8 helpers, so they resolve before Debian's V9 libgcc.a.
-$LEON2_CXX -m32 -mcpu=leon -mlong-double-64 -static -nostdlib -no-pie -Wl,--gc-sections -Wl,-Map,"$OUT.map" \
+$LEON2_CXX -m32 -mcpu=leon -mlong-double-64 -static -nostdlib -no-pie $GC -Wl,-Map,"$OUT.map" \
   "${LDARGS[@]}" "${LINK[@]}" \
   -Wl,--start-group "$RTB/libleon2rt.a" "$NL/libm.a" "$NL/libc.a" -Wl,--end-group "$LEON2_LIBGCC" -o "$OUT"
 "$LEON2_DIR/check-v8.sh" "$OUT" >/dev/null
