@@ -3,9 +3,23 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 
 #include "closed_loop.hpp"
+
+// Counts heap allocations of the whole test program (replaceable global operator new).
+namespace {
+std::size_t g_allocations = 0;
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace gnc::guidance::testing {
 namespace {
@@ -173,6 +187,20 @@ TEST_F(Tracker, IsDeterministic) {
     ASSERT_EQ(std::memcmp(&ca.bank_cmd_rad, &cb.bank_cmd_rad, sizeof(double)), 0);
     ASSERT_EQ(std::memcmp(&ca.lod_cmd, &cb.lod_cmd, sizeof(double)), 0);
   }
+}
+
+TEST_F(Tracker, StepDoesNotAllocate) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  const std::size_t at_start = g_allocations;
+  tr.set_reference(*ref_);
+  EXPECT_GT(g_allocations, at_start);  // the counter sees the splines being built
+  std::vector<msg::NavEstimate> navs;
+  for (size_t i = 0; i < flight_->samples.size(); i += 3) navs.push_back(nav_at(i, 0.1));
+  const std::size_t before = g_allocations;
+  double sum = 0.0;
+  for (const msg::NavEstimate& n : navs) sum += tr.step(n).bank_cmd_rad;
+  EXPECT_EQ(g_allocations, before);
+  EXPECT_TRUE(std::isfinite(sum));
 }
 
 TEST(TrackerConfig, DefaultsAreValidAndBadFieldsAreNamed) {
