@@ -30,19 +30,6 @@
 
 namespace gnc::models {
 
-// Dot and cross products written out in S (Eigen's versions call conj(), which some AD types,
-// e.g. ADOL-C's adouble, do not support).
-template <class S>
-S dot3(const Vector3<S>& a, const Vector3<S>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-template <class S>
-Vector3<S> cross3(const Vector3<S>& a, const Vector3<S>& b) {
-  Vector3<S> c;
-  c << a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0];
-  return c;
-}
-
 // Ground-relative velocity in NED (2.10, with the down sign as above).
 template <class S>
 Vector3<S> ground_velocity_ned(const StateVector<S>& x) {

@@ -14,4 +14,17 @@ using Vector3 = Eigen::Matrix<S, 3, 1>;
 
 enum StateIndex : int { kH = 0, kLon = 1, kLat = 2, kV = 3, kGamma = 4, kChi = 5 };
 
+// Dot and cross products written out in S (Eigen's versions call conj(), which some AD types,
+// e.g. ADOL-C's adouble, do not support).
+template <class S>
+S dot3(const Vector3<S>& a, const Vector3<S>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class S>
+Vector3<S> cross3(const Vector3<S>& a, const Vector3<S>& b) {
+  Vector3<S> c;
+  c << a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0];
+  return c;
+}
+
 }  // namespace gnc::models
