@@ -62,5 +62,24 @@ TEST(DdsBusTwoProcess, TwoThousandTicksNoneLostOrderKept) {
   EXPECT_EQ(test::wait_child(peer, 30.0), 0);
 }
 
+TEST(DdsBusTwoProcess, EightParticipantsOnOneHostAllFindEachOther) {
+  // A launch has 4-6 processes: loopback-only discovery through initial peers must cover the
+  // participant ids of at least 8 processes on one domain, every pair (with Fast DDS's
+  // default initial-peer range of 4, ids 4..7 never meet each other).
+  const int n = 8;
+  const int d = test::private_domain();
+  std::vector<int> peers;
+  for (int i = 1; i < n; ++i) {
+    peers.push_back(test::spawn_peer({"mesh", std::to_string(d), std::to_string(n), std::to_string(i)}));
+  }
+  std::string error;
+  {
+    DdsBus bus(config(d), "test");
+    error = test::mesh(bus, n, 0, 20.0);
+  }
+  EXPECT_EQ(error, "");
+  for (int pid : peers) EXPECT_EQ(test::wait_child(pid, 30.0), 0);
+}
+
 }  // namespace
 }  // namespace gnc::dds

@@ -85,6 +85,24 @@ std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t o
   return "";
 }
 
+std::string mesh(DdsBus& bus, int n, std::uint32_t id, double timeout_s) {
+  int others = 0;
+  bus.subscribe(msg::Topic::Tick, [&](const msg::Message& m) {
+    others += std::get<msg::Tick>(m).tick != id;
+  });
+  bus.advertise(msg::Topic::Tick);
+  if (!bus.wait_matched({msg::Topic::Tick}, n - 1, timeout_s)) {
+    return "mesh: matched " + std::to_string(bus.matched_readers(msg::Topic::Tick)) +
+           " readers and " + std::to_string(bus.matched_writers(msg::Topic::Tick)) +
+           " writers of " + std::to_string(n - 1);
+  }
+  bus.publish(msg::Tick{id, 0.0, 0, false});
+  while (others < n - 1) {
+    if (!bus.poll(timeout_s)) return "mesh: " + std::to_string(others) + " ticks of others";
+  }
+  return "";
+}
+
 std::string echo(DdsBus& bus, double timeout_s) {
   bool stop = false;
   bus.advertise(msg::Topic::TruthState);

@@ -19,6 +19,11 @@ std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t o
 
 inline constexpr int kDefaultCount = 2000;
 
+// One of n participants that must all discover each other: waits until its Tick writer and
+// reader are matched with the n - 1 others, publishes one Tick (tick = id), and returns once
+// it has received the n - 1 ticks of the others.
+std::string mesh(DdsBus& bus, int n, std::uint32_t id, double timeout_s);
+
 // Echo side of the latency benchmark: republishes TruthState with an even tick as tick + 1
 // and ReferenceTrajectory with an even seq as seq + 1, until a RunResult arrives.
 std::string echo(DdsBus& bus, double timeout_s);

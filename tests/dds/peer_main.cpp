@@ -1,6 +1,7 @@
 // gnc_dds_test_peer: the other process of the DDS tests and benchmark.
 //   gnc_dds_test_peer exchange DOMAIN [POINTS]  (exchange_all_topics, origin 2 against 1)
 //   gnc_dds_test_peer count DOMAIN N    (receives N ticks 0..N-1, reports by NodeStatus)
+//   gnc_dds_test_peer mesh DOMAIN N ID  (one of N participants that must all meet)
 //   gnc_dds_test_peer echo DOMAIN       (latency benchmark echo)
 // Exit code 0 on success, 1 on a failed check (reason on stderr), 2 on bad arguments.
 #include <cstdio>
@@ -45,7 +46,7 @@ std::string count_ticks(gnc::dds::DdsBus& bus, int n) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s exchange|count|echo DOMAIN [N]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s exchange|count|mesh|echo DOMAIN [N [ID]]\n", argv[0]);
     return 2;
   }
   const std::string mode = argv[1];
@@ -60,6 +61,9 @@ int main(int argc, char** argv) {
       error = gnc::dds::test::exchange_all_topics(bus, 2, 1, kTimeout_s, points);
     } else if (mode == "count" && argc == 4) {
       error = count_ticks(bus, std::atoi(argv[3]));
+    } else if (mode == "mesh" && argc == 5) {
+      error = gnc::dds::test::mesh(bus, std::atoi(argv[3]),
+                                   static_cast<uint32_t>(std::atoi(argv[4])), kTimeout_s);
     } else if (mode == "echo") {
       error = gnc::dds::test::echo(bus, kTimeout_s);
     } else {
