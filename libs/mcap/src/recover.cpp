@@ -52,7 +52,8 @@ std::string default_recover_output(const std::string& input) {
 }
 
 RecoverResult recover(const std::string& input, const std::string& output) {
-  if (input == output) throw Error(input + ": recover would overwrite its input; name another output");
+  if (input == output || input == output + ".recovering")
+    throw Error(input + ": recover would overwrite its input; name another output");
   const InputFile in(input);
   // First pass: what survives (and its compression); second pass writes it.
   const ScanResult probe = scan_data_section(in, ScanMode::Lenient);
@@ -60,6 +61,7 @@ RecoverResult recover(const std::string& input, const std::string& output) {
   opt.compression =
       probe.chunks.empty() ? Compression::Zstd : compression_of(probe.chunks.front().compression);
   opt.profile = probe.header.profile;
+  opt.temp_suffix = ".recovering";  // NAME.mcap.tmp may be the input
   Writer w;
   w.open(output, opt);
   Remap remap(w);

@@ -90,7 +90,7 @@ void Writer::open(const std::string& path, const WriterOptions& options) {
   s_->options = options;
   if (s_->options.chunk_size == 0) s_->options.chunk_size = 1;
   s_->path = path;
-  s_->temp_path = options.write_in_place ? path : path + ".tmp";
+  s_->temp_path = options.write_in_place ? path : path + options.temp_suffix;
   s_->file.open(s_->temp_path);
   s_->guarded([&] {
     s_->scratch.raw(kMagic, sizeof kMagic);

@@ -30,7 +30,9 @@ struct WriterOptions {
   uint64_t chunk_size = 1u << 20;  // uncompressed record bytes that close a chunk
   std::string profile;             // Header profile ("" for generic DDS/CDR recordings)
   std::string library = "gnc-mcap 0.1";
-  // Write to `path` itself, with no .tmp and no rename (for devices and pipes).
+  // Bytes go to path + temp_suffix until close() renames the file.
+  std::string temp_suffix = ".tmp";
+  // Write to `path` itself, with no temporary name and no rename (for devices and pipes).
   bool write_in_place = false;
 };
 
@@ -41,7 +43,7 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // Creates path + ".tmp" and writes the magic and the header.
+  // Creates path + temp_suffix and writes the magic and the header.
   void open(const std::string& path, const WriterOptions& options = {});
   // Returns the schema id (1, 2, ...); the same name, encoding and data give the same id.
   uint16_t add_schema(const std::string& name, const std::string& encoding,

@@ -1,0 +1,34 @@
+# gnc_mcap tests: C++ round trips, corruption, write errors, recovery, info text; the
+# independent reader (@mcap/core under Node.js); the `gnc bag` command line.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(gnc_mcap_tests
+  test_corruption.cpp test_crc32.cpp test_info.cpp test_recover.cpp test_round_trip.cpp
+  test_write_errors.cpp)
+target_link_libraries(gnc_mcap_tests PRIVATE gnc_mcap GTest::gtest_main)
+gtest_discover_tests(gnc_mcap_tests)
+
+# The independent reader: npm packages pinned by js/package-lock.json, installed once into the
+# build tree by a CTest fixture.
+set(js_dir ${CMAKE_CURRENT_BINARY_DIR}/js)
+foreach(f package.json package-lock.json read_mcap.mjs)
+  configure_file(js/${f} ${js_dir}/${f} COPYONLY)
+endforeach()
+add_test(NAME mcap_js_setup COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/js/setup.sh ${js_dir})
+set_tests_properties(mcap_js_setup PROPERTIES FIXTURES_SETUP mcap_js TIMEOUT 300)
+
+add_executable(gnc_mcap_js_tests test_js_reader.cpp)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(gnc_mcap_js_tests PRIVATE gnc_mcap GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(gnc_mcap_js_tests PRIVATE GNC_MCAP_JS_DIR="${js_dir}")
+gtest_discover_tests(gnc_mcap_js_tests PROPERTIES FIXTURES_REQUIRED mcap_js)
+
+# The `gnc bag` subcommands (nodes/ is added before tests/, so the target exists by now).
+if(TARGET gnc)
+  add_executable(gnc_mcap_cli_tests test_cli.cpp)
+  target_link_libraries(gnc_mcap_cli_tests PRIVATE gnc_mcap GTest::gtest_main)
+  target_compile_definitions(gnc_mcap_cli_tests PRIVATE GNC_CLI="$<TARGET_FILE:gnc>")
+  add_dependencies(gnc_mcap_cli_tests gnc)
+  gtest_discover_tests(gnc_mcap_cli_tests)
+endif()

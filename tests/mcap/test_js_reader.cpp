@@ -1,0 +1,166 @@
+// Files written by gnc_mcap, read by the independent reader @mcap/core (js/read_mcap.mjs).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "gnc/mcap/reader.hpp"
+#include "gnc/mcap/recover.hpp"
+#include "gnc/mcap/writer.hpp"
+#include "test_util.hpp"
+
+namespace gnc::mcap {
+namespace {
+
+using test::TempDir;
+
+struct NodeResult {
+  int exit_code = -1;
+  std::string output;
+};
+
+NodeResult read_with_node(const std::string& file) {
+  const std::string cmd =
+      "node '" GNC_MCAP_JS_DIR "/read_mcap.mjs' '" + file + "' 2>&1";
+  NodeResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+nlohmann::json read_json(const std::string& file) {
+  const NodeResult r = read_with_node(file);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return r.exit_code == 0 ? nlohmann::json::parse(r.output) : nlohmann::json::object();
+}
+
+std::map<std::string, int> counts_by_topic(const test::Sample& s) {
+  std::map<std::string, int> c;
+  for (const Message& m : s.messages) ++c[s.topics[m.channel_id - 1]];
+  return c;
+}
+
+class JsReader : public ::testing::TestWithParam<Compression> {};
+
+TEST_P(JsReader, ReadsEverythingTheWriterWrote) {
+  TempDir dir;
+  const std::string path = dir.file("run.mcap");
+  Writer w;
+  WriterOptions opt;
+  opt.compression = GetParam();
+  opt.chunk_size = 16 * 1024;
+  opt.profile = "";
+  w.open(path, opt);
+  const test::Sample s = test::write_sample(w, 5, 3000, 3);
+  w.close();
+
+  const nlohmann::json j = read_json(path);
+  ASSERT_TRUE(j.contains("indexed")) << j.dump();
+  const auto& ix = j["indexed"];
+  EXPECT_EQ(ix["library"], "gnc-mcap 0.1");
+  EXPECT_EQ(ix["messages"], 3000);
+  EXPECT_EQ(j["stream"]["messages"], 3000);
+  EXPECT_TRUE(ix["ordered"].get<bool>());
+  EXPECT_TRUE(j["dataSectionCrcValid"].get<bool>());
+  EXPECT_EQ(ix["statistics"]["messageCount"], 3000);
+  EXPECT_EQ(ix["statistics"]["channelCount"], 5);
+  EXPECT_EQ(ix["chunks"], Reader(path).chunk_indexes().size());
+  EXPECT_EQ(ix["compressions"], nlohmann::json::array({compression_name(GetParam())}));
+  EXPECT_EQ(ix["summaryOffsets"], nlohmann::json::array({3, 4, 8, 11}));
+  for (const auto& [topic, n] : counts_by_topic(s)) {
+    EXPECT_EQ(ix["counts"][topic], n) << topic;
+    EXPECT_EQ(j["stream"]["counts"][topic], n) << topic;
+    const auto& seq = ix["sequences"][topic];
+    for (int k = 0; k < n; ++k) EXPECT_EQ(seq[k], k + 1) << topic;
+    const auto& ch = ix["channels"][topic];
+    EXPECT_EQ(ch["messageEncoding"], "cdr");
+    EXPECT_EQ(ch["schemaName"], "gnc::msg::Tick");
+    EXPECT_EQ(ch["schemaEncoding"], "omgidl");
+    EXPECT_EQ(ch["metadata"]["qos"], "reliability: reliable\ndurability: volatile\n");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Compressions, JsReader,
+                         ::testing::Values(Compression::None, Compression::Lz4,
+                                           Compression::Zstd),
+                         [](const auto& info) {
+                           const char* n = compression_name(info.param);
+                           return std::string(*n ? n : "none");
+                         });
+
+std::string write_small(const TempDir& dir, Compression c) {
+  Writer w;
+  WriterOptions opt;
+  opt.compression = c;
+  opt.chunk_size = 4096;
+  w.open(dir.file("a.mcap"), opt);
+  test::write_sample(w, 2, 300, 4);
+  w.close();
+  return dir.file("a.mcap");
+}
+
+TEST(JsReaderCrc, FlippedChunkByteIsDetected) {
+  TempDir dir;
+  const std::string path = write_small(dir, Compression::None);
+  const ChunkIndex ci = Reader(path).chunk_indexes().at(1);
+  std::vector<uint8_t> b = test::read_bytes(path);
+  b[ci.chunk_start_offset + ci.chunk_length - 7] ^= 0x10;
+  test::write_bytes(dir.file("bad.mcap"), b);
+  const NodeResult r = read_with_node(dir.file("bad.mcap"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("Incorrect chunk CRC"), std::string::npos) << r.output;
+}
+
+TEST(JsReaderCrc, FlippedCompressedByteIsDetected) {
+  for (Compression c : {Compression::Lz4, Compression::Zstd}) {
+    TempDir dir;
+    const std::string path = write_small(dir, c);
+    const ChunkIndex ci = Reader(path).chunk_indexes().at(0);
+    std::vector<uint8_t> b = test::read_bytes(path);
+    b[ci.chunk_start_offset + ci.chunk_length / 2] ^= 0x5A;
+    test::write_bytes(dir.file("bad.mcap"), b);
+    const NodeResult r = read_with_node(dir.file("bad.mcap"));
+    EXPECT_EQ(r.exit_code, 1) << compression_name(c) << ": " << r.output;
+  }
+}
+
+TEST(JsReaderCrc, FlippedSummaryByteIsDetected) {
+  TempDir dir;
+  const std::string path = write_small(dir, Compression::Zstd);
+  std::vector<uint8_t> b = test::read_bytes(path);
+  b[b.size() - 8 - 29 - 30] ^= 0x01;  // in the summary offset section
+  test::write_bytes(dir.file("bad.mcap"), b);
+  const NodeResult r = read_with_node(dir.file("bad.mcap"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("Incorrect summary CRC"), std::string::npos) << r.output;
+}
+
+TEST(JsReaderRecover, RecoveredFileReads) {
+  TempDir dir;
+  {
+    Writer w;
+    WriterOptions opt;
+    opt.chunk_size = 1u << 30;
+    w.open(dir.file("k.mcap"), opt);
+    test::write_sample(w, 3, 250, 8);
+    w.flush_chunk();
+    test::write_sample(w, 3, 20, 9);  // lost with the open chunk
+  }  // not closed
+  const NodeResult unfinished = read_with_node(dir.file("k.mcap.tmp"));
+  EXPECT_EQ(unfinished.exit_code, 1) << unfinished.output;
+  const RecoverResult res = recover(dir.file("k.mcap.tmp"), dir.file("k.mcap"));
+  EXPECT_EQ(res.messages, 250u);
+  const nlohmann::json j = read_json(dir.file("k.mcap"));
+  EXPECT_EQ(j["indexed"]["messages"], 250);
+  EXPECT_EQ(j["stream"]["messages"], 250);
+}
+
+}  // namespace
+}  // namespace gnc::mcap
