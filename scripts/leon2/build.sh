@@ -4,6 +4,8 @@
 #   --bare  (default) bare metal for qemu-system-sparc -M leon3_generic -cpu LEON2 (also writes
 #           the boot ROM next to the run-time: build-leon2/rt-bare/rom.bin)
 #   --user  Linux user mode for qemu-sparc -cpu LEON2 (stdin/stdout)
+#   --objects DIR  only compile the sources into DIR (NAME.o each); link them later into both
+#           variants (the same objects run bare metal and in user mode)
 #   --whole-archive  link every member of the archives (no section GC): finds every undefined
 #           symbol of a library, used by scripts/check-portable.sh
 #   FILE    .c .cpp .cc .S sources (compiled here), .o objects, .a archives (e.g. from the
@@ -12,13 +14,14 @@
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 leon2_need "$LEON2_CXX" g++-12-sparc64-linux-gnu
-VARIANT=bare OUT=a.elf WHOLE=0
+VARIANT=bare OUT=a.elf WHOLE=0 OBJONLY=""
 EXTRA=() INPUTS=()
 while (($#)); do
   case "$1" in
     --bare) VARIANT=bare ;;
     --user) VARIANT=user ;;
     --whole-archive) WHOLE=1 ;;
+    --objects) OBJONLY=$2; shift ;;
     -o) OUT=$2; shift ;;
     -isystem) EXTRA+=("$1" "$2"); shift ;;
     -*) EXTRA+=("$1") ;;
@@ -32,13 +35,18 @@ RT=$LEON2_DIR/rt
 RTB=$LEON2_BUILD/rt-$VARIANT
 "$LEON2_DIR/build-rt.sh" "$VARIANT"
 
-OBJDIR=$(mktemp -d "${TMPDIR:-/tmp}/leon2-build.XXXXXX")
-trap 'rm -rf "$OBJDIR"' EXIT
+if [[ -n "$OBJONLY" ]]; then
+  OBJDIR=$OBJONLY
+  mkdir -p "$OBJDIR"
+else
+  OBJDIR=$(mktemp -d "${TMPDIR:-/tmp}/leon2-build.XXXXXX")
+  trap 'rm -rf "$OBJDIR"' EXIT
+fi
 LINK=()
 i=0
 for f in "${INPUTS[@]}"; do
   [[ -f "$f" ]] || { echo "build.sh: $f: no such file" >&2; exit 2; }
-  o=$OBJDIR/$i-$(basename "${f%.*}").o
+  if [[ -n "$OBJONLY" ]]; then o=$OBJDIR/$(basename "${f%.*}").o; else o=$OBJDIR/$i-$(basename "${f%.*}").o; fi
   i=$((i + 1))
   case "$f" in
     *.c|*.S) $LEON2_CC $LEON2_CFLAGS -I"$RT" "${EXTRA[@]}" -c "$f" -o "$o" ;;
@@ -50,6 +58,11 @@ for f in "${INPUTS[@]}"; do
   esac
   LINK+=("$o")
 done
+if [[ -n "$OBJONLY" ]]; then
+  "$LEON2_DIR/check-v8.sh" "${LINK[@]}" >/dev/null
+  echo "build.sh: objects in $OBJDIR (pure V8)"
+  exit 0
+fi
 # Pure-V8 check of every input before linking, so the offender is named.
 INFILES=()
 for f in "${LINK[@]}"; do [[ $f == -Wl,* ]] || INFILES+=("$f"); done
