@@ -64,7 +64,8 @@ void round_trip(benchmark::State& state, msg::Message sample, Set set, Odd is_ec
       }
       if (is_echo(s.last, k)) break;
     }
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(us.begin(), us.end());
   if (us.empty()) return;

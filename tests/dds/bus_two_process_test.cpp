@@ -70,7 +70,8 @@ TEST(DdsBusTwoProcess, EightParticipantsOnOneHostAllFindEachOther) {
   const int d = test::private_domain();
   std::vector<int> peers;
   for (int i = 1; i < n; ++i) {
-    peers.push_back(test::spawn_peer({"mesh", std::to_string(d), std::to_string(n), std::to_string(i)}));
+    peers.push_back(
+        test::spawn_peer({"mesh", std::to_string(d), std::to_string(n), std::to_string(i)}));
   }
   std::string error;
   {

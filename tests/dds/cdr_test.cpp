@@ -58,8 +58,9 @@ std::string read_file(const std::string& path) {
 }
 
 TEST(DdsCdr, TypeNamesAndIdlTexts) {
-  const char* files[] = {"Tick", "TruthState", "ImuSample", "NavEstimate",
-                         "ReferenceTrajectory", "BankCommand", "NodeStatus", "RunResult"};
+  const char* files[] = {
+      "Tick",        "TruthState", "ImuSample", "NavEstimate", "ReferenceTrajectory",
+      "BankCommand", "NodeStatus", "RunResult"};
   for (int i = 0; i < msg::kTopicCount; ++i) {
     const auto t = static_cast<msg::Topic>(i);
     EXPECT_EQ(std::string(type_name(t)), std::string("gnc::idl::") + files[i]);

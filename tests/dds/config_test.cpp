@@ -1,17 +1,16 @@
 // The participant set-up sends nothing off loopback by default (the QoS built, and the
 // locators a participant really announces), opt-in multi-host settings, validation.
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <condition_variable>
-#include <mutex>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
+#include <mutex>
 
 #include "gnc/dds/dds_config.hpp"
 #include "samples.hpp"
@@ -108,7 +107,8 @@ TEST(DdsConfig, AnnouncedLocatorsAreLoopbackOrSharedMemoryOnly) {
   cfg.domain_id = test::private_domain();
   auto* f = fdds::DomainParticipantFactory::get_instance();
   Announced seen;
-  fdds::DomainParticipant* a = f->create_participant(cfg.domain_id, participant_qos(cfg, "a"), &seen);
+  fdds::DomainParticipant* a =
+      f->create_participant(cfg.domain_id, participant_qos(cfg, "a"), &seen);
   fdds::DomainParticipant* b = f->create_participant(cfg.domain_id, participant_qos(cfg, "b"));
   ASSERT_NE(a, nullptr);
   ASSERT_NE(b, nullptr);

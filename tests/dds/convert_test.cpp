@@ -1,7 +1,8 @@
 // Conversion gnc::msg -> gnc::idl -> gnc::msg of every topic, every field.
+#include "gnc/dds/convert.hpp"
+
 #include <gtest/gtest.h>
 
-#include "gnc/dds/convert.hpp"
 #include "samples.hpp"
 
 namespace gnc::dds {
@@ -43,8 +44,8 @@ TEST(DdsConvert, IdlFieldsHoldTheSameValues) {
   EXPECT_EQ(d.reason(), "converged");
   EXPECT_EQ(d.drag_mps2(), (std::vector<double>{1.0, 2.5}));
 
-  const idl::NodeStatus s = to_idl(msg::NodeStatus{msg::NodeId::TrajectoryUpdate,
-                                                   msg::NodeState::Done, 3, 4, "x"});
+  const idl::NodeStatus s =
+      to_idl(msg::NodeStatus{msg::NodeId::TrajectoryUpdate, msg::NodeState::Done, 3, 4, "x"});
   EXPECT_EQ(s.node(), idl::NODE_ID_TRAJECTORY_UPDATE);
   EXPECT_EQ(s.state(), idl::NODE_STATE_DONE);
   EXPECT_EQ(to_idl(msg::RunResult{msg::RunStatus::Failed, "", 0, 0, 0, 0, 0, 0, 0}).status(),

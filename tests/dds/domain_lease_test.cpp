@@ -1,14 +1,13 @@
 // Domain-id leases: distinct while held, in the documented range, reusable after release.
-#include <gtest/gtest.h>
+#include "gnc/dds/domain_lease.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <set>
-
-#include "gnc/dds/domain_lease.hpp"
 
 namespace gnc::dds {
 namespace {

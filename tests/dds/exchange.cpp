@@ -8,10 +8,14 @@
 namespace gnc::dds::test {
 namespace {
 
-const std::vector<msg::Topic> kAll = {
-    msg::Topic::Tick,        msg::Topic::TruthState,          msg::Topic::ImuSample,
-    msg::Topic::NavEstimate, msg::Topic::ReferenceTrajectory, msg::Topic::BankCommand,
-    msg::Topic::NodeStatus,  msg::Topic::RunResult};
+const std::vector<msg::Topic> kAll = {msg::Topic::Tick,
+                                      msg::Topic::TruthState,
+                                      msg::Topic::ImuSample,
+                                      msg::Topic::NavEstimate,
+                                      msg::Topic::ReferenceTrajectory,
+                                      msg::Topic::BankCommand,
+                                      msg::Topic::NodeStatus,
+                                      msg::Topic::RunResult};
 
 bool is_done(const msg::Message& m, std::uint32_t origin) {
   const auto* s = std::get_if<msg::NodeStatus>(&m);
@@ -19,8 +23,8 @@ bool is_done(const msg::Message& m, std::uint32_t origin) {
 }
 
 // Checks `got` holds each of `want` exactly once, in order within each topic.
-std::string check_origin(const std::vector<msg::Message>& got, const std::vector<msg::Message>& want,
-                         const char* who) {
+std::string check_origin(const std::vector<msg::Message>& got,
+                         const std::vector<msg::Message>& want, const char* who) {
   std::vector<int> seen(want.size(), 0);
   std::vector<int> last(msg::kTopicCount, -1);
   for (const msg::Message& m : got) {
@@ -51,15 +55,18 @@ std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t o
   int other_done = 0, own_done = 0;
   for (msg::Topic t : kAll) {
     bus.subscribe(t, [&](const msg::Message& m) {
-      if (is_done(m, other)) ++other_done;
-      else if (is_done(m, mine)) ++own_done;
-      else got.push_back(m);
+      if (is_done(m, other))
+        ++other_done;
+      else if (is_done(m, mine))
+        ++own_done;
+      else
+        got.push_back(m);
     });
     bus.advertise(t);
   }
   if (!bus.wait_matched(kAll, 1, timeout_s)) return "discovery timed out";
   const std::vector<msg::Message> own = make_samples(mine, n_points),
-                                 theirs = make_samples(other, n_points);
+                                  theirs = make_samples(other, n_points);
   for (const msg::Message& m : own) bus.publish(m);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (got.size() < own.size() + theirs.size()) {
@@ -87,9 +94,8 @@ std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t o
 
 std::string mesh(DdsBus& bus, int n, std::uint32_t id, double timeout_s) {
   int others = 0;
-  bus.subscribe(msg::Topic::Tick, [&](const msg::Message& m) {
-    others += std::get<msg::Tick>(m).tick != id;
-  });
+  bus.subscribe(msg::Topic::Tick,
+                [&](const msg::Message& m) { others += std::get<msg::Tick>(m).tick != id; });
   bus.advertise(msg::Topic::Tick);
   if (!bus.wait_matched({msg::Topic::Tick}, n - 1, timeout_s)) {
     return "mesh: matched " + std::to_string(bus.matched_readers(msg::Topic::Tick)) +

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (!error.empty()) std::fprintf(stderr, "gnc_dds_test_peer %s: %s\n", mode.c_str(), error.c_str());
+  if (!error.empty())
+    std::fprintf(stderr, "gnc_dds_test_peer %s: %s\n", mode.c_str(), error.c_str());
   return error.empty() ? 0 : 1;
 }

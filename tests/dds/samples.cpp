@@ -14,7 +14,9 @@ namespace gnc::dds::test {
 namespace {
 
 // Distinct, non-round values: field k of message j from origin o.
-double value(std::uint32_t o, int j, int k) { return 1000.0 * o + 10.0 * j + k + 0.123456789e-3 * k; }
+double value(std::uint32_t o, int j, int k) {
+  return 1000.0 * o + 10.0 * j + k + 0.123456789e-3 * k;
+}
 
 std::vector<double> series(std::uint32_t o, int j, int k, std::size_t n) {
   std::vector<double> v(n);
@@ -23,7 +25,7 @@ std::vector<double> series(std::uint32_t o, int j, int k, std::size_t n) {
 }
 
 template <typename T>
-const T& as(const msg::Message& m) {
+const T &as(const msg::Message &m) {
   return std::get<T>(m);
 }
 
@@ -34,19 +36,17 @@ std::vector<msg::Message> make_samples(std::uint32_t o, std::size_t n_points) {
   for (int j = 0; j < 2; ++j) {
     const std::uint32_t u = 100000u * o + 10u * static_cast<std::uint32_t>(j);
     out.push_back(msg::Tick{u + 1, value(o, j, 1), u + 2, j == 1});
-    out.push_back(msg::TruthState{u + 3, value(o, j, 1), value(o, j, 2), value(o, j, 3),
-                                  value(o, j, 4), value(o, j, 5), value(o, j, 6), value(o, j, 7),
-                                  value(o, j, 8), value(o, j, 9), value(o, j, 10),
-                                  value(o, j, 11), value(o, j, 12), value(o, j, 13),
-                                  value(o, j, 14), value(o, j, 15), value(o, j, 16),
-                                  value(o, j, 17), value(o, j, 18), value(o, j, 19)});
+    out.push_back(msg::TruthState{
+        u + 3,           value(o, j, 1),  value(o, j, 2),  value(o, j, 3),  value(o, j, 4),
+        value(o, j, 5),  value(o, j, 6),  value(o, j, 7),  value(o, j, 8),  value(o, j, 9),
+        value(o, j, 10), value(o, j, 11), value(o, j, 12), value(o, j, 13), value(o, j, 14),
+        value(o, j, 15), value(o, j, 16), value(o, j, 17), value(o, j, 18), value(o, j, 19)});
     out.push_back(msg::ImuSample{u + 4, value(o, j, 1), value(o, j, 2), -value(o, j, 3)});
     out.push_back(msg::NavEstimate{u + 5, value(o, j, 1), value(o, j, 2), value(o, j, 3),
-                                   value(o, j, 4), value(o, j, 5), value(o, j, 6),
-                                   value(o, j, 7), value(o, j, 8), value(o, j, 9),
-                                   value(o, j, 10), value(o, j, 11), value(o, j, 12),
-                                   value(o, j, 13), value(o, j, 14), value(o, j, 15),
-                                   value(o, j, 16), value(o, j, 17)});
+                                   value(o, j, 4), value(o, j, 5), value(o, j, 6), value(o, j, 7),
+                                   value(o, j, 8), value(o, j, 9), value(o, j, 10), value(o, j, 11),
+                                   value(o, j, 12), value(o, j, 13), value(o, j, 14),
+                                   value(o, j, 15), value(o, j, 16), value(o, j, 17)});
     msg::ReferenceTrajectory r;
     r.seq = u + 6;
     r.computed_tick = u + 7;
@@ -72,8 +72,8 @@ std::vector<msg::Message> make_samples(std::uint32_t o, std::size_t n_points) {
                                    value(o, j, 4), -value(o, j, 5), u + 10,
                                    -static_cast<std::int32_t>(u % 1000) - 1});
     out.push_back(msg::NodeStatus{j == 0 ? msg::NodeId::Bridge : msg::NodeId::DragTracking,
-                                  j == 0 ? msg::NodeState::Failed : msg::NodeState::Running,
-                                  u + 11, u + 12, j == 0 ? "waited for gnc/tick" : ""});
+                                  j == 0 ? msg::NodeState::Failed : msg::NodeState::Running, u + 11,
+                                  u + 12, j == 0 ? "waited for gnc/tick" : ""});
     out.push_back(msg::RunResult{j == 0 ? msg::RunStatus::Failed : msg::RunStatus::Completed,
                                  j == 0 ? "" : "stop: altitude 10 km", u + 13, value(o, j, 1),
                                  value(o, j, 2), value(o, j, 3), value(o, j, 4), value(o, j, 5),
@@ -84,7 +84,7 @@ std::vector<msg::Message> make_samples(std::uint32_t o, std::size_t n_points) {
 
 #define GNC_EQ(f) (x.f == y.f)
 
-bool equal(const msg::Message& a, const msg::Message& b) {
+bool equal(const msg::Message &a, const msg::Message &b) {
   if (a.index() != b.index()) return false;
   switch (msg::topic_of(a)) {
     case msg::Topic::Tick: {
@@ -108,19 +108,18 @@ bool equal(const msg::Message& a, const msg::Message& b) {
       const auto &x = as<msg::NavEstimate>(a), &y = as<msg::NavEstimate>(b);
       return GNC_EQ(tick) && GNC_EQ(time_s) && GNC_EQ(altitude_m) && GNC_EQ(longitude_rad) &&
              GNC_EQ(latitude_rad) && GNC_EQ(velocity_mps) && GNC_EQ(flight_path_rad) &&
-             GNC_EQ(heading_rad) && GNC_EQ(bank_rad) && GNC_EQ(energy_jkg) &&
-             GNC_EQ(drag_mps2) && GNC_EQ(lift_mps2) && GNC_EQ(lift_factor) &&
-             GNC_EQ(drag_factor) && GNC_EQ(mass_factor) && GNC_EQ(lift_factor_var) &&
-             GNC_EQ(drag_factor_var) && GNC_EQ(mass_factor_var);
+             GNC_EQ(heading_rad) && GNC_EQ(bank_rad) && GNC_EQ(energy_jkg) && GNC_EQ(drag_mps2) &&
+             GNC_EQ(lift_mps2) && GNC_EQ(lift_factor) && GNC_EQ(drag_factor) &&
+             GNC_EQ(mass_factor) && GNC_EQ(lift_factor_var) && GNC_EQ(drag_factor_var) &&
+             GNC_EQ(mass_factor_var);
     }
     case msg::Topic::ReferenceTrajectory: {
       const auto &x = as<msg::ReferenceTrajectory>(a), &y = as<msg::ReferenceTrajectory>(b);
       return GNC_EQ(seq) && GNC_EQ(computed_tick) && GNC_EQ(valid_from_tick) && GNC_EQ(valid) &&
              GNC_EQ(source) && GNC_EQ(reason) && GNC_EQ(iterations) && GNC_EQ(energy_jkg) &&
-             GNC_EQ(drag_mps2) && GNC_EQ(lod_vertical) && GNC_EQ(time_s) &&
-             GNC_EQ(altitude_m) && GNC_EQ(longitude_rad) && GNC_EQ(latitude_rad) &&
-             GNC_EQ(velocity_mps) && GNC_EQ(flight_path_rad) && GNC_EQ(heading_rad) &&
-             GNC_EQ(bank_rad);
+             GNC_EQ(drag_mps2) && GNC_EQ(lod_vertical) && GNC_EQ(time_s) && GNC_EQ(altitude_m) &&
+             GNC_EQ(longitude_rad) && GNC_EQ(latitude_rad) && GNC_EQ(velocity_mps) &&
+             GNC_EQ(flight_path_rad) && GNC_EQ(heading_rad) && GNC_EQ(bank_rad);
     }
     case msg::Topic::BankCommand: {
       const auto &x = as<msg::BankCommand>(a), &y = as<msg::BankCommand>(b);
@@ -154,11 +153,11 @@ int private_domain() {
   throw std::runtime_error("no free test domain in 10..99");
 }
 
-int spawn_peer(const std::vector<std::string>& args) {
+int spawn_peer(const std::vector<std::string> &args) {
   std::vector<std::string> all{GNC_DDS_TEST_PEER};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : all) argv.push_back(s.data());
+  std::vector<char *> argv;
+  for (std::string &s : all) argv.push_back(s.data());
   argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {

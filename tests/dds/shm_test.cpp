@@ -1,8 +1,7 @@
 // Shared-memory files: none left by a normal exit; stale ones of a crashed process removed by
 // clean_stale_shm, files in use never.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -97,12 +96,11 @@ TEST(DdsShm, CleanRemovesOnlyUnlockedFilesOfTheDomain) {
   char tmpl[] = "/tmp/gnc-dds-shm-test-XXXXXX";
   const std::string dir = mkdtemp(tmpl);
   // Domain 1 owns ports 7650..7899, domain 2 ports 7900..8149.
-  for (const char* f : {"fastrtps_port7661", "fastrtps_port7661_el",
-                               "sem.fastrtps_port7661_mutex", "fastrtps_port7911",
-                               "fastrtps_port7911_el", "fastrtps_port7663", "fastrtps_port7663_el",
-                               "fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el",
-                               "fastrtps_fedcba9876543210", "fastrtps_fedcba9876543210_el",
-                               "unrelated_el"}) {
+  for (const char* f :
+       {"fastrtps_port7661", "fastrtps_port7661_el", "sem.fastrtps_port7661_mutex",
+        "fastrtps_port7911", "fastrtps_port7911_el", "fastrtps_port7663", "fastrtps_port7663_el",
+        "fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "fastrtps_fedcba9876543210",
+        "fastrtps_fedcba9876543210_el", "unrelated_el"}) {
     touch(dir + "/" + f);
   }
   // A live holder of port 7663 and of one segment.
@@ -117,10 +115,10 @@ TEST(DdsShm, CleanRemovesOnlyUnlockedFilesOfTheDomain) {
   EXPECT_EQ(r.in_use, 2);
   std::set<std::string> left;
   for (const auto& e : fs::directory_iterator(dir)) left.insert(e.path().filename().string());
-  EXPECT_EQ(left, (std::set<std::string>{"fastrtps_port7911", "fastrtps_port7911_el",
-                                         "fastrtps_port7663", "fastrtps_port7663_el",
-                                         "fastrtps_fedcba9876543210",
-                                         "fastrtps_fedcba9876543210_el", "unrelated_el"}));
+  EXPECT_EQ(left,
+            (std::set<std::string>{"fastrtps_port7911", "fastrtps_port7911_el", "fastrtps_port7663",
+                                   "fastrtps_port7663_el", "fastrtps_fedcba9876543210",
+                                   "fastrtps_fedcba9876543210_el", "unrelated_el"}));
   close(port_fd);
   close(seg_fd);
   EXPECT_EQ(clean_stale_shm(std::nullopt, dir).ports_removed, 2);  // all domains, now unlocked

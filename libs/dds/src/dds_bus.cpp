@@ -1,11 +1,9 @@
 #include "gnc/dds/dds_bus.hpp"
 
-#include <atomic>
+#include <fastdds/rtps/common/InstanceHandle.h>
+
 #include <chrono>
 #include <cstdio>
-#include <optional>
-#include <stdexcept>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -14,8 +12,10 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
+#include <optional>
+#include <stdexcept>
 
+#include "duration.hpp"
 #include "gnc/dds/topic_qos.hpp"
 #include "topic_ops.hpp"
 
@@ -29,8 +29,7 @@ namespace detail {
 struct TopicEndpoints final : public fdds::DataWriterListener, public fdds::DataReaderListener {
   TopicEndpoints(DdsBus& b, msg::Topic t) : bus(b), topic(t), ops(topic_ops(t)) {}
 
-  void on_publication_matched(fdds::DataWriter*,
-                              const fdds::PublicationMatchedStatus& s) override {
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
     count(s.last_subscription_handle, s.current_count_change, remote_readers);
   }
   void on_subscription_matched(fdds::DataReader*,
@@ -74,20 +73,8 @@ struct TopicEndpoints final : public fdds::DataWriterListener, public fdds::Data
 
 }  // namespace detail
 
-namespace {
-
-std::chrono::steady_clock::duration seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(s > 0.0 ? s : 0.0));
-}
-
-eprosima::fastrtps::Duration_t dds_duration(double s) {
-  if (s < 0.0) s = 0.0;
-  const auto whole = static_cast<int32_t>(s);
-  return eprosima::fastrtps::Duration_t(whole, static_cast<uint32_t>((s - whole) * 1e9));
-}
-
-}  // namespace
+using detail::dds_duration;
+using detail::steady_duration;
 
 DdsBus::DdsBus(const DdsConfig& cfg, const std::string& name) : cfg_(cfg) {
   const fdds::DomainParticipantQos qos = participant_qos(cfg, name);  // validates cfg
@@ -129,8 +116,8 @@ detail::TopicEndpoints& DdsBus::endpoints(msg::Topic t) {
     throw std::runtime_error(std::string("gnc::dds::DdsBus: cannot register type ") +
                              fresh->ops.type_name());
   }
-  fresh->dds_topic = participant_->create_topic(msg::topic_name(t), type.get_type_name(),
-                                                fdds::TOPIC_QOS_DEFAULT);
+  fresh->dds_topic =
+      participant_->create_topic(msg::topic_name(t), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (fresh->dds_topic == nullptr) {
     throw std::runtime_error(std::string("gnc::dds::DdsBus: cannot create topic ") +
                              msg::topic_name(t));
@@ -184,7 +171,9 @@ void DdsBus::push(msg::Message m) {
 
 bool DdsBus::poll(double timeout_s) {
   std::unique_lock<std::mutex> lk(mutex_);
-  if (!arrived_.wait_for(lk, seconds(timeout_s), [this] { return !queue_.empty(); })) return false;
+  if (!arrived_.wait_for(lk, steady_duration(timeout_s), [this] { return !queue_.empty(); })) {
+    return false;
+  }
   msg::Message m = std::move(queue_.front());
   queue_.pop_front();
   lk.unlock();
@@ -204,13 +193,13 @@ bool DdsBus::wait_matched(const std::vector<msg::Topic>& topics, int n, double t
   for (msg::Topic t : topics) {
     const auto& ep = topics_.at(static_cast<std::size_t>(t));
     if (!ep || (ep->writer == nullptr && ep->reader == nullptr)) {
-      throw std::logic_error(std::string("gnc::dds::DdsBus::wait_matched: ") +
-                             msg::topic_name(t) + " has neither a writer nor a reader");
+      throw std::logic_error(std::string("gnc::dds::DdsBus::wait_matched: ") + msg::topic_name(t) +
+                             " has neither a writer nor a reader");
     }
     eps.push_back(ep.get());
   }
   std::unique_lock<std::mutex> lk(mutex_);
-  return matched_.wait_for(lk, seconds(timeout_s), [&] {
+  return matched_.wait_for(lk, steady_duration(timeout_s), [&] {
     for (const detail::TopicEndpoints* ep : eps) {
       if (ep->writer != nullptr && ep->remote_readers < n) return false;
       if (ep->reader != nullptr && ep->remote_writers < n) return false;
@@ -232,7 +221,7 @@ int DdsBus::matched_writers(msg::Topic t) const {
 }
 
 bool DdsBus::flush(double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + seconds(timeout_s);
+  const auto deadline = std::chrono::steady_clock::now() + steady_duration(timeout_s);
   bool ok = true;
   for (auto& ep : topics_) {
     if (!ep || ep->writer == nullptr) continue;

@@ -1,14 +1,13 @@
 #include "gnc/dds/dds_config.hpp"
 
 #include <arpa/inet.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include <cmath>
 #include <memory>
 #include <stdexcept>
-
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
 
 namespace gnc::dds {
 namespace {
@@ -66,7 +65,8 @@ eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& cf
   // Explicit unicast metatraffic locators: Fast DDS then adds no default multicast locator.
   builtin.metatrafficUnicastLocatorList.clear();
   builtin.metatrafficMulticastLocatorList.clear();
-  for (const std::string& a : interfaces) builtin.metatrafficUnicastLocatorList.push_back(udp_locator(a));
+  for (const std::string& a : interfaces)
+    builtin.metatrafficUnicastLocatorList.push_back(udp_locator(a));
   builtin.initialPeersList.clear();
   for (const std::string& a : peers) builtin.initialPeersList.push_back(udp_locator(a));
   // User data goes to the transports' default unicast locators (SHM, whitelisted UDP).

@@ -58,7 +58,8 @@ ShmCleanReport clean_stale_shm(std::optional<int> domain_id, const std::string& 
       const std::string digits = base.substr(port_prefix.size());
       if (!all_of(digits, [](int c) { return std::isdigit(c); }) || digits.size() > 5) continue;
       const long port = std::stol(digits);
-      if (domain_id && (port < 7400 + 250L * *domain_id || port >= 7400 + 250L * (*domain_id + 1))) {
+      if (domain_id &&
+          (port < 7400 + 250L * *domain_id || port >= 7400 + 250L * (*domain_id + 1))) {
         continue;
       }
       if (is_locked(lock)) {

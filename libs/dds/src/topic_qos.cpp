@@ -1,6 +1,6 @@
 #include "gnc/dds/topic_qos.hpp"
 
-#include <cmath>
+#include "duration.hpp"
 
 namespace gnc::dds {
 namespace {
@@ -26,12 +26,6 @@ Policy policy(msg::Topic t) {
   }
 }
 
-eprosima::fastrtps::Duration_t duration(double s) {
-  const double whole = std::floor(s);
-  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole),
-                                        static_cast<uint32_t>((s - whole) * 1e9));
-}
-
 template <typename Qos>
 void apply(Qos& q, msg::Topic t) {
   const Policy p = policy(t);
@@ -51,8 +45,8 @@ void apply(Qos& q, msg::Topic t) {
 fdds::DataWriterQos writer_qos(msg::Topic t, double timeout_s) {
   fdds::DataWriterQos q;
   apply(q, t);
-  q.reliability().max_blocking_time = duration(timeout_s);
-  q.reliable_writer_qos().times.heartbeatPeriod = duration(kHeartbeatPeriod_s);
+  q.reliability().max_blocking_time = detail::dds_duration(timeout_s);
+  q.reliable_writer_qos().times.heartbeatPeriod = detail::dds_duration(kHeartbeatPeriod_s);
   return q;
 }
 

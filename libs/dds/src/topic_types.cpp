@@ -94,14 +94,22 @@ const TopicOps& topic_ops(msg::Topic t) {
   static const TopicOpsT<msg::NodeStatus, idl::NodeStatus, idl::NodeStatusPubSubType> status;
   static const TopicOpsT<msg::RunResult, idl::RunResult, idl::RunResultPubSubType> result;
   switch (t) {
-    case msg::Topic::Tick: return tick;
-    case msg::Topic::TruthState: return truth;
-    case msg::Topic::ImuSample: return imu;
-    case msg::Topic::NavEstimate: return nav;
-    case msg::Topic::ReferenceTrajectory: return ref;
-    case msg::Topic::BankCommand: return bank;
-    case msg::Topic::NodeStatus: return status;
-    case msg::Topic::RunResult: return result;
+    case msg::Topic::Tick:
+      return tick;
+    case msg::Topic::TruthState:
+      return truth;
+    case msg::Topic::ImuSample:
+      return imu;
+    case msg::Topic::NavEstimate:
+      return nav;
+    case msg::Topic::ReferenceTrajectory:
+      return ref;
+    case msg::Topic::BankCommand:
+      return bank;
+    case msg::Topic::NodeStatus:
+      return status;
+    case msg::Topic::RunResult:
+      return result;
   }
   throw std::invalid_argument("gnc::dds: topic index " + std::to_string(static_cast<int>(t)) +
                               " does not exist");

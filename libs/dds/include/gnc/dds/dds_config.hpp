@@ -8,10 +8,9 @@
 // the whitelist and the discovery locators, `peers` (IPv4 addresses) replace the initial peer.
 #pragma once
 
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <string>
 #include <vector>
-
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 namespace gnc::dds {
 
