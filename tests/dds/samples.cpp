@@ -25,7 +25,7 @@ std::vector<double> series(std::uint32_t o, int j, int k, std::size_t n) {
 }
 
 template <typename T>
-const T &as(const msg::Message &m) {
+const T& as(const msg::Message& m) {
   return std::get<T>(m);
 }
 
@@ -84,7 +84,7 @@ std::vector<msg::Message> make_samples(std::uint32_t o, std::size_t n_points) {
 
 #define GNC_EQ(f) (x.f == y.f)
 
-bool equal(const msg::Message &a, const msg::Message &b) {
+bool equal(const msg::Message& a, const msg::Message& b) {
   if (a.index() != b.index()) return false;
   switch (msg::topic_of(a)) {
     case msg::Topic::Tick: {
@@ -153,11 +153,11 @@ int private_domain() {
   throw std::runtime_error("no free test domain in 10..99");
 }
 
-int spawn_peer(const std::vector<std::string> &args) {
+int spawn_peer(const std::vector<std::string>& args) {
   std::vector<std::string> all{GNC_DDS_TEST_PEER};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char *> argv;
-  for (std::string &s : all) argv.push_back(s.data());
+  std::vector<char*> argv;
+  for (std::string& s : all) argv.push_back(s.data());
   argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {

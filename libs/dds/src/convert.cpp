@@ -8,33 +8,32 @@ namespace {
 
 // Field lists shared by both directions, so that a field cannot be converted one way only.
 // Enum fields are converted separately (checked on the way in).
+// clang-format off
 #define GNC_TICK_FIELDS(X) X(tick) X(time_s) X(refs_published) X(final)
 #define GNC_TRUTH_FIELDS(X)                                                                   \
-  X(tick)                                                                                     \
-  X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad) X(velocity_mps) X(flight_path_rad) \
-      X(heading_rad) X(bank_rad) X(bank_rate_rps) X(bank_cmd_rad) X(mass_kg) X(drag_mps2)     \
-          X(lift_mps2) X(energy_jkg) X(heat_flux_wm2) X(dynamic_pressure_pa) X(load_factor_g) \
-              X(density_kgm3) X(mach)
+  X(tick) X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad) X(velocity_mps)            \
+  X(flight_path_rad) X(heading_rad) X(bank_rad) X(bank_rate_rps) X(bank_cmd_rad) X(mass_kg)   \
+  X(drag_mps2) X(lift_mps2) X(energy_jkg) X(heat_flux_wm2) X(dynamic_pressure_pa)             \
+  X(load_factor_g) X(density_kgm3) X(mach)
 #define GNC_IMU_FIELDS(X) X(tick) X(time_s) X(drag_mps2) X(lift_mps2)
 #define GNC_NAV_FIELDS(X)                                                                     \
-  X(tick)                                                                                     \
-  X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad) X(velocity_mps) X(flight_path_rad) \
-      X(heading_rad) X(bank_rad) X(energy_jkg) X(drag_mps2) X(lift_mps2) X(lift_factor)       \
-          X(drag_factor) X(mass_factor) X(lift_factor_var) X(drag_factor_var) X(mass_factor_var)
-#define GNC_REF_FIELDS(X)                                                                         \
-  X(seq)                                                                                          \
-  X(computed_tick) X(valid_from_tick) X(valid) X(reason) X(iterations) X(energy_jkg) X(drag_mps2) \
-      X(lod_vertical) X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad) X(velocity_mps)    \
-          X(flight_path_rad) X(heading_rad) X(bank_rad)
-#define GNC_BANK_FIELDS(X) \
-  X(tick)                  \
-  X(time_s) X(bank_cmd_rad) X(lod_cmd) X(drag_ref_mps2) X(drag_error_mps2) X(ref_seq) X(reversals)
+  X(tick) X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad) X(velocity_mps)            \
+  X(flight_path_rad) X(heading_rad) X(bank_rad) X(energy_jkg) X(drag_mps2) X(lift_mps2)       \
+  X(lift_factor) X(drag_factor) X(mass_factor) X(lift_factor_var) X(drag_factor_var)          \
+  X(mass_factor_var)
+#define GNC_REF_FIELDS(X)                                                                     \
+  X(seq) X(computed_tick) X(valid_from_tick) X(valid) X(reason) X(iterations) X(energy_jkg)   \
+  X(drag_mps2) X(lod_vertical) X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad)       \
+  X(velocity_mps) X(flight_path_rad) X(heading_rad) X(bank_rad)
+#define GNC_BANK_FIELDS(X)                                                                    \
+  X(tick) X(time_s) X(bank_cmd_rad) X(lod_cmd) X(drag_ref_mps2) X(drag_error_mps2) X(ref_seq) \
+  X(reversals)
 #define GNC_STATUS_FIELDS(X) X(tick) X(refs_published) X(message)
-#define GNC_RESULT_FIELDS(X)                                                        \
-  X(message)                                                                        \
-  X(ticks) X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad) X(velocity_mps) \
-      X(dynamic_pressure_pa)
+#define GNC_RESULT_FIELDS(X)                                                                  \
+  X(message) X(ticks) X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad)                \
+  X(velocity_mps) X(dynamic_pressure_pa)
 
+// clang-format on
 #define GNC_TO(f) d.f(m.f);
 #define GNC_FROM(f) m.f = d.f();
 
