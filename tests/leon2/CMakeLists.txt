@@ -56,6 +56,7 @@ set(LEON2_PATH_DEFS LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_S
 add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp pipe_child.cpp link_env.cpp)
 target_compile_definitions(gnc_leon2_qemu_tests PRIVATE EIGEN_DONT_VECTORIZE
   ${LEON2_PATH_DEFS})
+target_include_directories(gnc_leon2_qemu_tests PRIVATE ${LEON2_SCRIPTS}/plugin)
 target_link_libraries(gnc_leon2_qemu_tests PRIVATE Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images)
 

@@ -19,6 +19,7 @@
 #include "demo_workload.hpp"
 #include "frame.hpp"
 #include "pipe_child.hpp"
+#include "sparc_class.h"
 
 namespace {
 
@@ -145,6 +146,40 @@ TEST(Leon2Qemu, PluginCountsAreDeterministic) {
   EXPECT_LE(total_of(calls[0]), 8u);        // marker overhead only
   EXPECT_EQ(calls[1], calls[2]);            // same call, same count
   EXPECT_GT(total_of(calls[1]), 1000u);     // 100 RK4 steps and a 6x6 LU are thousands
+}
+
+// Class counts of a call line ("call N total c0 c1 ..."), in sparc_class order.
+std::vector<long long> class_counts(const std::string &line) {
+  std::istringstream in(line);
+  std::string word;
+  long long v = 0;
+  in >> word >> v >> v;  // "call", index, total
+  std::vector<long long> c;
+  while (in >> v) c.push_back(v);
+  return c;
+}
+
+TEST(Leon2Qemu, PluginCountsAKnownInstructionMix) {
+  REQUIRE_TOOL("qemu-sparc", "qemu-user");
+  const std::string f = testing::TempDir() + "leon2_icount_probe.txt";
+  int rc = -1;
+  run(kScripts + "/run.sh --user --count " + f + " " + kImages + "/count_probe.elf", &rc);
+  ASSERT_EQ(rc, 0);
+  const std::string text = read_file(f);
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind("call ", 0) == 0) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 2u) << text;
+  const auto a = class_counts(lines[0]), b = class_counts(lines[1]);
+  ASSERT_EQ(a.size(), static_cast<size_t>(SC_COUNT)) << text;
+  ASSERT_EQ(b.size(), static_cast<size_t>(SC_COUNT)) << text;
+  // 100 more iterations of: faddd fmuld fdivd fsqrtd ld st subcc bne nop.
+  long long expect[SC_COUNT] = {};
+  expect[SC_FADD] = expect[SC_FMUL] = expect[SC_FDIV_D] = expect[SC_FSQRT_D] = 100;
+  expect[SC_LOAD] = expect[SC_STORE] = expect[SC_BRANCH] = 100;
+  expect[SC_OTHER] = 200;
+  for (int c = 0; c < SC_COUNT; c++) EXPECT_EQ(b[c] - a[c], expect[c]) << sparc_class_names[c];
 }
 
 TEST(Leon2Qemu, PluginCountsAgreeInUserModeAndBareMetal) {
