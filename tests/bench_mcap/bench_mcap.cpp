@@ -1,7 +1,8 @@
 // Writer throughput: 200-byte CDR-like samples (encapsulation header, tick, 24 slowly varying
 // doubles, as a TruthState) round-robin on 20 channels, 1 MiB chunks. The timed part is the
 // write loop with its chunk compression and file writes; close (summary, fsync) is excluded.
-// items_per_second = samples/s, bytes_per_second = payload bytes/s.
+// Wall-clock rates: items_per_second = samples/s, bytes_per_second = payload bytes/s;
+// ratio = payload bytes / file bytes (record framing and message indexes included).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -31,8 +32,7 @@ std::vector<uint8_t> sample(int i, int channel) {
   return b;
 }
 
-void BM_Write(benchmark::State& state) {
-  const auto compression = static_cast<gnc::mcap::Compression>(state.range(0));
+void BM_Write(benchmark::State& state, gnc::mcap::Compression compression) {
   std::vector<std::vector<uint8_t>> data;
   for (int i = 0; i < kSamples; ++i) data.push_back(sample(i, i % kChannels));
   const std::string path = "/tmp/gnc_bench_mcap_" + std::to_string(getpid()) + ".mcap";
@@ -65,11 +65,11 @@ void BM_Write(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_Write)
-    ->Arg(static_cast<int>(gnc::mcap::Compression::None))
-    ->Arg(static_cast<int>(gnc::mcap::Compression::Lz4))
-    ->Arg(static_cast<int>(gnc::mcap::Compression::Zstd))
-    ->ArgName("compression_none0_lz4_1_zstd2")
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Write, none, gnc::mcap::Compression::None)
+    ->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Write, lz4, gnc::mcap::Compression::Lz4)
+    ->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Write, zstd, gnc::mcap::Compression::Zstd)
+    ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -172,3 +172,40 @@ TEST(Writer, UnknownChannelIsRejected) {
 
 }  // namespace
 }  // namespace gnc::mcap
+
+namespace gnc::mcap {
+namespace {
+
+// Chunks that overlap in time, a later chunk starting earlier, equal log times across chunks,
+// and messages out of order inside a chunk: log-time order, ties in file order.
+TEST(RoundTrip, OverlappingChunksMergeByLogTimeThenFileOrder) {
+  test::TempDir dir;
+  Writer w;
+  WriterOptions opt;
+  opt.chunk_size = 1u << 30;
+  w.open(dir.file("a.mcap"), opt);
+  const uint16_t c = w.add_channel("/x", "cdr", 0);
+  const uint8_t d[1] = {0};
+  auto put = [&](uint32_t seq, uint64_t t) { w.write(c, seq, t, t, d, 1); };
+  put(1, 10);
+  put(2, 20);
+  w.flush_chunk();
+  put(3, 5);
+  put(4, 20);
+  put(5, 20);
+  w.flush_chunk();
+  put(6, 30);
+  put(7, 25);
+  w.close();
+  Reader r(dir.file("a.mcap"));
+  std::vector<uint32_t> seqs;
+  MessageStream s = r.messages();
+  Message m;
+  while (s.next(m)) seqs.push_back(m.sequence);
+  EXPECT_EQ(seqs, (std::vector<uint32_t>{3, 1, 2, 4, 5, 7, 6}));
+  EXPECT_EQ(r.chunk_indexes().at(1).message_start_time, 5u);
+  EXPECT_EQ(r.chunk_indexes().at(2).message_end_time, 30u);
+}
+
+}  // namespace
+}  // namespace gnc::mcap

@@ -20,7 +20,7 @@ struct Unit {
 
 struct Pending {
   uint64_t log_time;
-  uint64_t unit;
+  uint64_t unit;  // file offset of the chunk or loose message: ties go in file order
   uint64_t index;
   Message message;
 };
@@ -56,7 +56,7 @@ struct MessageStream::State {
     const InputFile& f = reader->file;
     if (!unit.chunk) {
       Message m = read_loose_message(f, unit.offset);
-      heap.push_back({m.log_time, u, 0, std::move(m)});
+      heap.push_back({m.log_time, unit.offset, 0, std::move(m)});
       std::push_heap(heap.begin(), heap.end(), later);
       return;
     }
@@ -66,7 +66,7 @@ struct MessageStream::State {
         throw Error(f.path() + ": chunk at offset " + std::to_string(unit.offset) +
                     ": message log_time before the chunk index's start time");
       const uint64_t t = msgs[i].log_time;
-      heap.push_back({t, u, i, std::move(msgs[i])});
+      heap.push_back({t, unit.offset, i, std::move(msgs[i])});
       std::push_heap(heap.begin(), heap.end(), later);
     }
   }

@@ -1,5 +1,7 @@
 #include "gnc/mcap/reader.hpp"
 
+#include <algorithm>
+
 #include "byte_cursor.hpp"
 #include "gnc/mcap/crc32.hpp"
 #include "gnc/mcap/error.hpp"
@@ -167,9 +169,15 @@ VerifyReport Reader::verify() const {
     }
     if (scan.chunks.size() != s_->chunks.size())
       fail(f, s_->footer.summary_start, "chunk indexes disagree with the data section");
+    std::vector<ChunkIndex> listed = s_->chunks;  // the summary need not list them in file order
+    std::sort(listed.begin(), listed.end(), [](const ChunkIndex& a, const ChunkIndex& b) {
+      return a.chunk_start_offset < b.chunk_start_offset;
+    });
     for (size_t i = 0; i < scan.chunks.size(); ++i)
-      if (scan.chunks[i].chunk_start_offset != s_->chunks[i].chunk_start_offset ||
-          scan.chunks[i].chunk_length != s_->chunks[i].chunk_length)
+      if (scan.chunks[i].chunk_start_offset != listed[i].chunk_start_offset ||
+          scan.chunks[i].chunk_length != listed[i].chunk_length ||
+          scan.chunks[i].message_start_time != listed[i].message_start_time ||
+          scan.chunks[i].message_end_time != listed[i].message_end_time)
         fail(f, scan.chunks[i].chunk_start_offset, "chunk index disagrees with the chunk");
   }
   return {scan.stats.message_count, scan.stats.chunk_count, scan.data_crc_stored != 0};
