@@ -51,7 +51,8 @@ class DdsBus final : public bus::Bus {
   DdsBus(const DdsBus&) = delete;
   DdsBus& operator=(const DdsBus&) = delete;
 
-  // Writes m to DDS and queues it for this bus's own subscribers of its topic. Throws
+  // Writes m to DDS and queues it for this bus's own subscribers of its topic (those
+  // subscribed at the time of the call). Throws
   // std::runtime_error when the write fails (e.g. blocked longer than cfg.timeout_s).
   void publish(const msg::Message& m) override;
   void subscribe(msg::Topic t, bus::Handler h) override;
