@@ -95,6 +95,23 @@ INSTANTIATE_TEST_SUITE_P(Compressions, JsReader,
                            return std::string(*n ? n : "none");
                          });
 
+// Default 1 MiB chunks: lz4 frames of several linked 64 KiB blocks, large zstd frames.
+TEST_P(JsReader, ReadsLargeChunks) {
+  TempDir dir;
+  const std::string path = dir.file("big.mcap");
+  Writer w;
+  WriterOptions opt;
+  opt.compression = GetParam();
+  w.open(path, opt);
+  const test::Sample s = test::write_sample(w, 4, 12000, 21);
+  w.close();
+  const nlohmann::json j = read_json(path);
+  EXPECT_EQ(j["indexed"]["messages"], 12000);
+  EXPECT_EQ(j["stream"]["messages"], 12000);
+  EXPECT_GE(j["indexed"]["chunks"].get<int>(), 1);
+  for (const auto& [topic, n] : counts_by_topic(s)) EXPECT_EQ(j["indexed"]["counts"][topic], n);
+}
+
 std::string write_small(const TempDir& dir, Compression c) {
   Writer w;
   WriterOptions opt;
