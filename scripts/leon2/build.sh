@@ -8,6 +8,7 @@
 #           variants (the same objects run bare metal and in user mode)
 #   --whole-archive  link every member of the archives (no section GC): finds every undefined
 #           symbol of a library, used by scripts/check-portable.sh
+#   -Wl,... linker options, kept in their place among the inputs (e.g. --start-group)
 #   FILE    .c .cpp .cc .S sources (compiled here), .o objects, .a archives (e.g. from the
 #           build-sparc CMake tree configured with scripts/leon2/sparc-leon.cmake)
 # Fails unless the image and everything linked is pure V8 (readelf -h: Machine "Sparc").
@@ -22,6 +23,7 @@ while (($#)); do
     --user) VARIANT=user ;;
     --whole-archive) WHOLE=1 ;;
     --objects) OBJONLY=$2; shift ;;
+    -Wl,*) INPUTS+=("$1") ;; # linker options stay in place among the inputs
     -o) OUT=$2; shift ;;
     -isystem) EXTRA+=("$1" "$2"); shift ;;
     -*) EXTRA+=("$1") ;;
@@ -45,6 +47,7 @@ fi
 LINK=()
 i=0
 for f in "${INPUTS[@]}"; do
+  if [[ $f == -Wl,* ]]; then LINK+=("$f"); continue; fi
   [[ -f "$f" ]] || { echo "build.sh: $f: no such file" >&2; exit 2; }
   if [[ -n "$OBJONLY" ]]; then o=$OBJDIR/$(basename "${f%.*}").o; else o=$OBJDIR/$i-$(basename "${f%.*}").o; fi
   i=$((i + 1))
@@ -58,15 +61,14 @@ for f in "${INPUTS[@]}"; do
   esac
   LINK+=("$o")
 done
-if [[ -n "$OBJONLY" ]]; then
-  "$LEON2_DIR/check-v8.sh" "${LINK[@]}" >/dev/null
-  echo "build.sh: objects in $OBJDIR (pure V8)"
-  exit 0
-fi
 # Pure-V8 check of every input before linking, so the offender is named.
 INFILES=()
 for f in "${LINK[@]}"; do [[ $f == -Wl,* ]] || INFILES+=("$f"); done
 "$LEON2_DIR/check-v8.sh" "${INFILES[@]}" >/dev/null
+if [[ -n "$OBJONLY" ]]; then
+  echo "build.sh: objects in $OBJDIR (pure V8)"
+  exit 0
+fi
 GC=-Wl,--gc-sections
 ((WHOLE)) && GC=-Wl,--no-gc-sections
 NL=$LEON2_NEWLIB/sparc-leon-elf/lib

@@ -24,8 +24,8 @@ add_test(NAME leon2_cycle_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cycles_test.
 # The PORTABLE libraries compile with the LEON2 flight configuration (skips, naming the
 # package, without the cross compiler or newlib-source).
 add_test(NAME portable_sparc COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-portable.sh ${CMAKE_BINARY_DIR}/build-sparc)
-set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib TIMEOUT 600 SKIP_RETURN_CODE 77
-  ENVIRONMENT "${LEON2_ENV}")
+set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib FIXTURES_SETUP leon2_portable
+  TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "${LEON2_ENV}")
 
 find_program(LEON2_CROSS_CXX sparc64-linux-gnu-g++-12)
 if(NOT LEON2_CROSS_CXX)
@@ -46,6 +46,11 @@ set_tests_properties(leon2_images PROPERTIES FIXTURES_SETUP leon2_images FIXTURE
 
 add_test(NAME leon2_check_v8_rejects_v9 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_v8_rejects_v9.sh ${LEON2_WORK}/v9)
 set_tests_properties(leon2_check_v8_rejects_v9 PROPERTIES FIXTURES_REQUIRED leon2_newlib ENVIRONMENT "${LEON2_ENV}")
+
+# An image linked with the CMake-built portable libraries (the portable_sparc tree) runs.
+add_test(NAME leon2_flight_image COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flight_image.sh ${CMAKE_CURRENT_BINARY_DIR}/flight)
+set_tests_properties(leon2_flight_image PROPERTIES FIXTURES_REQUIRED "leon2_newlib;leon2_portable" TIMEOUT 300
+  SKIP_RETURN_CODE 77 ENVIRONMENT "${LEON2_ENV};LEON2_PORTABLE_BUILD=${CMAKE_BINARY_DIR}/build-sparc")
 
 # The QEMU tests and the benchmark set LEON2_BUILD/LEON2_NEWLIB themselves (link_env.cpp; a
 # list-valued ENVIRONMENT does not survive gtest_discover_tests).
