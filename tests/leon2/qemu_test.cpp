@@ -113,6 +113,11 @@ TEST(Leon2Qemu, BareMetalMatchesHostAndExits) {
   expect_matches_host(out);
 }
 
+// A per-process scratch file name (parallel test runs of several build trees share /tmp).
+std::string scratch(const std::string &name) {
+  return testing::TempDir() + "leon2_" + std::to_string(getpid()) + "_" + name;
+}
+
 std::string read_file(const std::string &path) {
   std::ifstream f(path);
   std::stringstream s;
@@ -133,7 +138,7 @@ std::uint64_t total_of(const std::string &counts) { return std::strtoull(counts.
 
 TEST(Leon2Qemu, PluginCountsAreDeterministic) {
   REQUIRE_TOOL("qemu-sparc", "qemu-user");
-  const std::string a = testing::TempDir() + "leon2_icount_a.txt", b = testing::TempDir() + "leon2_icount_b.txt";
+  const std::string a = scratch("icount_a.txt"), b = scratch("icount_b.txt");
   int rc = -1;
   run(kScripts + "/run.sh --user --count " + a + " " + kImages + "/demo_user.elf >/dev/null", &rc);
   ASSERT_EQ(rc, 0);
@@ -161,7 +166,7 @@ std::vector<long long> class_counts(const std::string &line) {
 
 TEST(Leon2Qemu, PluginCountsAKnownInstructionMix) {
   REQUIRE_TOOL("qemu-sparc", "qemu-user");
-  const std::string f = testing::TempDir() + "leon2_icount_probe.txt";
+  const std::string f = scratch("icount_probe.txt");
   int rc = -1;
   run(kScripts + "/run.sh --user --count " + f + " " + kImages + "/count_probe.elf", &rc);
   ASSERT_EQ(rc, 0);
@@ -185,7 +190,7 @@ TEST(Leon2Qemu, PluginCountsAKnownInstructionMix) {
 TEST(Leon2Qemu, PluginCountsAgreeInUserModeAndBareMetal) {
   REQUIRE_TOOL("qemu-sparc", "qemu-user");
   REQUIRE_TOOL("qemu-system-sparc", "qemu-system-sparc");
-  const std::string u = testing::TempDir() + "leon2_icount_user.txt", m = testing::TempDir() + "leon2_icount_bare.txt";
+  const std::string u = scratch("icount_user.txt"), m = scratch("icount_bare.txt");
   int rc = -1;
   run(kScripts + "/run.sh --user --count " + u + " " + kImages + "/demo_user.elf >/dev/null", &rc);
   ASSERT_EQ(rc, 0);
