@@ -71,28 +71,26 @@ SensitivityAnalysis analyse(const KktPoint& k, const ActiveSetOptions& o) {
   const Eigen::MatrixXd H = Hv.topLeftCorner(nz, nz);
   const Eigen::MatrixXd Hzp = Hv.topRightCorner(nz, np);
 
-  // LICQ and second-order sufficient condition on the null space of G_a.
-  if (na > 0 || o.check_second_order) {
+  // LICQ and second-order sufficient condition on the null space Z of G_a.
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Identity(nz, nz);
+  if (na > 0) {
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Ga.transpose());
-    const int rank = na > 0 ? static_cast<int>(qr.rank()) : 0;
+    const int rank = static_cast<int>(qr.rank());
     if (rank < na)
       throw SensitivityError("sensitivity analysis: active constraint gradients are linearly dependent (rank " +
                              std::to_string(rank) + " < " + std::to_string(na) + ", LICQ fails, 5.6b)");
     if (o.check_second_order && nz > na) {
-      Eigen::MatrixXd Z;
-      if (na > 0) {
-        const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(nz, nz);
-        Z = Q.rightCols(nz - na);
-      } else {
-        Z = Eigen::MatrixXd::Identity(nz, nz);
-      }
-      const Eigen::MatrixXd R = Z.transpose() * H * Z;
-      Eigen::LLT<Eigen::MatrixXd> llt(R);
-      if (llt.info() != Eigen::Success) {
-        const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(R, Eigen::EigenvaluesOnly).eigenvalues()[0];
-        throw SensitivityError("sensitivity analysis: second-order sufficient condition fails, reduced Hessian "
-                               "not positive definite (smallest eigenvalue " + std::to_string(lmin) + ")");
-      }
+      const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(nz, nz);
+      Z = Q.rightCols(nz - na);
+    }
+  }
+  if (o.check_second_order && nz > na) {
+    const Eigen::MatrixXd R = Z.transpose() * H * Z;
+    Eigen::LLT<Eigen::MatrixXd> llt(R);
+    if (llt.info() != Eigen::Success) {
+      const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(R, Eigen::EigenvaluesOnly).eigenvalues()[0];
+      throw SensitivityError("sensitivity analysis: second-order sufficient condition fails, reduced Hessian "
+                             "not positive definite (smallest eigenvalue " + std::to_string(lmin) + ")");
     }
   }
 

@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(gnc_ocp_tests dual_test.cpp derivatives_test.cpp scaling_test.cpp ipopt_solver_test.cpp
+               sensitivity_analysis_test.cpp rocket_car_test.cpp)
+target_link_libraries(gnc_ocp_tests PRIVATE gnc_ocp gnc_rocket_car GTest::gtest_main)
+gtest_discover_tests(gnc_ocp_tests)
+if(TARGET gnc)
+  add_test(NAME gnc_example_rocket_car_json COMMAND gnc example rocket-car --json --grid 21)
+  set_tests_properties(gnc_example_rocket_car_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"switch_tau\": 0\\.6[0-9]+.*\"fd_open_loop_dv_f\"")
+endif()

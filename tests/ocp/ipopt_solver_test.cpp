@@ -1,0 +1,87 @@
+// The Ipopt adapter: success, named failures, warm start, ipopt.opt not read.
+#include "gnc/ocp/ipopt_solver.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "gnc/rocket_car/study.hpp"
+
+using namespace gnc;
+
+namespace {
+
+rocket_car::Nlp nlp(int lu, int arcs, const Eigen::VectorXd& p) {
+  rocket_car::Nlp n(rocket_car::RocketCar{}, rocket_car::layout(lu, arcs), p);
+  n.set_start_from_controls(Eigen::MatrixXd::Zero(lu, 1), Eigen::Vector2d(p[2], p[3]), p[6]);
+  return n;
+}
+
+}  // namespace
+
+TEST(IpoptSolver, SolvesTheRocketCar) {
+  rocket_car::Nlp n = nlp(21, 20, rocket_car::nominal_parameters());
+  const ocp::NlpSolution s = ocp::solve(n, rocket_car::study_solver_options());
+  ASSERT_TRUE(s.success) << s.status_name;
+  EXPECT_EQ(s.status_name, "Solve_Succeeded");
+  Eigen::VectorXd g;
+  n.constraints(s.z, g);
+  EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT(s.iterations, 0);
+}
+
+TEST(IpoptSolver, WarmStartNeedsFewerIterations) {
+  const Eigen::VectorXd p0 = rocket_car::nominal_parameters();
+  rocket_car::Nlp n = nlp(41, 40, p0);
+  const ocp::NlpSolution nominal = ocp::solve(n, rocket_car::study_solver_options());
+  ASSERT_TRUE(nominal.success);
+  Eigen::VectorXd p = p0;
+  p[rocket_car::kCd] = 1.05;
+  n.set_parameters(p);
+  const ocp::NlpSolution cold = ocp::solve(n, rocket_car::study_solver_options());
+  const ocp::NlpSolution warm = ocp::solve(n, rocket_car::study_solver_options(), &nominal);
+  ASSERT_TRUE(cold.success && warm.success);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_LT((warm.z - cold.z).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(IpoptSolver, ReportsNonSuccessByName) {
+  rocket_car::Nlp n = nlp(21, 20, rocket_car::nominal_parameters());
+  ocp::SolverOptions o = rocket_car::study_solver_options();
+  o.max_iter = 1;
+  const ocp::NlpSolution s = ocp::solve(n, o);
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.status_name, "Maximum_Iterations_Exceeded");
+  n.set_control_bounds(0, 0.0, 0.0);  // no thrust: the car cannot move to r_f = 1
+  const ocp::NlpSolution inf = ocp::solve(n, rocket_car::study_solver_options());
+  EXPECT_FALSE(inf.success);
+  EXPECT_NE(inf.status_name, "Solve_Succeeded");
+  EXPECT_NE(inf.status_name, "Unknown_Ipopt_Status");
+}
+
+TEST(IpoptSolver, EveryStatusHasItsOwnName) {
+  std::set<std::string> names;
+  const int codes[] = {0, 1, 2, 3, 4, 5, 6, -1, -2, -3, -4, -10, -11, -12, -13, -100, -101, -102, -199};
+  for (int c : codes) names.insert(ocp::ipopt_status_name(c));
+  EXPECT_EQ(names.size(), sizeof(codes) / sizeof(codes[0]));
+  EXPECT_EQ(names.count("Unknown_Ipopt_Status"), 0u);
+}
+
+TEST(IpoptSolver, IgnoresIpoptOptInTheWorkingDirectory) {
+  char tmpl[] = "/tmp/gnc_ocp_optXXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  char old[4096];
+  ASSERT_NE(getcwd(old, sizeof old), nullptr);
+  ASSERT_EQ(chdir(tmpl), 0);
+  { std::ofstream(std::string(tmpl) + "/ipopt.opt") << "max_iter 0\n"; }
+  rocket_car::Nlp n = nlp(11, 10, rocket_car::nominal_parameters());
+  const ocp::NlpSolution s = ocp::solve(n, rocket_car::study_solver_options());
+  ASSERT_EQ(chdir(old), 0);
+  std::remove((std::string(tmpl) + "/ipopt.opt").c_str());
+  rmdir(tmpl);
+  EXPECT_TRUE(s.success) << s.status_name;
+}
