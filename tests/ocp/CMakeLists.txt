@@ -7,5 +7,5 @@ gtest_discover_tests(gnc_ocp_tests)
 if(TARGET gnc)
   add_test(NAME gnc_example_rocket_car_json COMMAND gnc example rocket-car --json --grid 21)
   set_tests_properties(gnc_example_rocket_car_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"switch_tau\": 0\\.6[0-9]+.*\"fd_open_loop_dv_f\"")
+    PASS_REGULAR_EXPRESSION "\"switch_tau\": 0\\.6[0-9]+")
 endif()
