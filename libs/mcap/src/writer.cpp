@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -195,7 +196,9 @@ void Writer::flush_chunk() {
     s.emit(packed.data(), packed.size());
     // One message index per channel present in the chunk, in channel order.
     const uint64_t index_start = s.file.offset();
-    for (const auto& [channel, entries] : s.chunk_entries) {
+    for (auto& [channel, entries] : s.chunk_entries) {
+      // Entries by log time (offsets break ties), as indexed readers expect.
+      std::sort(entries.begin(), entries.end());
       ci.message_index_offsets[channel] = index_start + h.size();
       encode_message_index(h, channel, entries);
     }
