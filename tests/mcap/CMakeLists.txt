@@ -12,7 +12,7 @@ gtest_discover_tests(gnc_mcap_tests)
 # The independent reader: npm packages pinned by js/package-lock.json, installed once into the
 # build tree by a CTest fixture.
 set(js_dir ${CMAKE_CURRENT_BINARY_DIR}/js)
-foreach(f package.json package-lock.json read_mcap.mjs)
+foreach(f package.json package-lock.json read_mcap.mjs write_mcap.mjs)
   configure_file(js/${f} ${js_dir}/${f} COPYONLY)
 endforeach()
 add_test(NAME mcap_js_setup COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/js/setup.sh ${js_dir})

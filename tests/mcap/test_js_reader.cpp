@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -178,6 +179,43 @@ TEST(JsReaderRecover, RecoveredFileReads) {
   EXPECT_EQ(j["indexed"]["messages"], 250);
   EXPECT_EQ(j["stream"]["messages"], 250);
 }
+
+// The other direction: files from @mcap/core's writer (js/write_mcap.mjs), read by gnc_mcap.
+class JsWriter : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(JsWriter, CppReaderReadsIt) {
+  TempDir dir;
+  const std::string path = dir.file("js.mcap");
+  const std::string cmd = "node '" GNC_MCAP_JS_DIR "/write_mcap.mjs' '" + path + "' " +
+                          GetParam() + " 3 1500 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  Reader r(path);
+  EXPECT_TRUE(r.indexed());
+  EXPECT_EQ(r.header().library, "mcap-js");
+  EXPECT_EQ(r.header().profile, "js-profile");
+  ASSERT_EQ(r.channels().size(), 3u);
+  EXPECT_EQ(r.channels().at(0).topic, "/js0");
+  EXPECT_EQ(r.channels().at(2).metadata.at("k"), "v2");
+  EXPECT_EQ(r.schemas().at(r.channels().at(0).schema_id).name, "js::Sample");
+  EXPECT_EQ(r.statistics().message_count, 1500u);
+  for (const ChunkIndex& ci : r.chunk_indexes())
+    EXPECT_EQ(ci.compression, std::string(GetParam()) == "lz4" ? "lz4" : "");
+  MessageStream s = r.messages();
+  Message m;
+  uint32_t i = 0;
+  for (; s.next(m); ++i) {
+    ASSERT_EQ(m.sequence, i);
+    EXPECT_EQ(m.channel_id, r.channels().at(i % 3).id);
+    EXPECT_EQ(m.log_time, 1000000000u + 1000u * i);
+    EXPECT_EQ(m.publish_time, m.log_time - 7);
+    ASSERT_EQ(m.data.size(), 16u + i % 50);
+    for (size_t k = 0; k < m.data.size(); ++k) ASSERT_EQ(m.data[k], (i + k) % 251);
+  }
+  EXPECT_EQ(i, 1500u);
+  EXPECT_EQ(r.verify().messages, 1500u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Compressions, JsWriter, ::testing::Values("none", "lz4"));
 
 }  // namespace
 }  // namespace gnc::mcap
