@@ -88,7 +88,15 @@ void read_summary(Reader::State& s) {
       case Opcode::MessageIndex: case Opcode::Attachment: case Opcode::Metadata:
       case Opcode::DataEnd:
         fail(f, rec_at, "record opcode " + std::to_string(op) + " is not allowed in the summary");
-      default: break;  // summary offsets, attachment and metadata indexes, unknown records
+      case Opcode::SummaryOffset: {
+        const SummaryOffset so = decode_summary_offset(r);
+        const uint64_t end = ft.summary_offset_start != 0 ? ft.summary_offset_start : footer_at;
+        if (so.group_start < ft.summary_start || so.group_start > end ||
+            so.group_length > end - so.group_start)
+          fail(f, rec_at, "summary offset points outside the summary section");
+        break;
+      }
+      default: break;  // attachment and metadata indexes, unknown records
     }
   }
   for (const auto& [id, ch] : s.catalog.channels)
