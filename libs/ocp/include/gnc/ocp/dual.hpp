@@ -148,3 +148,15 @@ template <bool S>
 double value_of(const Dual<S>& x) { return x.v; }
 
 }  // namespace gnc::ocp::ad
+
+// Lets Eigen vectors of duals (e.g. the models' Vector3<S>) use norm(), dot(), cross().
+namespace Eigen {
+template <bool S>
+struct NumTraits<gnc::ocp::ad::Dual<S>> : NumTraits<double> {
+  using Real = gnc::ocp::ad::Dual<S>;
+  using NonInteger = gnc::ocp::ad::Dual<S>;
+  using Nested = gnc::ocp::ad::Dual<S>;
+  using Literal = double;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 1, AddCost = 3, MulCost = 3 };
+};
+}  // namespace Eigen
