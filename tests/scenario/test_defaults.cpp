@@ -51,9 +51,9 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.navigation.ekf.process_noise, 1e-6);
   EXPECT_EQ(s.navigation.ekf.measurement_noise_mps2, 0.01);
   EXPECT_EQ(s.navigation.ekf.initial_variance, 0.01);
-  EXPECT_EQ(s.attitude.kp, 2.0);
+  EXPECT_EQ(s.attitude.kp, 1.0);
   EXPECT_EQ(s.attitude.ki, 0.0);
-  EXPECT_EQ(s.attitude.kd, 1.5);
+  EXPECT_EQ(s.attitude.kd, 4.0);
   EXPECT_EQ(s.attitude.max_rate_deg_s, 15.0);
   EXPECT_EQ(s.attitude.max_accel_deg_s2, 5.0);
   EXPECT_EQ(s.attitude.initial_bank_deg, 0.0);

@@ -1,26 +1,24 @@
 #include "gnc/launch/in_process.hpp"
 
 #include <chrono>
+#include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "gnc/bus/in_process_bus.hpp"
-#include "gnc/nodes/drag_tracking_node.hpp"
 #include "gnc/nodes/environment_node.hpp"
-#include "gnc/nodes/navigation_node.hpp"
-#include "gnc/nodes/trajectory_update_node.hpp"
+#include "gnc/nodes/node_factory.hpp"
 
 namespace gnc::launch {
 
 InProcessRun run_in_process(const scenario::Scenario& s) {
   const auto t0 = std::chrono::steady_clock::now();
   bus::InProcessBus bus;
-  nodes::EnvironmentNode env(s, bus, {msg::NodeId::Navigation, msg::NodeId::TrajectoryUpdate, msg::NodeId::DragTracking});
-  nodes::NavigationNode nav(s, bus);
-  nodes::TrajectoryUpdateNode traj(s, bus);
-  nodes::DragTrackingNode track(s, bus);
-  nodes::Node* all[] = {&env, &nav, &traj, &track};
-  for (nodes::Node* n : all) n->start();
+  std::vector<std::unique_ptr<nodes::Node>> all;
+  for (msg::NodeId id : nodes::launch_nodes(s)) all.push_back(nodes::make_node(id, s, bus));
+  for (const auto& n : all) n->start();  // in node-id order: environment first
   bus.run();
+  const auto& env = static_cast<const nodes::EnvironmentNode&>(*all.front());
   if (!env.finished()) throw std::runtime_error("in-process run stalled: environment waits for " + env.waiting_for());
   InProcessRun r;
   r.summary = env.summary();

@@ -2,15 +2,22 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <optional>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "gnc/dds/domain_lease.hpp"
 #include "gnc/launch/in_process.hpp"
+#include "gnc/launch/supervisor.hpp"
+#include "gnc/nodes/node_factory.hpp"
 #include "gnc/launch/result_table.hpp"
-#include "gnc/nodes/tracker_config_factory.hpp"
-#include "gnc/scenario/load.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+#include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
 namespace gnc::launch {
@@ -34,18 +41,67 @@ std::string full_summary(const std::string& core_json, const std::string& transp
   return out.dump(2) + "\n";
 }
 
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  if (!f) throw std::runtime_error(p.string() + ": cannot read");
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+std::string default_bin_dir() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : self.parent_path().string();
+}
+
+int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, const std::filesystem::path& dir,
+                       std::ostream& out, std::ostream& err) {
+  std::optional<dds::DomainLease> lease;
+  int domain = 0;
+  if (s.transport.domain_id) {
+    domain = static_cast<int>(*s.transport.domain_id);
+  } else {
+    lease.emplace(dds::DomainLease::acquire());
+    domain = lease->domain_id();
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::set<msg::NodeId> launch_set = nodes::launch_nodes(s);
+  const std::vector<msg::NodeId> ids(launch_set.begin(), launch_set.end());
+  // Stale outputs must not pass for this run's.
+  std::filesystem::remove(dir / "summary.json");
+  std::filesystem::remove(dir / "trajectory.csv");
+  const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir,
+                                      {"--scenario", std::filesystem::absolute(o.scenario_path).string(), "--domain",
+                                       std::to_string(domain), "--out", std::filesystem::absolute(dir).string()},
+                                      domain, err);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
+  for (const ChildReport& c : run.children)
+    nodes.push_back({{"name", msg::node_name(c.node)}, {"pid", c.pid}, {"status", c.status_text()}});
+  if (!run.completed || !std::filesystem::exists(dir / "summary.json")) {
+    err << "run failed: " << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n";
+    return 1;
+  }
+  const std::string summary = full_summary(read_text(dir / "summary.json"), "dds", nodes);
+  write_text(dir / "summary.json", summary);
+  write_text(dir / "scenario.yaml", scenario::dump_scenario(s));
+  const nodes::RunSummary r = nodes::parse_summary_json(summary);
+  out << result_table(s, r, "dds, domain " + std::to_string(domain));
+  out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string() << "   wall "
+      << wall_s << " s\n";
+  return r.result.status == msg::RunStatus::Completed ? 0 : 1;
+}
+
 }  // namespace
 
 int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
   scenario::Scenario s;
   try {
-    s = scenario::load_scenario(o.scenario_path);
-    nodes::make_tracker_config(s);
+    s = nodes::load_run_scenario(o.scenario_path);
   } catch (const scenario::ScenarioError& e) {
     err << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    err << o.scenario_path << ": " << e.what() << "\n";
+    err << e.what() << "\n";
     return 2;
   }
   const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path(s.output.dir) : std::filesystem::path(o.out_dir);
@@ -58,6 +114,7 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
   try {
     if (o.in_process) {
       const InProcessRun r = run_in_process(s);
+      write_text(dir / "scenario.yaml", scenario::dump_scenario(s));
       write_text(dir / "trajectory.csv", r.trajectory_csv);
       nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
       for (const char* n : {"environment", "navigation", "trajectory_update", "drag_tracking"})
@@ -68,8 +125,7 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
           << "   wall " << r.summary.wall_s << " s\n";
       return r.summary.result.status == msg::RunStatus::Completed ? 0 : 1;
     }
-    err << "distributed launch: not built yet\n";
-    return 1;
+    return launch_distributed(o, s, dir, out, err);
   } catch (const std::exception& e) {
     err << "run failed: " << e.what() << "\n";
     return 1;

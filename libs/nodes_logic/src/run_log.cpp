@@ -83,4 +83,29 @@ std::string summary_json(const RunSummary& s) {
   return j.dump(2) + "\n";
 }
 
+RunSummary parse_summary_json(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  RunSummary s;
+  s.scenario = j.at("scenario").get<std::string>();
+  s.result.status = j.at("status") == "completed" ? msg::RunStatus::Completed : msg::RunStatus::Failed;
+  s.result.message = j.at("message").get<std::string>();
+  const auto& t = j.at("terminal");
+  s.result.time_s = t.at("time_s");
+  s.result.altitude_m = t.at("altitude_m");
+  s.result.longitude_rad = t.at("longitude_deg").get<double>() / kRad;
+  s.result.latitude_rad = t.at("latitude_deg").get<double>() / kRad;
+  s.result.velocity_mps = t.at("velocity_mps");
+  s.result.dynamic_pressure_pa = t.at("dynamic_pressure_pa");
+  const auto& m = j.at("miss");
+  s.miss = {m.at("horizontal_km"), m.at("downrange_km"), m.at("crossrange_km"), m.at("altitude_km")};
+  const auto& p = j.at("peaks");
+  s.peaks = {p.at("heat_flux_kw_m2"), p.at("dynamic_pressure_kpa"), p.at("load_factor_g")};
+  const auto& g = j.at("guidance");
+  s.ticks = g.at("ticks");
+  s.result.ticks = s.ticks;
+  s.reversals = g.at("reversals");
+  s.references = g.at("references");
+  return s;
+}
+
 }  // namespace gnc::nodes

@@ -44,7 +44,7 @@ guidance::DragTrackerConfig make_tracker_config(const scenario::Scenario& s) {
   c.target_latitude_rad = s.target.latitude_deg * kDeg;
   for (const auto& [name, value] : s.guidance.tracking.parameters) {
     const auto it = setters().find(name);
-    if (it == setters().end()) throw std::invalid_argument("guidance.tracking." + name + ": unknown drag-tracker parameter");
+    if (it == setters().end()) throw std::invalid_argument("guidance.tracking.parameters." + name + ": unknown drag-tracker parameter");
     it->second(c, value);
   }
   const char* bad = guidance::check_config(c);

@@ -51,5 +51,7 @@ class RunLog {
 
 // summary.json text (without transport and nodes: the launcher adds them).
 std::string summary_json(const RunSummary& s);
+// The inverse, for the fields summary_json writes (throws on malformed text).
+RunSummary parse_summary_json(const std::string& text);
 
 }  // namespace gnc::nodes

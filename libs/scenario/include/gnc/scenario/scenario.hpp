@@ -123,11 +123,12 @@ struct Navigation {
   Ekf ekf;
 };
 
-// Bank-angle PID loop: bank acceleration = kp e + ki int(e) + kd de/dt (e in rad), limited.
+// Bank-angle loop (gnc/sim/attitude_loop.hpp): rate demand from kp e + ki int(e), bank
+// acceleration kd (rate demand - rate), both smoothly limited.
 struct Attitude {
-  double kp = 2.0;  // 1/s^2
-  double ki = 0.0;  // 1/s^3
-  double kd = 1.5;  // 1/s
+  double kp = 1.0;  // 1/s
+  double ki = 0.0;  // 1/s^2
+  double kd = 4.0;  // 1/s
   double max_rate_deg_s = 15.0;
   double max_accel_deg_s2 = 5.0;
   double initial_bank_deg = 0.0;

@@ -1,0 +1,37 @@
+// Starts the node executables of a launch as child processes and supervises them: a node that
+// dies ends the run with a message naming it and its exit status, the other children are
+// ended (SIGTERM, then SIGKILL), and stale shared-memory files of the domain are removed.
+// Children also get PR_SET_PDEATHSIG, so none outlives a killed launcher.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "gnc/msg/messages.hpp"
+
+namespace gnc::launch {
+
+struct ChildReport {
+  msg::NodeId node;
+  std::string executable;
+  int pid = 0;
+  int exit_code = -1;   // when exited normally
+  int signal = 0;       // when killed by a signal
+  std::string status_text() const;  // "exit 0", "killed by signal 9 (Killed)"
+};
+
+struct SupervisedRun {
+  bool completed = false;  // the environment exited 0 and no node failed
+  std::string message;     // why not, naming the node
+  std::vector<ChildReport> children;
+};
+
+// bin_dir holds the node executables; args are appended to each (--scenario, --domain, --out).
+SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
+                        const std::vector<std::string>& args, int domain_id, std::ostream& err);
+
+// gnc-environment, gnc-navigation, ...
+std::string node_executable(msg::NodeId id);
+
+}  // namespace gnc::launch

@@ -1,0 +1,116 @@
+#include "gnc/launch/node_process.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "gnc/dds/dds_bus.hpp"
+#include "gnc/nodes/environment_node.hpp"
+#include "gnc/nodes/node_factory.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+#include "gnc/nodes/topology.hpp"
+#include "gnc/scenario/scenario_error.hpp"
+
+namespace gnc::launch {
+
+namespace {
+
+// GNC_FAULT=<kill|stop>:<node name>@<N>: the signal to raise after N dispatched messages.
+struct Fault {
+  long after = -1;
+  int signal = 0;
+};
+
+Fault fault_for(msg::NodeId id) {
+  const char* f = std::getenv("GNC_FAULT");
+  if (!f) return {};
+  const std::string s(f);
+  const auto colon = s.find(':'), at = s.find('@');
+  if (colon == std::string::npos || at == std::string::npos || at < colon) return {};
+  if (s.substr(colon + 1, at - colon - 1) != msg::node_name(id)) return {};
+  const std::string kind = s.substr(0, colon);
+  return {std::atol(s.c_str() + at + 1), kind == "kill" ? SIGKILL : kind == "stop" ? SIGSTOP : 0};
+}
+
+dds::DdsConfig dds_config(const scenario::Scenario& s, int domain) {
+  dds::DdsConfig c;
+  c.domain_id = domain;
+  c.interfaces = s.transport.interfaces;
+  c.peers = s.transport.peers;
+  c.timeout_s = s.transport.timeout_s;
+  return c;
+}
+
+}  // namespace
+
+int node_process_main(msg::NodeId id, int argc, char** argv) {
+  const std::string name = msg::node_name(id);
+  CLI::App app{"gnc " + name + " node (started by gnc launch)"};
+  std::string scenario_path, out_dir = ".";
+  int domain = -1;
+  app.add_option("--scenario", scenario_path, "Scenario YAML")->required();
+  app.add_option("--domain", domain, "DDS domain id")->required();
+  app.add_option("--out", out_dir, "Output folder");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  scenario::Scenario s;
+  try {
+    s = nodes::load_run_scenario(scenario_path);
+  } catch (const std::exception& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return 2;
+  }
+  const std::string prefix = name + ": ";
+  try {
+    dds::DdsBus bus(dds_config(s, domain), "gnc-" + name);
+    std::unique_ptr<nodes::Node> node = nodes::make_node(id, s, bus);
+    const std::set<msg::NodeId> launch = nodes::launch_nodes(s);
+    for (int i = 0; i < msg::kTopicCount; ++i)
+      if (nodes::publishers(static_cast<msg::Topic>(i)).count(id)) bus.advertise(static_cast<msg::Topic>(i));
+    const auto discovery_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(s.transport.timeout_s);
+    for (const nodes::EndpointNeed& n : nodes::endpoint_needs(id, launch)) {
+      auto matched = [&] { return n.writer ? bus.matched_readers(n.topic) : bus.matched_writers(n.topic); };
+      while (matched() < n.remote && std::chrono::steady_clock::now() < discovery_deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (matched() < n.remote) {
+        std::cerr << prefix << "discovery timed out: " << msg::topic_name(n.topic) << " "
+                  << (n.writer ? "writer" : "reader") << " matched with fewer than " << n.remote
+                  << " remote endpoints after " << s.transport.timeout_s << " s\n";
+        return 3;
+      }
+    }
+    node->start();
+    const Fault fault = fault_for(id);
+    long dispatched = 0;
+    while (!node->finished()) {
+      if (!bus.poll(s.transport.timeout_s)) {
+        const std::string what = "no input for " + std::to_string(s.transport.timeout_s) + " s, waiting for " + node->waiting_for();
+        std::cerr << prefix << what << "\n";
+        bus.publish(msg::NodeStatus{id, msg::NodeState::Failed, 0, 0, what});
+        return 3;
+      }
+      if (++dispatched == fault.after && fault.signal) std::raise(fault.signal);
+    }
+    while (bus.poll(0.0)) {
+    }
+    if (id == msg::NodeId::Environment) {
+      const auto& env = static_cast<const nodes::EnvironmentNode&>(*node);
+      env.write_outputs(out_dir);
+      return env.result().status == msg::RunStatus::Completed ? 0 : 1;
+    }
+    return node->failure().empty() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << prefix << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace gnc::launch

@@ -1,0 +1,158 @@
+#include "gnc/launch/supervisor.hpp"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+#include "gnc/dds/shm_clean.hpp"
+
+namespace gnc::launch {
+
+namespace {
+
+std::atomic<int> g_interrupt{0};
+extern "C" void on_interrupt(int sig) { g_interrupt = sig; }
+
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args) {
+  std::vector<std::string> argv_s{exe};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+    ::execv(exe.c_str(), argv.data());
+    std::fprintf(stderr, "cannot start %s: %s\n", exe.c_str(), std::strerror(errno));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Ends every child still running: SIGTERM, then SIGKILL after the grace period.
+void end_children(std::vector<ChildReport>& children, std::vector<bool>& running, double grace_s) {
+  for (std::size_t i = 0; i < children.size(); ++i)
+    if (running[i]) ::kill(children[i].pid, SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
+  for (;;) {
+    bool any = false;
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      if (!running[i]) continue;
+      int st = 0;
+      if (::waitpid(children[i].pid, &st, WNOHANG) == children[i].pid) {
+        running[i] = false;
+        if (WIFEXITED(st)) children[i].exit_code = WEXITSTATUS(st);
+        if (WIFSIGNALED(st)) children[i].signal = WTERMSIG(st);
+      } else {
+        any = true;
+      }
+    }
+    if (!any) return;
+    if (std::chrono::steady_clock::now() > deadline) {
+      for (std::size_t i = 0; i < children.size(); ++i)
+        if (running[i]) ::kill(children[i].pid, SIGKILL);
+      for (std::size_t i = 0; i < children.size(); ++i) {
+        if (!running[i]) continue;
+        int st = 0;
+        ::waitpid(children[i].pid, &st, 0);
+        running[i] = false;
+        if (WIFSIGNALED(st)) children[i].signal = WTERMSIG(st);
+      }
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace
+
+std::string ChildReport::status_text() const {
+  if (signal) return "killed by signal " + std::to_string(signal) + " (" + ::strsignal(signal) + ")";
+  return "exit " + std::to_string(exit_code);
+}
+
+std::string node_executable(msg::NodeId id) {
+  std::string n = std::string("gnc-") + msg::node_name(id);
+  for (char& c : n)
+    if (c == '_') c = '-';
+  return n;
+}
+
+SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
+                        const std::vector<std::string>& args, int domain_id, std::ostream& err) {
+  SupervisedRun run;
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  struct sigaction old_int {}, old_term {};
+  ::sigaction(SIGINT, &sa, &old_int);
+  ::sigaction(SIGTERM, &sa, &old_term);
+  g_interrupt = 0;
+  std::vector<bool> running;
+  for (msg::NodeId id : nodes) {
+    ChildReport c;
+    c.node = id;
+    c.executable = bin_dir + "/" + node_executable(id);
+    if (::access(c.executable.c_str(), X_OK) != 0) {
+      run.message = "node executable missing: " + c.executable;
+      end_children(run.children, running, 2.0);
+      return run;
+    }
+    c.pid = spawn(c.executable, args);
+    run.children.push_back(c);
+    running.push_back(true);
+  }
+  std::size_t left = run.children.size();
+  bool environment_done = false;
+  while (left > 0) {
+    if (g_interrupt) {
+      run.message = std::string("interrupted by ") + ::strsignal(g_interrupt);
+      break;
+    }
+    int st = 0;
+    const pid_t pid = ::waitpid(-1, &st, WNOHANG);
+    if (pid <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
+    for (std::size_t i = 0; i < run.children.size(); ++i) {
+      ChildReport& c = run.children[i];
+      if (c.pid != pid || !running[i]) continue;
+      running[i] = false;
+      --left;
+      if (WIFEXITED(st)) c.exit_code = WEXITSTATUS(st);
+      if (WIFSIGNALED(st)) c.signal = WTERMSIG(st);
+      const bool ok = c.signal == 0 && c.exit_code == 0;
+      if (c.node == msg::NodeId::Environment) environment_done = ok;
+      if (!ok && run.message.empty())
+        run.message = std::string("node ") + msg::node_name(c.node) + " (pid " + std::to_string(c.pid) + ") " + c.status_text();
+    }
+    if (!run.message.empty()) break;
+  }
+  // After a failure, or once the environment has finished, the rest get a grace period.
+  end_children(run.children, running, run.message.empty() ? 10.0 : 2.0);
+  for (const ChildReport& c : run.children)
+    if ((c.signal || c.exit_code != 0) && run.message.empty())
+      run.message = std::string("node ") + msg::node_name(c.node) + " (pid " + std::to_string(c.pid) + ") " + c.status_text();
+  run.completed = environment_done && run.message.empty();
+  const dds::ShmCleanReport shm = dds::clean_stale_shm(domain_id);
+  if (shm.segments_removed + shm.ports_removed > 0)
+    err << "removed " << shm.segments_removed << " stale shared-memory segments and " << shm.ports_removed
+        << " ports of domain " << domain_id << "\n";
+  ::sigaction(SIGINT, &old_int, nullptr);
+  ::sigaction(SIGTERM, &old_term, nullptr);
+  return run;
+}
+
+}  // namespace gnc::launch

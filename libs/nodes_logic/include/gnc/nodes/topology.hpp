@@ -1,0 +1,24 @@
+// Who publishes and who subscribes to each topic (docs/architecture.md). A node process uses
+// it to know how many remote endpoints it must have matched before it reports Ready.
+#pragma once
+
+#include <set>
+#include <vector>
+
+#include "gnc/msg/messages.hpp"
+
+namespace gnc::nodes {
+
+const std::set<msg::NodeId>& publishers(msg::Topic t);
+const std::set<msg::NodeId>& subscribers(msg::Topic t);
+
+struct EndpointNeed {
+  msg::Topic topic;
+  int remote;  // remote endpoints to be matched
+  bool writer; // true: this node's writer (remote readers); false: its reader (remote writers)
+};
+
+// What `node` must have matched before it is Ready, among the nodes of `launch`.
+std::vector<EndpointNeed> endpoint_needs(msg::NodeId node, const std::set<msg::NodeId>& launch);
+
+}  // namespace gnc::nodes

@@ -1,0 +1,22 @@
+#include "gnc/nodes/run_scenario.hpp"
+
+#include <stdexcept>
+
+#include "gnc/nodes/tracker_config_factory.hpp"
+#include "gnc/scenario/load.hpp"
+
+namespace gnc::nodes {
+
+scenario::Scenario load_run_scenario(const std::string& path) {
+  scenario::LoadOptions options;
+  options.tracking_parameter_names = tracking_parameter_names();
+  scenario::Scenario s = scenario::load_scenario(path, options);
+  try {
+    make_tracker_config(s);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return s;
+}
+
+}  // namespace gnc::nodes

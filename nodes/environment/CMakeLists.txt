@@ -1,0 +1,2 @@
+add_executable(gnc-environment main.cpp)
+target_link_libraries(gnc-environment PRIVATE gnc_launch)
