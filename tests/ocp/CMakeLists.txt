@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gnc_ocp_tests dual_test.cpp derivatives_test.cpp scaling_test.cpp ipopt_solver_test.cpp
-               sensitivity_analysis_test.cpp rocket_car_test.cpp models_ad_test.cpp)
+               sensitivity_analysis_test.cpp rocket_car_test.cpp models_ad_test.cpp
+               path_constraint_test.cpp)
 target_link_libraries(gnc_ocp_tests PRIVATE gnc_ocp gnc_rocket_car GTest::gtest_main)
 gtest_discover_tests(gnc_ocp_tests)
 if(TARGET gnc)
