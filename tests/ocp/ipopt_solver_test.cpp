@@ -85,3 +85,24 @@ TEST(IpoptSolver, IgnoresIpoptOptInTheWorkingDirectory) {
   rmdir(tmpl);
   EXPECT_TRUE(s.success) << s.status_name;
 }
+
+TEST(IpoptSolver, AppendixFScalingGivesTheSameSolution) {
+  const Eigen::VectorXd p = rocket_car::nominal_parameters();
+  rocket_car::Nlp plain = nlp(31, 30, p), scaled = nlp(31, 30, p);
+  Eigen::MatrixXd U(31, 1);
+  for (int i = 0; i < 31; ++i) U(i, 0) = 0.8 - 1.6 * i / 30.0;  // a non-zero start for the factors
+  const Eigen::Vector2d x0(p[rocket_car::kRs], p[rocket_car::kVs]);
+  plain.set_start_from_controls(U, x0, p[rocket_car::kTd]);
+  scaled.set_start_from_controls(U, x0, p[rocket_car::kTd]);
+  scaled.enable_scaling(1.0);
+  double alpha = 0;
+  Eigen::VectorXd a, b;
+  ASSERT_TRUE(scaled.scaling(alpha, a, b));
+  EXPECT_FALSE(plain.scaling(alpha, a, b));
+  ocp::SolverOptions o = rocket_car::study_solver_options();
+  o.use_scaling = true;
+  const ocp::NlpSolution s1 = ocp::solve(plain, o), s2 = ocp::solve(scaled, o);
+  ASSERT_TRUE(s1.success && s2.success) << s1.status_name << " " << s2.status_name;
+  EXPECT_LT((s1.z - s2.z).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((s1.lambda - s2.lambda).cwiseAbs().maxCoeff(), 1e-8);  // multipliers are unscaled
+}
