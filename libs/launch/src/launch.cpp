@@ -78,7 +78,8 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   for (const ChildReport& c : run.children)
     nodes.push_back({{"name", msg::node_name(c.node)}, {"pid", c.pid}, {"status", c.status_text()}});
   if (!run.completed || !std::filesystem::exists(dir / "summary.json")) {
-    err << "run failed: " << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n";
+    err << "run failed (dds, domain " << domain << "): "
+        << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n";
     return 1;
   }
   const std::string summary = full_summary(read_text(dir / "summary.json"), "dds", nodes);

@@ -1,9 +1,12 @@
 #include "gnc/launch/node_process.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -19,6 +22,9 @@
 namespace gnc::launch {
 
 namespace {
+
+std::atomic<int> g_stop_signal{0};
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
 // GNC_FAULT=<kill|stop>:<node name>@<N>: the signal to raise after N dispatched messages.
 struct Fault {
@@ -90,13 +96,28 @@ int node_process_main(msg::NodeId id, int argc, char** argv) {
     node->start();
     const Fault fault = fault_for(id);
     long dispatched = 0;
+    // SIGTERM/SIGINT end the node through the normal return path, so that the bus's
+    // destructor removes its shared-memory files.
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    ::sigaction(SIGTERM, &sa, nullptr);
+    ::sigaction(SIGINT, &sa, nullptr);
+    auto last_input = std::chrono::steady_clock::now();
     while (!node->finished()) {
-      if (!bus.poll(s.transport.timeout_s)) {
-        const std::string what = "no input for " + std::to_string(s.transport.timeout_s) + " s, waiting for " + node->waiting_for();
+      if (g_stop_signal) {
+        std::cerr << prefix << "stopped by " << ::strsignal(g_stop_signal) << " while waiting for " << node->waiting_for() << "\n";
+        return 1;
+      }
+      if (!bus.poll(0.1)) {
+        if (std::chrono::steady_clock::now() - last_input < std::chrono::duration<double>(s.transport.timeout_s)) continue;
+        std::ostringstream what_s;
+        what_s << "no input for " << s.transport.timeout_s << " s, waiting for " << node->waiting_for();
+        const std::string what = what_s.str();
         std::cerr << prefix << what << "\n";
         bus.publish(msg::NodeStatus{id, msg::NodeState::Failed, 0, 0, what});
         return 3;
       }
+      last_input = std::chrono::steady_clock::now();
       if (++dispatched == fault.after && fault.signal) std::raise(fault.signal);
     }
     while (bus.poll(0.0)) {

@@ -130,10 +130,11 @@ std::string EnvironmentNode::waiting_for() const {
   }
   const uint32_t k = sim_.tick();
   std::string what;
-  if (!nav_) what += "NavEstimate";
-  if (!command_ && peers_.count(msg::NodeId::DragTracking)) what += std::string(what.empty() ? "" : ", ") + "BankCommand";
+  if (!nav_) what += "NavEstimate from navigation";
+  if (!command_ && peers_.count(msg::NodeId::DragTracking))
+    what += std::string(what.empty() ? "" : ", ") + "BankCommand from drag_tracking";
   if (is_trajectory_tick(k) && !trajectory_status_.count(k))
-    what += std::string(what.empty() ? "" : ", ") + "trajectory-update status";
+    what += std::string(what.empty() ? "" : ", ") + "NodeStatus from trajectory_update";
   return what + " for tick " + std::to_string(k);
 }
 
