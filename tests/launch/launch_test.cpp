@@ -131,7 +131,7 @@ TEST(Launch, KilledNodeEndsTheRunNamingIt) {
   EXPECT_NE(r.err.find("killed by signal 9"), std::string::npos) << r.err;
   const int domain = domain_in(r.err);
   ASSERT_GE(domain, 0) << r.err;
-  EXPECT_TRUE(shm_files_of_domain(domain).empty());
+  for (const std::string& f : shm_files_of_domain(domain)) ADD_FAILURE() << "left in /dev/shm: " << f;
   // No orphans: nothing of this launch's domain runs any more.
   const Result ps = run("pgrep -f -- '--domain " + std::to_string(domain) + "( |$)' >&2");
   EXPECT_TRUE(ps.err.empty()) << "still running: " << ps.err;
@@ -143,7 +143,8 @@ TEST(Launch, NodeThatStopsAnsweringEndsTheRun) {
   const fs::path out = fresh_dir("stalled");
   const Result r = run("GNC_FAULT=stop:navigation@300 " + gnc() + " launch " + yaml.string() + " --out " + out.string());
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find("waiting for NavEstimate from navigation"), std::string::npos) << r.err;
+  // Whichever starved node times out first names the silent one.
+  EXPECT_NE(r.err.find("NavEstimate from navigation"), std::string::npos) << r.err;
   const int domain = domain_in(r.err);
   ASSERT_GE(domain, 0) << r.err;
   const Result ps = run("pgrep -f -- '--domain " + std::to_string(domain) + "( |$)' >&2");

@@ -18,7 +18,8 @@ TEST(AttitudeLoop, LinearForSmallErrors) {
   AttitudeLoopConfig c;
   const double e = 1e-6, rate = 2e-7;
   const AttitudeRates r = attitude_rates(c, e, 0.0, rate, 0.0);
-  EXPECT_NEAR(r.bank_accel, c.kd * (c.kp * e - rate), 1e-15);
+  // tanh(x) = x (1 - x^2/3 + ...): relative deviation below 1e-9 at these amplitudes.
+  EXPECT_NEAR(r.bank_accel, c.kd * (c.kp * e - rate), 1e-9 * std::fabs(r.bank_accel));
   EXPECT_DOUBLE_EQ(r.bank_rate, rate);
   EXPECT_DOUBLE_EQ(r.error, e);
 }

@@ -85,4 +85,23 @@ ShmCleanReport clean_stale_shm(std::optional<int> domain_id, const std::string& 
   return report;
 }
 
+int remove_domain_ports(int domain_id, const std::string& shm_dir) {
+  int removed = 0;
+  const std::string port_prefix = "fastrtps_port";
+  for (const std::string& name : list_dir(shm_dir)) {
+    // fastrtps_port<N>, fastrtps_port<N>_el, sem.fastrtps_port<N>_mutex
+    const std::size_t at = name.find(port_prefix);
+    if (at != 0 && !(at == 4 && name.rfind("sem.", 0) == 0)) continue;
+    std::size_t end = at + port_prefix.size();
+    while (end < name.size() && std::isdigit(static_cast<unsigned char>(name[end]))) ++end;
+    const std::string digits = name.substr(at + port_prefix.size(), end - at - port_prefix.size());
+    const std::string rest = name.substr(end);
+    if (digits.empty() || digits.size() > 5 || !(rest.empty() || rest == "_el" || rest == "_mutex")) continue;
+    const long port = std::stol(digits);
+    if (port < 7400 + 250L * domain_id || port >= 7400 + 250L * (domain_id + 1)) continue;
+    if (std::remove((shm_dir + "/" + name).c_str()) == 0) ++removed;
+  }
+  return removed;
+}
+
 }  // namespace gnc::dds

@@ -72,7 +72,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir,
                                       {"--scenario", std::filesystem::absolute(o.scenario_path).string(), "--domain",
                                        std::to_string(domain), "--out", std::filesystem::absolute(dir).string()},
-                                      domain, err);
+                                      domain, lease.has_value(), err);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
   for (const ChildReport& c : run.children)

@@ -80,6 +80,7 @@ void end_children(std::vector<ChildReport>& children, std::vector<bool>& running
 
 std::string ChildReport::status_text() const {
   if (signal) return "killed by signal " + std::to_string(signal) + " (" + ::strsignal(signal) + ")";
+  if (exit_code == 3) return "exit 3 (an input did not arrive in time: see the node's message)";
   return "exit " + std::to_string(exit_code);
 }
 
@@ -91,7 +92,8 @@ std::string node_executable(msg::NodeId id) {
 }
 
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
-                        const std::vector<std::string>& args, int domain_id, std::ostream& err) {
+                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain,
+                        std::ostream& err) {
   SupervisedRun run;
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
@@ -147,9 +149,10 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
       run.message = std::string("node ") + msg::node_name(c.node) + " (pid " + std::to_string(c.pid) + ") " + c.status_text();
   run.completed = environment_done && run.message.empty();
   const dds::ShmCleanReport shm = dds::clean_stale_shm(domain_id);
-  if (shm.segments_removed + shm.ports_removed > 0)
-    err << "removed " << shm.segments_removed << " stale shared-memory segments and " << shm.ports_removed
-        << " ports of domain " << domain_id << "\n";
+  const int ports = exclusive_domain ? dds::remove_domain_ports(domain_id) : 0;
+  if (shm.segments_removed + shm.ports_removed + ports > 0)
+    err << "removed " << shm.segments_removed << " stale shared-memory segments and " << shm.ports_removed + ports
+        << " port files of domain " << domain_id << "\n";
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
   return run;

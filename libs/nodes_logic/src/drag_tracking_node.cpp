@@ -75,9 +75,9 @@ void DragTrackingNode::try_command() {
 
 std::string DragTrackingNode::waiting_for() const {
   std::string what;
-  if (!tick_) what = "Tick";
-  if (!nav_) what += std::string(what.empty() ? "" : ", ") + "NavEstimate";
-  if (tick_ && nav_) what = "ReferenceTrajectory up to seq " + std::to_string(tick_->refs_published);
+  if (!tick_) what = "Tick from environment";
+  if (!nav_) what += std::string(what.empty() ? "" : ", ") + "NavEstimate from navigation";
+  if (tick_ && nav_) what = "ReferenceTrajectory up to seq " + std::to_string(tick_->refs_published) + " from trajectory_update";
   return what + " for tick " + std::to_string(next_tick_);
 }
 

@@ -77,6 +77,7 @@ void NavigationNode::try_estimate() {
 std::string NavigationNode::waiting_for() const {
   std::string what = !truth_ ? "TruthState" : "";
   if (!imu_) what += std::string(what.empty() ? "" : ", ") + "ImuSample";
+  what += " from environment";
   return what + " for tick " + std::to_string(next_tick_);
 }
 

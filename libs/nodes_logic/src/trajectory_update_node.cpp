@@ -31,7 +31,7 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
 }
 
 std::string TrajectoryUpdateNode::waiting_for() const {
-  return "NavEstimate for tick " + std::to_string(next_update_tick_);
+  return "NavEstimate from navigation for tick " + std::to_string(next_update_tick_);
 }
 
 }  // namespace gnc::nodes

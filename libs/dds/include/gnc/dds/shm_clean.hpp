@@ -21,4 +21,10 @@ struct ShmCleanReport {
 ShmCleanReport clean_stale_shm(std::optional<int> domain_id = std::nullopt,
                                const std::string& shm_dir = "/dev/shm");
 
+// Removes every shared-memory port file of a domain (port, its _el lock and its semaphore),
+// in use or not: only for a domain this process holds exclusively (a DomainLease) after all its
+// participants have ended. A port whose owner died can be left without its _el file by the
+// processes that wrote to it, which clean_stale_shm cannot judge. Returns the files removed.
+int remove_domain_ports(int domain_id, const std::string& shm_dir = "/dev/shm");
+
 }  // namespace gnc::dds

@@ -28,8 +28,11 @@ struct SupervisedRun {
 };
 
 // bin_dir holds the node executables; args are appended to each (--scenario, --domain, --out).
+// exclusive_domain: the launch holds the domain alone (a lease), so all its shared-memory port
+// files can be removed at the end.
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
-                        const std::vector<std::string>& args, int domain_id, std::ostream& err);
+                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain,
+                        std::ostream& err);
 
 // gnc-environment, gnc-navigation, ...
 std::string node_executable(msg::NodeId id);
