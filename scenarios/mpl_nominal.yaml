@@ -56,8 +56,8 @@ guidance:
 
 simulation:
   rate_hz: 10
-  rtol: 1.0e-10
-  atol: 1.0e-8
+  rtol: 1.0e-12
+  atol: 1.0e-10
   realtime_factor: 0   # as fast as possible
 
 transport:

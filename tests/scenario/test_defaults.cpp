@@ -66,8 +66,8 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.guidance.tracking.rate_hz, 10.0);
   EXPECT_TRUE(s.guidance.tracking.parameters.empty());
   EXPECT_EQ(s.simulation.rate_hz, 10.0);
-  EXPECT_EQ(s.simulation.rtol, 1e-10);
-  EXPECT_EQ(s.simulation.atol, 1e-8);
+  EXPECT_EQ(s.simulation.rtol, 1e-12);
+  EXPECT_EQ(s.simulation.atol, 1e-10);
   EXPECT_EQ(s.simulation.realtime_factor, 0.0);
   EXPECT_FALSE(s.transport.domain_id.has_value());
   EXPECT_TRUE(s.transport.interfaces.empty());

@@ -169,8 +169,8 @@ struct Guidance {
 
 struct Simulation {
   double rate_hz = 10.0;  // lockstep step = 1 / rate_hz
-  double rtol = 1e-10;
-  double atol = 1e-8;
+  double rtol = 1e-12;  // CVODE relative tolerance (docs/simulation.md: converged)
+  double atol = 1e-10;  // absolute tolerance, scaled per state (docs/simulation.md)
   double realtime_factor = 0.0;  // simulated s per wall-clock s; 0 = as fast as possible
 };
 

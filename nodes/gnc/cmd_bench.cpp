@@ -1,0 +1,34 @@
+// gnc bench launch [SCENARIO] [--repeat N] [--json]
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "gnc/launch/launch_benchmark.hpp"
+#include "registry.hpp"
+
+namespace {
+gnc::cli::Registrar reg{"bench", [](CLI::App& app, int& rc) {
+  CLI::App* bench = app.add_subcommand("bench", "Print performance figures");
+  bench->require_subcommand(1);
+  struct Opts {
+    std::string scenario = "scenarios/mpl_nominal.yaml";
+    int repeat = 3;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* l = bench->add_subcommand("launch", "Dynamics evaluations per second; nominal wall time in process and distributed");
+  l->add_option("scenario", o->scenario, "Scenario YAML (default scenarios/mpl_nominal.yaml)");
+  l->add_option("--repeat", o->repeat, "Runs of each kind (median reported)")->check(CLI::Range(1, 100));
+  l->add_flag("--json", o->json, "JSON output");
+  l->callback([o, &rc] {
+    try {
+      const gnc::launch::LaunchBenchmark b = gnc::launch::benchmark_launch(o->scenario, o->repeat);
+      std::cout << (o->json ? gnc::launch::to_json(b) : gnc::launch::to_text(b));
+      rc = 0;
+    } catch (const std::exception& e) {
+      std::cerr << "bench launch: " << e.what() << "\n";
+      rc = 1;
+    }
+  });
+}};
+}  // namespace
