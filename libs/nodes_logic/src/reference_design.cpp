@@ -14,6 +14,7 @@
 #include "gnc/scenario/derived.hpp"
 #include "gnc/sim/attitude_loop.hpp"
 #include "gnc/sim/environment_simulation.hpp"
+#include "gnc/sim/truth_rates.hpp"
 
 namespace gnc::nodes {
 
@@ -21,7 +22,7 @@ namespace {
 constexpr double kDeg = models::kDegToRad;
 constexpr double kSampleEvery_s = 1.0;
 
-using Ext = Eigen::Matrix<double, 9, 1>;  // 6 translational states, bank, bank rate, error integral
+using Ext = sim::SimState;
 }  // namespace
 
 DesignFlight fly_design(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral,
@@ -38,24 +39,15 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::DragTracker
   nominal.perturbations = scenario::Perturbations{};
   Ext x = Ext::Zero();
   x.head<6>() = sim::entry_state(nominal);
-  x[6] = s.attitude.initial_bank_deg * kDeg;
+  x[sim::kBank] = s.attitude.initial_bank_deg * kDeg;
   const double e0 = models::specific_energy(energy_planet, x[0], x[3]);
   const double ef = scenario::stop_energy_jkg(s);
   const double dt = scenario::step_s(s);
   guidance::BankSignLogic sign_logic;
-  double bank_cmd = x[6];
+  double bank_cmd = x[sim::kBank];
 
-  auto rates = [&](const Ext& y) {
-    const models::StateVector<double> xs = y.head<6>();
-    const models::AeroState<double> a = models::aero_state(m, xs, models::Vector3<double>(models::Vector3<double>::Zero()));
-    Ext d;
-    d.head<6>() = models::time_rates_from_aero(m.planet, xs, models::aero_acceleration_ned(a.v_air, a.drag, a.lift, y[6]));
-    const sim::AttitudeRates r = sim::attitude_rates(att, bank_cmd, y[6], y[7], y[8]);
-    d[6] = r.bank_rate;
-    d[7] = r.bank_accel;
-    d[8] = r.error;
-    return d;
-  };
+  const models::Vector3<double> calm = models::Vector3<double>::Zero();
+  auto rates = [&](const Ext& y) { return sim::truth_rates(m, calm, att, bank_cmd, y); };
 
   DesignFlight out;
   msg::ReferenceTrajectory& ref = out.samples;
@@ -86,18 +78,18 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::DragTracker
     bank_cmd = sign * mag;
     if (record && t - last_sample_t >= kSampleEvery_s - 1e-9 && e < last_sample_e) {
       const models::StateVector<double> xs = x.head<6>();
-      const models::AeroState<double> a = models::aero_state(m, xs, models::Vector3<double>(models::Vector3<double>::Zero()));
+      const models::AeroState<double> a = models::aero_state(m, xs, calm);
       ref.time_s.push_back(t);
       ref.energy_jkg.push_back(e);
       ref.drag_mps2.push_back(a.drag);
-      ref.lod_vertical.push_back(a.lift / a.drag * std::cos(x[6]));
+      ref.lod_vertical.push_back(a.lift / a.drag * std::cos(x[sim::kBank]));
       ref.altitude_m.push_back(x[0]);
       ref.longitude_rad.push_back(x[1]);
       ref.latitude_rad.push_back(x[2]);
       ref.velocity_mps.push_back(x[3]);
       ref.flight_path_rad.push_back(x[4]);
       ref.heading_rad.push_back(x[5]);
-      ref.bank_rad.push_back(sim::wrap_angle(x[6]));
+      ref.bank_rad.push_back(sim::wrap_angle(x[sim::kBank]));
       last_sample_t = t;
       last_sample_e = e;
     }

@@ -116,15 +116,8 @@ EnvironmentSimulation::EnvironmentSimulation(const scenario::Scenario& s)
 }
 
 void EnvironmentSimulation::rhs(const Eigen::VectorXd& x, Eigen::VectorXd& dx) const {
-  const models::StateVector<double> xs = x.head<6>();
-  const models::AeroState<double> a = models::aero_state(model_, xs, wind_.at(xs[models::kH]));
-  const models::Vector3<double> f = models::aero_acceleration_ned(a.v_air, a.drag, a.lift, x[kBank]);
-  dx.resize(kSimStateSize);
-  dx.head<6>() = models::time_rates_from_aero(model_.planet, xs, f);  // (2.15, 2.17)
-  const AttitudeRates r = attitude_rates(attitude_, bank_cmd_, x[kBank], x[kBankRate], x[kBankErrorIntegral]);
-  dx[kBank] = r.bank_rate;
-  dx[kBankRate] = r.bank_accel;
-  dx[kBankErrorIntegral] = r.error;
+  const SimState xs = x;
+  dx = truth_rates(model_, wind_.at(xs[models::kH]), attitude_, bank_cmd_, xs);  // (2.15, 2.17)
 }
 
 msg::TruthState EnvironmentSimulation::truth() const {

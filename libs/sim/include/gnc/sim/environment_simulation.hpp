@@ -16,15 +16,12 @@
 #include "gnc/scenario/scenario.hpp"
 #include "gnc/sim/attitude_loop.hpp"
 #include "gnc/sim/cvode_integrator.hpp"
+#include "gnc/sim/truth_rates.hpp"
 #include "gnc/sim/wind_profile.hpp"
 
 namespace gnc::sim {
 
 using TruthModel = models::EntryModel<models::PerturbedAtmosphere, models::PerturbedAero>;
-
-// Index of the simulation state: the six translational states of gnc_models, then bank angle,
-// bank rate and the attitude loop's error integral.
-enum SimIndex : int { kBank = 6, kBankRate = 7, kBankErrorIntegral = 8, kSimStateSize = 9 };
 
 // The truth model a scenario describes (tables loaded, perturbations applied).
 TruthModel make_truth_model(const scenario::Scenario& s);
