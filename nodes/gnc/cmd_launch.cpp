@@ -1,4 +1,4 @@
-// gnc launch SCENARIO.yaml [--out DIR] [--in-process]
+// gnc launch SCENARIO.yaml [--out DIR] [--in-process] [--record FILE.mcap]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -13,6 +13,8 @@ gnc::cli::Registrar reg{"launch", [](CLI::App& app, int& rc) {
   c->add_option("scenario", opts->scenario_path, "Scenario YAML")->required();
   c->add_option("--out", opts->out_dir, "Output folder (default: the scenario's output.dir)");
   c->add_flag("--in-process", opts->in_process, "Run the node classes in one process over an in-memory bus");
+  c->add_option("--record", opts->record_path,
+                 "Record every message of the run to this MCAP file (default: the scenario's output.record)");
   c->callback([opts, &rc] { rc = gnc::launch::launch(*opts, std::cout, std::cerr); });
 }};
 }  // namespace

@@ -8,12 +8,15 @@
 #include "gnc/bus/in_process_bus.hpp"
 #include "gnc/nodes/environment_node.hpp"
 #include "gnc/nodes/node_factory.hpp"
+#include "gnc/recorder/bus_tap.hpp"
+#include "gnc/recorder/topic_selection.hpp"
 
 namespace gnc::launch {
 
-InProcessRun run_in_process(const scenario::Scenario& s) {
+InProcessRun run_in_process(const scenario::Scenario& s, recorder::McapSink* record) {
   const auto t0 = std::chrono::steady_clock::now();
   bus::InProcessBus bus;
+  if (record) recorder::tap_bus(bus, *record, recorder::select_topics({}, ""));
   std::vector<std::unique_ptr<nodes::Node>> all;
   for (msg::NodeId id : nodes::launch_nodes(s)) all.push_back(nodes::make_node(id, s, bus));
   for (const auto& n : all) n->start();  // in node-id order: environment first

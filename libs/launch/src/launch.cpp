@@ -12,11 +12,14 @@
 #include <nlohmann/json.hpp>
 
 #include "gnc/dds/domain_lease.hpp"
+#include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/supervisor.hpp"
 #include "gnc/nodes/node_factory.hpp"
 #include "gnc/launch/result_table.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "gnc/recorder/recorder.hpp"
+#include "gnc/recorder/topic_selection.hpp"
 #include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
@@ -53,6 +56,21 @@ std::string default_bin_dir() {
   return ec ? std::string(".") : self.parent_path().string();
 }
 
+// --record, else output.record relative to the output folder; empty: no recording.
+std::string record_file(const LaunchOptions& o, const scenario::Scenario& s, const std::filesystem::path& dir) {
+  if (!o.record_path.empty()) return o.record_path;
+  if (s.output.record.empty()) return {};
+  const std::filesystem::path p(s.output.record);
+  return (p.is_absolute() ? p : dir / p).string();
+}
+
+std::string recording_line(const std::string& path, const recorder::TopicCounts& c) {
+  std::uint64_t total = 0;
+  for (std::uint64_t n : c) total += n;
+  return "  recording  " + path + "   " + std::to_string(total) + " messages (" +
+         recorder::counts_text(c, recorder::select_topics({}, "")) + ")\n";
+}
+
 int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, const std::filesystem::path& dir,
                        std::ostream& out, std::ostream& err) {
   std::optional<dds::DomainLease> lease;
@@ -69,17 +87,40 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   // Stale outputs must not pass for this run's.
   std::filesystem::remove(dir / "summary.json");
   std::filesystem::remove(dir / "trajectory.csv");
-  const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir,
-                                      {"--scenario", std::filesystem::absolute(o.scenario_path).string(), "--domain",
-                                       std::to_string(domain), "--out", std::filesystem::absolute(dir).string()},
-                                      domain, lease.has_value(), err);
+  // The recorder's readers exist before any node starts, and the nodes (--recording) wait for
+  // them before they report Ready: every sample of the run reaches the file.
+  const std::string record = record_file(o, s, dir);
+  std::optional<recorder::Recorder> rec;
+  std::vector<std::string> args = {"--scenario", std::filesystem::absolute(o.scenario_path).string(), "--domain",
+                                   std::to_string(domain), "--out", std::filesystem::absolute(dir).string()};
+  if (!record.empty()) {
+    recorder::RecorderOptions ro;
+    ro.dds.domain_id = domain;
+    ro.dds.interfaces = s.transport.interfaces;
+    ro.dds.peers = s.transport.peers;
+    ro.dds.timeout_s = s.transport.timeout_s;
+    ro.topics = recorder::select_topics({}, "");
+    ro.out_path = record;
+    rec.emplace(ro);
+    rec->start();
+    args.push_back("--recording");
+  }
+  // With a recorder alive, the supervisor may not remove the domain's port files: done below.
+  const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir, args, domain,
+                                      lease.has_value() && !rec, err);
+  std::string recorded;
+  if (rec) {
+    recorded = recording_line(record, rec->stop());
+    rec.reset();
+    if (lease) dds::remove_domain_ports(domain);
+  }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
   for (const ChildReport& c : run.children)
     nodes.push_back({{"name", msg::node_name(c.node)}, {"pid", c.pid}, {"status", c.status_text()}});
   if (!run.completed || !std::filesystem::exists(dir / "summary.json")) {
     err << "run failed (dds, domain " << domain << "): "
-        << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n";
+        << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n" << recorded;
     return 1;
   }
   const std::string summary = full_summary(read_text(dir / "summary.json"), "dds", nodes);
@@ -88,7 +129,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   const nodes::RunSummary r = nodes::parse_summary_json(summary);
   out << result_table(s, r, "dds, domain " + std::to_string(domain));
   out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string() << "   wall "
-      << wall_s << " s\n";
+      << wall_s << " s\n" << recorded;
   return r.result.status == msg::RunStatus::Completed ? 0 : 1;
 }
 
@@ -114,7 +155,14 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
   }
   try {
     if (o.in_process) {
-      const InProcessRun r = run_in_process(s);
+      const std::string record = record_file(o, s, dir);
+      std::optional<recorder::McapSink> sink;
+      if (!record.empty()) {
+        sink.emplace();
+        sink->open(record, recorder::select_topics({}, ""), mcap::Compression::Zstd);
+      }
+      const InProcessRun r = run_in_process(s, sink ? &*sink : nullptr);
+      if (sink) sink->close();
       write_text(dir / "scenario.yaml", scenario::dump_scenario(s));
       write_text(dir / "trajectory.csv", r.trajectory_csv);
       nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
@@ -124,6 +172,7 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
       out << result_table(s, r.summary, "in-process");
       out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string()
           << "   wall " << r.summary.wall_s << " s\n";
+      if (sink) out << recording_line(record, sink->counts());
       return r.summary.result.status == msg::RunStatus::Completed ? 0 : 1;
     }
     return launch_distributed(o, s, dir, out, err);

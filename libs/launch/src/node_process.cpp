@@ -59,9 +59,11 @@ int node_process_main(msg::NodeId id, int argc, char** argv) {
   CLI::App app{"gnc " + name + " node (started by gnc launch)"};
   std::string scenario_path, out_dir = ".";
   int domain = -1;
+  bool recording = false;
   app.add_option("--scenario", scenario_path, "Scenario YAML")->required();
   app.add_option("--domain", domain, "DDS domain id")->required();
   app.add_option("--out", out_dir, "Output folder");
+  app.add_flag("--recording", recording, "A recorder takes part: wait for its readers too");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -82,7 +84,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv) {
     for (int i = 0; i < msg::kTopicCount; ++i)
       if (nodes::publishers(static_cast<msg::Topic>(i)).count(id)) bus.advertise(static_cast<msg::Topic>(i));
     const auto discovery_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(s.transport.timeout_s);
-    for (const nodes::EndpointNeed& n : nodes::endpoint_needs(id, launch)) {
+    for (const nodes::EndpointNeed& n : nodes::endpoint_needs(id, launch, recording)) {
       auto matched = [&] { return n.writer ? bus.matched_readers(n.topic) : bus.matched_writers(n.topic); };
       while (matched() < n.remote && std::chrono::steady_clock::now() < discovery_deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -32,7 +32,7 @@ const std::array<Row, msg::kTopicCount>& table() {
 const std::set<NodeId>& publishers(Topic t) { return table()[static_cast<int>(t)].pub; }
 const std::set<NodeId>& subscribers(Topic t) { return table()[static_cast<int>(t)].sub; }
 
-std::vector<EndpointNeed> endpoint_needs(NodeId node, const std::set<NodeId>& launch) {
+std::vector<EndpointNeed> endpoint_needs(NodeId node, const std::set<NodeId>& launch, bool recording) {
   std::vector<EndpointNeed> needs;
   for (int i = 0; i < msg::kTopicCount; ++i) {
     const Topic t = static_cast<Topic>(i);
@@ -42,7 +42,7 @@ std::vector<EndpointNeed> endpoint_needs(NodeId node, const std::set<NodeId>& la
       return n;
     };
     if (publishers(t).count(node)) {
-      const int n = others(subscribers(t));
+      const int n = others(subscribers(t)) + (recording ? 1 : 0);
       if (n > 0) needs.push_back({t, n, true});
     }
     if (subscribers(t).count(node)) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gnc/nodes/run_log.hpp"
+#include "gnc/recorder/mcap_sink.hpp"
 #include "gnc/scenario/scenario.hpp"
 
 namespace gnc::launch {
@@ -15,6 +16,8 @@ struct InProcessRun {
   std::string summary_json;  // deterministic part (no transport/nodes)
 };
 
-InProcessRun run_in_process(const scenario::Scenario& s);
+// record: an open sink that receives every message of the run (tapped on the bus before the
+// nodes exist); nullptr: no recording.
+InProcessRun run_in_process(const scenario::Scenario& s, recorder::McapSink* record = nullptr);
 
 }  // namespace gnc::launch

@@ -1,4 +1,4 @@
-// `gnc launch SCENARIO.yaml [--out DIR] [--in-process]`: validate the scenario before anything
+// `gnc launch SCENARIO.yaml [--out DIR] [--in-process] [--record FILE.mcap]`: validate the scenario before anything
 // starts, run it (four processes over Fast DDS, or in process), write DIR/summary.json and
 // DIR/trajectory.csv, print the result table. Exit codes: 0 completed run, 1 failed run,
 // 2 bad input.
@@ -14,6 +14,9 @@ struct LaunchOptions {
   std::string out_dir;  // empty: the scenario's output.dir
   bool in_process = false;
   std::string bin_dir;  // where the node executables are (default: beside gnc)
+  // Record every message of the run to this MCAP file; empty: the scenario's output.record
+  // (relative to the output folder), and no recording when that is empty too.
+  std::string record_path;
 };
 
 int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err);

@@ -1,7 +1,8 @@
 // The body of a node executable (gnc-environment, gnc-navigation, ...):
-//   NODE --scenario FILE --domain ID --out DIR
+//   NODE --scenario FILE --domain ID --out DIR [--recording]
 // loads and validates the scenario, creates the node class over a DdsBus on the domain, waits
-// until its endpoints are matched with the other nodes of the launch (topology.hpp), reports
+// until its endpoints are matched with the other nodes of the launch (topology.hpp; with
+// --recording also every writer with the launcher's recorder), reports
 // Ready, and dispatches messages until the run ends. The environment writes DIR/trajectory.csv
 // and DIR/summary.json.
 // Exit codes: 0 completed run, 1 failed run, 2 bad input, 3 an input did not arrive within

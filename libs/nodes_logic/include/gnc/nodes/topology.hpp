@@ -18,7 +18,10 @@ struct EndpointNeed {
   bool writer; // true: this node's writer (remote readers); false: its reader (remote writers)
 };
 
-// What `node` must have matched before it is Ready, among the nodes of `launch`.
-std::vector<EndpointNeed> endpoint_needs(msg::NodeId node, const std::set<msg::NodeId>& launch);
+// What `node` must have matched before it is Ready, among the nodes of `launch`. recording: a
+// recorder (no NodeId, a reader of every topic, writer of none) takes part, so every writer of
+// `node` needs one more remote reader: nothing is published before the recorder is matched.
+std::vector<EndpointNeed> endpoint_needs(msg::NodeId node, const std::set<msg::NodeId>& launch,
+                                         bool recording = false);
 
 }  // namespace gnc::nodes

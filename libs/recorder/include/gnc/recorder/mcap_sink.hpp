@@ -1,0 +1,53 @@
+// The MCAP side of a recording: one schema per topic type (encoding "omgidl", name the DDS type
+// name, data the IDL text), one channel per recorded topic (topic = DDS topic name, message
+// encoding "cdr", metadata = the topic's QoS: "reliability", "durability", "history",
+// "history_depth"), and messages whose payload is gnc::dds::serialize(m), with per-channel
+// sequence numbers 1, 2, 3 ... Schemas and channels are written at open(), so a file holds
+// every selected channel even when a topic stays silent.
+// Not thread-safe (like mcap::Writer): one thread makes all calls.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gnc/mcap/records.hpp"
+#include "gnc/mcap/writer.hpp"
+#include "gnc/msg/messages.hpp"
+
+namespace gnc::recorder {
+
+using TopicCounts = std::array<std::uint64_t, msg::kTopicCount>;
+
+// The channel metadata of topic t (its QoS from gnc/dds/topic_qos.hpp, as strings).
+std::map<std::string, std::string> qos_metadata(msg::Topic t);
+
+// Nanoseconds since the Unix epoch (system clock).
+std::uint64_t now_ns();
+
+class McapSink {
+ public:
+  // Opens path (written as path.tmp until close()) and adds schemas and channels of `topics`.
+  // Throws mcap::Error on a file problem.
+  void open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression);
+  // Records m when its topic was selected (others are ignored); publish time = log time.
+  void write(const msg::Message& m, std::uint64_t log_time_ns);
+  // Finalises and renames the file. No-op when not open.
+  void close();
+  bool is_open() const { return writer_.is_open(); }
+  const std::string& path() const { return writer_.path(); }
+  const TopicCounts& counts() const { return counts_; }
+  std::uint64_t total() const;
+
+ private:
+  mcap::Writer writer_;
+  std::array<std::uint16_t, msg::kTopicCount> channel_{};  // 0: not recorded
+  TopicCounts counts_{};
+};
+
+// "gnc/tick 313, gnc/truth_state 312, ..." (recorded topics only).
+std::string counts_text(const TopicCounts& c, const std::vector<msg::Topic>& topics);
+
+}  // namespace gnc::recorder

@@ -1,0 +1,65 @@
+#include "gnc/recorder/mcap_sink.hpp"
+
+#include <chrono>
+
+#include "gnc/dds/topic_qos.hpp"
+#include "gnc/dds/topic_types.hpp"
+
+namespace gnc::recorder {
+
+namespace fdds = eprosima::fastdds::dds;
+
+std::map<std::string, std::string> qos_metadata(msg::Topic t) {
+  const fdds::DataWriterQos q = dds::writer_qos(t, 1.0);
+  const bool keep_all = q.history().kind == fdds::KEEP_ALL_HISTORY_QOS;
+  return {
+      {"reliability", q.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS ? "reliable" : "best_effort"},
+      {"durability", q.durability().kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS ? "transient_local" : "volatile"},
+      {"history", keep_all ? "keep_all" : "keep_last"},
+      // KEEP_ALL: the writer's limit of unacknowledged samples.
+      {"history_depth", std::to_string(keep_all ? q.resource_limits().max_samples_per_instance : q.history().depth)},
+  };
+}
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+void McapSink::open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression) {
+  mcap::WriterOptions o;
+  o.compression = compression;
+  writer_.open(path, o);
+  for (msg::Topic t : topics) {
+    const std::uint16_t schema = writer_.add_schema(dds::type_name(t), "omgidl", std::string(dds::idl_text(t)));
+    channel_[static_cast<int>(t)] = writer_.add_channel(msg::topic_name(t), "cdr", schema, qos_metadata(t));
+  }
+}
+
+void McapSink::write(const msg::Message& m, std::uint64_t log_time_ns) {
+  const int i = static_cast<int>(msg::topic_of(m));
+  if (channel_[i] == 0) return;
+  const std::vector<std::uint8_t> bytes = dds::serialize(m);
+  writer_.write(channel_[i], static_cast<std::uint32_t>(counts_[i] + 1), log_time_ns, log_time_ns, bytes.data(),
+                bytes.size());
+  ++counts_[i];
+}
+
+void McapSink::close() {
+  if (writer_.is_open()) writer_.close();
+}
+
+std::uint64_t McapSink::total() const {
+  std::uint64_t n = 0;
+  for (std::uint64_t c : counts_) n += c;
+  return n;
+}
+
+std::string counts_text(const TopicCounts& c, const std::vector<msg::Topic>& topics) {
+  std::string s;
+  for (msg::Topic t : topics)
+    s += std::string(s.empty() ? "" : ", ") + msg::topic_name(t) + " " + std::to_string(c[static_cast<int>(t)]);
+  return s;
+}
+
+}  // namespace gnc::recorder

@@ -1,0 +1,84 @@
+// gnc record --domain D [--topics T...] [--regex R] --out FILE.mcap [--compression none|lz4|zstd]
+// Records the project topics of DDS domain D to an MCAP file until SIGINT or SIGTERM, then
+// finalises the file (FILE.mcap.tmp renamed to FILE.mcap) and prints the per-topic counts.
+// Exit codes: 0 file finalised, 1 recording failed (file or DDS error), 2 bad usage.
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "gnc/dds/dds_config.hpp"
+#include "gnc/recorder/recorder.hpp"
+#include "gnc/recorder/topic_selection.hpp"
+#include "registry.hpp"
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+struct RecordArgs {
+  int domain = -1;
+  std::vector<std::string> topics;
+  std::string regex;
+  std::string out;
+  gnc::mcap::Compression compression = gnc::mcap::Compression::Zstd;
+};
+
+int run_record(const RecordArgs& a) {
+  gnc::recorder::RecorderOptions o;
+  try {
+    o.dds.domain_id = a.domain;
+    gnc::dds::validate(o.dds);
+    o.topics = gnc::recorder::select_topics(a.topics, a.regex);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "gnc record: " << e.what() << '\n';
+    return 2;
+  }
+  o.out_path = a.out;
+  o.compression = a.compression;
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+  try {
+    gnc::recorder::Recorder r(o);
+    r.start();
+    std::cerr << "gnc record: recording " << o.topics.size() << " topics of domain " << a.domain << " to " << a.out
+              << " (SIGINT or SIGTERM ends)\n";
+    while (!g_signal) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const gnc::recorder::TopicCounts c = r.stop();
+    std::uint64_t total = 0;
+    for (auto n : c) total += n;
+    std::cout << "recorded " << total << " messages to " << a.out << " (stopped by " << ::strsignal(g_signal) << ")\n"
+              << "  " << gnc::recorder::counts_text(c, o.topics) << '\n';
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "gnc record: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+gnc::cli::Registrar reg{"record", [](CLI::App& app, int& rc) {
+  auto args = std::make_shared<RecordArgs>();
+  CLI::App* c = app.add_subcommand("record", "Record the project topics of a DDS domain to MCAP until SIGINT/SIGTERM");
+  c->add_option("--domain", args->domain, "DDS domain id")->required();
+  c->add_option("--topics", args->topics, "Topic names to record, e.g. gnc/tick (default: all)");
+  c->add_option("--regex", args->regex, "Also record the topics whose name matches this regex");
+  c->add_option("--out", args->out, "Output file (written as FILE.tmp until finalised)")->required();
+  const std::map<std::string, gnc::mcap::Compression> codecs{
+      {"none", gnc::mcap::Compression::None}, {"lz4", gnc::mcap::Compression::Lz4}, {"zstd", gnc::mcap::Compression::Zstd}};
+  c->add_option("--compression", args->compression, "Chunk compression (default zstd)")
+      ->transform(CLI::CheckedTransformer(codecs, CLI::ignore_case));
+  c->callback([args, &rc] { rc = run_record(*args); });
+}};
+
+}  // namespace
