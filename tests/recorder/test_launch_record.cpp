@@ -14,6 +14,7 @@
 //                     10 s at 10 Hz) among the logged ticks 0 .. R - 1 (27 for mpl_nominal).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -86,5 +87,23 @@ TEST(LaunchRecord, ScenarioOutputRecordIsRelativeToTheOutputFolder) {
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir + "/o/run.mcap")) << r.out;
   expect_run_counts(read_counts_cpp(dir + "/o/run.mcap"), csv_rows(dir + "/o/trajectory.csv"));
+  fs::remove_all(dir);
+}
+
+// A node killed in the middle of the run: the launch fails, and the recording of what was
+// flown is still finalised and names the failure on stderr.
+TEST(LaunchRecord, FailedRunStillFinalisesTheRecording) {
+  const std::string dir = fresh_dir("launch_record_fail");
+  ::setenv("GNC_FAULT", "kill:navigation@300", 1);
+  const Command r = run({gnc_bin(), "launch", scenario("mpl_nominal.yaml"), "--out", dir + "/o", "--record",
+                         dir + "/fail.mcap"});
+  ::unsetenv("GNC_FAULT");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("recording  " + dir + "/fail.mcap"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/fail.mcap.tmp"));
+  const Counts c = read_counts_cpp(dir + "/fail.mcap");
+  EXPECT_GT(c.at("gnc/tick"), 10);
+  EXPECT_LT(c.at("gnc/tick"), 2336);
+  EXPECT_EQ(c.at("gnc/run_result"), 0);
   fs::remove_all(dir);
 }

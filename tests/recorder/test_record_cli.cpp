@@ -69,3 +69,24 @@ TEST(GncRecord, BadUsageExits2) {
   EXPECT_FALSE(fs::exists(dir + "/x.mcap.tmp"));
   fs::remove_all(dir);
 }
+
+TEST(GncRecord, SigtermWithNoPublisherGivesAFinalisedEmptyRecording) {
+  dds::DomainLease lease = dds::DomainLease::acquire();
+  const std::string dir = fresh_dir("record_sigterm");
+  const std::string file = dir + "/empty.mcap";
+  const int pid = spawn({gnc_bin(), "record", "--domain", std::to_string(lease.domain_id()), "--out", file},
+                        dir + "/out.txt", dir + "/err.txt");
+  // The recorder announces itself on stderr once its readers exist.
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (slurp(dir + "/err.txt").find("recording 8 topics") == std::string::npos && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(file + ".tmp"));  // written under the temporary name until finalised
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  ASSERT_EQ(wait_exit(pid, 30.0), 0) << slurp(dir + "/err.txt");
+  EXPECT_FALSE(fs::exists(file + ".tmp"));
+  const Counts c = read_counts_cpp(file);
+  EXPECT_EQ(c.size(), 8u);  // every channel, even silent
+  for (const auto& [topic, n] : c) EXPECT_EQ(n, 0) << topic;
+  EXPECT_NE(slurp(dir + "/out.txt").find("(stopped by Terminated)"), std::string::npos) << slurp(dir + "/out.txt");
+  fs::remove_all(dir);
+}
