@@ -4,8 +4,6 @@
 // Exit codes: 0 file finalised, 1 recording failed (file or DDS error), 2 bad usage.
 #include <CLI/CLI.hpp>
 
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <csignal>

@@ -6,7 +6,9 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <functional>
 #include <filesystem>
 #include <map>
 #include <thread>
@@ -48,9 +50,11 @@ TEST(Recorder, RecordsEverySampleOfTheSelectedTopics) {
   o.compression = mcap::Compression::None;
   recorder::Recorder rec(o);
   rec.start();
+  // Discovery is not symmetric in time: wait for the writer's and the reader's side.
   ASSERT_TRUE(wait_for([&] { return pub.matched_readers(msg::Topic::Tick) >= 1; }, 20.0));
+  ASSERT_TRUE(wait_for([&] { return rec.matched_writers(msg::Topic::Tick) >= 1; }, 20.0));
   EXPECT_EQ(pub.matched_readers(msg::Topic::BankCommand), 0);  // not recorded: no reader
-  EXPECT_EQ(rec.matched_writers(msg::Topic::Tick), 1);
+  EXPECT_EQ(rec.matched_writers(msg::Topic::BankCommand), 0);
   for (uint32_t k = 0; k < kN; ++k) {
     pub.publish(msg::Tick{k, 0.1 * k, 1, k + 1 == kN});
     pub.publish(msg::BankCommand{k});
@@ -79,5 +83,44 @@ TEST(Recorder, RecordsEverySampleOfTheSelectedTopics) {
     ++ticks;
   }
   EXPECT_EQ(ticks, kN);
+  fs::remove(file);
+}
+
+// A publisher that never pauses cannot hold stop(): it returns within quiet_s + drain_limit_s,
+// with a finalised file whose sequence numbers are still 1..N.
+TEST(Recorder, StopIsBoundedWhileSamplesKeepArriving) {
+  dds::DomainLease lease = dds::DomainLease::acquire();
+  dds::DdsConfig cfg;
+  cfg.domain_id = lease.domain_id();
+  const fs::path file = fs::temp_directory_path() / ("gnc_recorder_test_" + std::to_string(::getpid()) + "_busy.mcap");
+  recorder::RecorderOptions o;
+  o.dds = cfg;
+  o.topics = {msg::Topic::Tick};
+  o.out_path = file.string();
+  o.quiet_s = 0.2;
+  o.drain_limit_s = 0.5;
+  recorder::Recorder rec(o);
+  rec.start();
+  std::atomic<bool> done{false};
+  dds::DdsBus pub(cfg, "test-publisher");
+  pub.advertise(msg::Topic::Tick);
+  ASSERT_TRUE(wait_for([&] { return pub.matched_readers(msg::Topic::Tick) >= 1; }, 20.0));
+  std::thread writer([&] {
+    for (uint32_t k = 0; !done; ++k) {
+      pub.publish(msg::Tick{k});
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));  // far below quiet_s
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto t0 = std::chrono::steady_clock::now();
+  const recorder::TopicCounts c = rec.stop();
+  const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  done = true;
+  writer.join();
+  EXPECT_LT(stop_s, 0.5 + 0.2 + 1.0);  // limit + one quiet wait + slack for a loaded machine
+  EXPECT_GT(c[0], 10u);
+  mcap::Reader r(file.string());
+  r.verify();
+  EXPECT_EQ(r.statistics().message_count, c[0]);
   fs::remove(file);
 }

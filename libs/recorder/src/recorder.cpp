@@ -1,6 +1,7 @@
 #include "gnc/recorder/recorder.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "gnc/dds/dds_bus.hpp"
 
@@ -27,7 +28,8 @@ void Recorder::start() {
 void Recorder::loop() {
   try {
     while (!stop_) bus_->poll(0.05);
-    while (bus_->poll(o_.quiet_s)) {
+    const auto limit = std::chrono::steady_clock::now() + std::chrono::duration<double>(o_.drain_limit_s);
+    while (std::chrono::steady_clock::now() < limit && bus_->poll(o_.quiet_s)) {
     }
   } catch (...) {
     error_ = std::current_exception();

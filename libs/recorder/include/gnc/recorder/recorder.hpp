@@ -8,7 +8,8 @@
 //   ... publishers write ...
 //   TopicCounts c = r.stop();        // drains the FIFO, finalises run.mcap
 //
-// stop() ends once no sample arrived for `quiet_s`, so samples still in flight when it is
+// stop() ends once no sample arrived for `quiet_s` (at most `drain_limit_s` after the call, so
+// that a publisher that never pauses cannot hold it), so samples still in flight when it is
 // called (acknowledged, not yet taken by the listener) are written too.
 #pragma once
 
@@ -33,7 +34,8 @@ struct RecorderOptions {
   std::vector<msg::Topic> topics;  // select_topics()
   std::string out_path;
   mcap::Compression compression = mcap::Compression::Zstd;
-  double quiet_s = 0.2;  // stop(): drain until nothing arrives for this long
+  double quiet_s = 0.2;        // stop(): drain until nothing arrives for this long ...
+  double drain_limit_s = 2.0;  // ... or this long has passed since stop()
 };
 
 class Recorder {
