@@ -1,0 +1,49 @@
+// One row of cases.csv: a case flown in one guidance mode, its seed and dispersions, and the
+// outcome. Numbers are written with 17 significant digits, so parsing a row gives the same
+// doubles and writing it again the same text.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gnc/campaign/dispersion.hpp"
+#include "gnc/nodes/run_log.hpp"
+
+namespace gnc::campaign {
+
+// Table 6.2 path-constraint limits and the parachute-opening dynamic pressure limit (6.5).
+inline constexpr double kHeatFluxLimitKwM2 = 1600.0;
+inline constexpr double kDynamicPressureLimitKpa = 17.0;
+inline constexpr double kLoadFactorLimitG = 15.0;
+inline constexpr double kChuteDynamicPressureLimitPa = 550.0;
+
+struct CaseRow {
+  uint64_t index = 0;  // case number k
+  std::string mode;
+  uint64_t seed = 0;
+  bool completed = false;  // false: the run threw or did not complete ("failed")
+  Dispersion dispersion;
+  nodes::Miss miss;
+  double velocity_error_mps = 0.0;  // terminal velocity - target velocity
+  double time_s = 0.0;
+  double chute_q_pa = 0.0;  // dynamic pressure at the terminal point
+  nodes::Peaks peaks;
+  uint32_t ticks = 0;
+  int32_t reversals = 0;
+  uint32_t references = 0;
+  std::string message;  // run end message, or the failure
+
+  bool constraint_violated() const;
+  bool chute_q_over_limit() const { return completed && chute_q_pa > kChuteDynamicPressureLimitPa; }
+};
+
+// Fills the outcome fields of row from a run summary (target velocity of the scenario flown).
+void set_outcome(CaseRow& row, const nodes::RunSummary& s, double target_velocity_mps);
+
+std::string csv_header();          // with the trailing newline
+std::string csv_row(const CaseRow& r);  // with the trailing newline
+// Throws std::invalid_argument naming the line for a malformed row or header.
+std::vector<CaseRow> parse_cases_csv(const std::string& text, const std::string& file_name);
+
+}  // namespace gnc::campaign

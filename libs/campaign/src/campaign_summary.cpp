@@ -1,0 +1,94 @@
+#include "gnc/campaign/campaign_summary.hpp"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "gnc/campaign/statistics.hpp"
+
+namespace gnc::campaign {
+
+namespace {
+
+const char* const kQuantities[] = {"horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_mps"};
+
+double quantity(const CaseRow& r, int q) {
+  switch (q) {
+    case 0: return r.miss.horizontal_km;
+    case 1: return r.miss.downrange_km;
+    case 2: return r.miss.crossrange_km;
+    case 3: return r.miss.altitude_km;
+    default: return r.velocity_error_mps;
+  }
+}
+
+nlohmann::ordered_json stats_json(const Stats& s) {
+  return {{"mean", s.mean}, {"std", s.std}, {"p50", s.p50}, {"p95", s.p95}, {"p99", s.p99}, {"p997", s.p997},
+          {"max", s.max}, {"normal_1s", s.normal_1s}, {"normal_2s", s.normal_2s}, {"normal_3s", s.normal_3s}};
+}
+
+double ratio(double a, double b) { return b != 0.0 ? a / b : 0.0; }
+
+}  // namespace
+
+std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::vector<std::string>& modes, double wall_s) {
+  std::set<uint64_t> cases;
+  for (const CaseRow& r : rows) {
+    if (std::find(modes.begin(), modes.end(), r.mode) == modes.end())
+      throw std::invalid_argument("case " + std::to_string(r.index) + ": unexpected mode " + r.mode);
+    cases.insert(r.index);
+  }
+  nlohmann::ordered_json j;
+  j["cases"] = cases.size();
+  j["wall_s"] = wall_s;
+  j["modes"] = nlohmann::ordered_json::object();
+  std::vector<std::vector<Stats>> all;
+  nlohmann::ordered_json failed = nlohmann::ordered_json::array();
+  for (const std::string& m : modes) {
+    std::vector<std::vector<double>> x(5);
+    int n_failed = 0, violations = 0, chute = 0;
+    for (const CaseRow& r : rows) {
+      if (r.mode != m) continue;
+      if (!r.completed) {
+        ++n_failed;
+        failed.push_back({{"case", r.index}, {"mode", m}, {"seed", r.seed}, {"message", r.message}});
+        continue;
+      }
+      for (int q = 0; q < 5; ++q) x[q].push_back(quantity(r, q));
+      violations += r.constraint_violated();
+      chute += r.chute_q_over_limit();
+    }
+    nlohmann::ordered_json mj;
+    mj["completed"] = x[0].size();
+    mj["failed"] = n_failed;
+    std::vector<Stats> st;
+    for (int q = 0; q < 5; ++q) {
+      st.push_back(describe(x[q]));
+      mj[kQuantities[q]] = stats_json(st.back());
+    }
+    mj["constraint_violations"] = violations;
+    mj["chute_q_over_limit"] = chute;
+    j["modes"][m] = mj;
+    all.push_back(st);
+  }
+  // Ratios of each later mode's statistics to the first mode's (e.g. open_loop / fixed_reference).
+  nlohmann::ordered_json ratios = nlohmann::ordered_json::object();
+  for (size_t m = 1; m < modes.size(); ++m) {
+    nlohmann::ordered_json rj;
+    for (int q = 0; q < 5; ++q) {
+      const Stats& a = all[m][q];
+      const Stats& b = all[0][q];
+      rj[kQuantities[q]] = {{"std", ratio(a.std, b.std)}, {"p50", ratio(a.p50, b.p50)}, {"p95", ratio(a.p95, b.p95)},
+                            {"p99", ratio(a.p99, b.p99)}, {"max", ratio(a.max, b.max)},
+                            {"normal_2s", ratio(a.normal_2s, b.normal_2s)}};
+    }
+    ratios[modes[m] + "/" + modes[0]] = rj;
+  }
+  j["ratios"] = ratios;
+  j["failed_runs"] = failed;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace gnc::campaign

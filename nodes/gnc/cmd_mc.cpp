@@ -1,0 +1,45 @@
+// gnc mc SCENARIO [--cases N] [--jobs J] [--out DIR] [--case K] [--modes a,b]
+//        [--transport in-process|dds] [--shard I/N] [--seed S]
+// gnc mc merge DIR1 DIR2 ... --out DIR
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include "gnc/campaign/campaign_cli.hpp"
+#include "registry.hpp"
+
+namespace {
+gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
+  auto o = std::make_shared<gnc::campaign::McOptions>();
+  auto case_k = std::make_shared<uint64_t>(0);
+  auto seed = std::make_shared<uint64_t>(0);
+  CLI::App* c = app.add_subcommand("mc", "Monte Carlo campaign over the Table 6.4 dispersions (docs/montecarlo.md)");
+  c->add_option("scenario", o->scenario_path, "Base scenario YAML (e.g. scenarios/mpl_montecarlo.yaml)");
+  c->add_option("--cases", o->cases, "Number of cases (default 100)");
+  c->add_option("--jobs", o->jobs, "Parallel runs (default: hardware concurrency)");
+  c->add_option("--out", o->out_dir, "Output folder (default out/mc)");
+  CLI::Option* case_opt = c->add_option("--case", *case_k, "Run case K alone (same seed and row as in the campaign)");
+  c->add_option("--modes", o->modes, "Guidance modes, comma separated (default fixed_reference,open_loop)");
+  c->add_option("--transport", o->transport, "in-process (default) or dds (the distributed nodes)");
+  c->add_option("--shard", o->shard, "Run only cases k with k % N == I");
+  CLI::Option* seed_opt = c->add_option("--seed", *seed, "Campaign seed (default: the scenario's seed)");
+  auto merge_dirs = std::make_shared<std::vector<std::string>>();
+  auto merge_out = std::make_shared<std::string>("out/mc");
+  CLI::App* m = c->add_subcommand("merge", "Merge the cases.csv of shards and recompute summary.json");
+  m->add_option("dirs", *merge_dirs, "Shard output folders")->required();
+  m->add_option("--out", *merge_out, "Output folder")->required();
+  m->callback([merge_dirs, merge_out, &rc] { rc = gnc::campaign::merge_mc(*merge_dirs, *merge_out, std::cout, std::cerr); });
+  c->callback([c, m, o, case_k, seed, case_opt, seed_opt, &rc] {
+    if (m->parsed()) return;
+    if (o->scenario_path.empty()) {
+      std::cerr << "mc: the base scenario is required\n";
+      rc = 2;
+      return;
+    }
+    if (*case_opt) o->only_case = *case_k;
+    if (*seed_opt) o->seed = *seed;
+    rc = gnc::campaign::run_mc(*o, std::cout, std::cerr);
+  });
+}};
+}  // namespace

@@ -1,0 +1,183 @@
+// Campaign runs end to end: threads do not change the rows, --case K reproduces the row of K,
+// shards merged equal the unsharded run, --transport dds reproduces the in-process rows, and a
+// failing case is reported with its seed while the rest complete.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gnc/campaign/campaign_cli.hpp"
+#include "gnc/campaign/case_row.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+
+namespace fs = std::filesystem;
+namespace gc = gnc::campaign;
+
+namespace {
+
+std::string base_scenario() { return std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_montecarlo.yaml"; }
+std::string gnc() { return std::string(GNC_BIN_DIR) + "/gnc"; }
+
+fs::path dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("gnc_campaign_test_" + std::to_string(::getpid()) + "_" + name);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+int run(const std::string& args) {
+  const int st = std::system((gnc() + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// summary.json without the wall time.
+nlohmann::json stable_summary(const fs::path& p) {
+  nlohmann::json j = nlohmann::json::parse(slurp(p));
+  j.erase("wall_s");
+  return j;
+}
+
+// The 4-case campaign of both modes on 2 threads, run once for the tests below.
+class Campaign : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    full_ = dir("full");
+    fs::remove_all(full_);
+    rc_ = run("mc " + base_scenario() + " --cases 4 --jobs 2 --out " + full_.string());
+  }
+  static fs::path full_;
+  static int rc_;
+};
+fs::path Campaign::full_;
+int Campaign::rc_ = -1;
+
+}  // namespace
+
+TEST_F(Campaign, FourCasesBothModesComplete) {
+  ASSERT_EQ(rc_, 0);
+  const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(full_ / "cases.csv"), "cases.csv");
+  ASSERT_EQ(rows.size(), 8u);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].index, i / 2);
+    EXPECT_EQ(rows[i].mode, i % 2 ? "open_loop" : "fixed_reference");
+    EXPECT_TRUE(rows[i].completed) << rows[i].message;
+    EXPECT_EQ(rows[i].seed, gc::case_seed(2026, rows[i].index));
+  }
+  // Written rows parse back to the same text.
+  std::string again = gc::csv_header();
+  for (const gc::CaseRow& r : rows) again += gc::csv_row(r);
+  EXPECT_EQ(again, slurp(full_ / "cases.csv"));
+  const nlohmann::json s = nlohmann::json::parse(slurp(full_ / "summary.json"));
+  EXPECT_EQ(s.at("cases"), 4);
+  for (const char* m : {"fixed_reference", "open_loop"}) {
+    const auto& mj = s.at("modes").at(m);
+    EXPECT_EQ(mj.at("completed"), 4);
+    for (const char* q : {"horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_mps"})
+      for (const char* k : {"mean", "std", "p50", "p95", "p99", "p997", "max"}) EXPECT_TRUE(mj.at(q).contains(k));
+    EXPECT_TRUE(mj.contains("constraint_violations"));
+    EXPECT_TRUE(mj.contains("chute_q_over_limit"));
+  }
+  EXPECT_TRUE(s.at("ratios").contains("open_loop/fixed_reference"));
+}
+
+TEST_F(Campaign, OneThreadGivesTheSameRowsAsTwo) {
+  ASSERT_EQ(rc_, 0);
+  const fs::path one = dir("jobs1");
+  fs::remove_all(one);
+  ASSERT_EQ(run("mc " + base_scenario() + " --cases 4 --jobs 1 --out " + one.string()), 0);
+  EXPECT_EQ(slurp(one / "cases.csv"), slurp(full_ / "cases.csv"));
+  EXPECT_EQ(stable_summary(one / "summary.json"), stable_summary(full_ / "summary.json"));
+  fs::remove_all(one);
+}
+
+TEST_F(Campaign, CaseKReproducesItsRowBitIdentically) {
+  ASSERT_EQ(rc_, 0);
+  const fs::path one = dir("case2");
+  fs::remove_all(one);
+  ASSERT_EQ(run("mc " + base_scenario() + " --case 2 --out " + one.string()), 0);
+  const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
+  const std::vector<std::string> two = lines(slurp(one / "cases.csv"));
+  ASSERT_EQ(two.size(), 3u);
+  EXPECT_EQ(two[1], all[5]);  // header, case 0 (2 rows), case 1 (2 rows), case 2 ...
+  EXPECT_EQ(two[2], all[6]);
+  fs::remove_all(one);
+}
+
+TEST_F(Campaign, ShardsMergedEqualTheUnshardedRunOnOneThread) {
+  ASSERT_EQ(rc_, 0);
+  const fs::path a = dir("shard0"), b = dir("shard1"), m = dir("merged");
+  for (const fs::path& d : {a, b, m}) fs::remove_all(d);
+  ASSERT_EQ(run("mc " + base_scenario() + " --cases 4 --jobs 1 --shard 0/2 --out " + a.string()), 0);
+  ASSERT_EQ(run("mc " + base_scenario() + " --cases 4 --jobs 1 --shard 1/2 --out " + b.string()), 0);
+  EXPECT_EQ(lines(slurp(a / "cases.csv")).size(), 5u);
+  ASSERT_EQ(run("mc merge " + b.string() + " " + a.string() + " --out " + m.string()), 0);
+  EXPECT_EQ(slurp(m / "cases.csv"), slurp(full_ / "cases.csv"));
+  EXPECT_EQ(stable_summary(m / "summary.json"), stable_summary(full_ / "summary.json"));
+  // The same shard twice is refused.
+  EXPECT_EQ(run("mc merge " + a.string() + " " + a.string() + " --out " + m.string()), 2);
+  for (const fs::path& d : {a, b, m}) fs::remove_all(d);
+}
+
+TEST_F(Campaign, DdsTransportReproducesTheInProcessRow) {
+  ASSERT_EQ(rc_, 0);
+  const fs::path d = dir("dds");
+  fs::remove_all(d);
+  ASSERT_EQ(run("mc " + base_scenario() + " --case 1 --modes fixed_reference --transport dds --out " + d.string()), 0);
+  const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
+  const std::vector<std::string> dds = lines(slurp(d / "cases.csv"));
+  ASSERT_EQ(dds.size(), 2u);
+  EXPECT_EQ(dds[1], all[3]);
+  fs::remove_all(d);
+}
+
+TEST(CampaignFailure, AFailingCaseIsReportedAndTheRestComplete) {
+  const fs::path d = dir("failing");
+  fs::remove_all(d);
+  gc::McOptions o;
+  o.scenario_path = base_scenario();
+  o.cases = 2;
+  o.jobs = 2;
+  o.modes = "fixed_reference";
+  o.out_dir = d.string();
+  o.case_hook = [](uint64_t k, const std::string&, gnc::scenario::Scenario& s) {
+    if (k == 0) s.simulation.rtol = -1.0;  // CVODE refuses it: the run ends failed
+  };
+  std::ostringstream out, err;
+  EXPECT_EQ(gc::run_mc(o, out, err), 1);
+  const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(d / "cases.csv"), "cases.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_FALSE(rows[0].completed);
+  EXPECT_TRUE(rows[1].completed) << rows[1].message;
+  EXPECT_NE(err.str().find("case 0 (fixed_reference, seed " + std::to_string(gc::case_seed(2026, 0)) + ") failed"),
+            std::string::npos) << err.str();
+  const nlohmann::json s = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_EQ(s.at("modes").at("fixed_reference").at("failed"), 1);
+  EXPECT_EQ(s.at("failed_runs").at(0).at("seed"), gc::case_seed(2026, 0));
+  fs::remove_all(d);
+}
+
+TEST(CampaignCli, BadInputExits2) {
+  EXPECT_EQ(run("mc " + base_scenario() + " --modes two_dof --cases 1 --out " + dir("bad").string()), 2);
+  EXPECT_EQ(run("mc " + base_scenario() + " --shard 2/2 --cases 1 --out " + dir("bad").string()), 2);
+  EXPECT_EQ(run("mc /nonexistent.yaml --cases 1 --out " + dir("bad").string()), 2);
+}

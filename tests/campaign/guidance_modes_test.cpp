@@ -1,0 +1,41 @@
+// The guidance modes: fixed_reference and open_loop configure the scenario as documented, and
+// the nominal bank profile flown open loop on the undispersed entry reaches the target about as
+// well as the drag tracker does.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "gnc/campaign/guidance_modes.hpp"
+#include "gnc/launch/in_process.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+
+namespace gc = gnc::campaign;
+
+TEST(CampaignModes, NominalBankProfileFlownOpenLoopReachesTheTarget) {
+  const gnc::scenario::Scenario nominal = gnc::nodes::load_run_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_nominal.yaml");
+  const std::vector<gc::GuidanceMode> modes = gc::make_modes({"open_loop", "fixed_reference"}, nominal);
+  ASSERT_EQ(modes.size(), 2u);
+  gnc::scenario::Scenario open = nominal, fixed = nominal;
+  modes[0].configure(open);
+  modes[1].configure(fixed);
+  EXPECT_EQ(open.guidance.trajectory_update.mode, gnc::scenario::UpdateMode::OpenLoop);
+  EXPECT_EQ(fixed.guidance.trajectory_update.mode, gnc::scenario::UpdateMode::Fixed);
+  const auto& sched = open.guidance.open_loop.schedule;
+  ASSERT_GT(sched.size(), 100u);
+  for (size_t i = 1; i < sched.size(); ++i) ASSERT_GT(sched[i].time_s, sched[i - 1].time_s);
+  const gnc::nodes::RunSummary o = gnc::launch::run_in_process(open).summary;
+  const gnc::nodes::RunSummary f = gnc::launch::run_in_process(fixed).summary;
+  ASSERT_EQ(o.result.status, gnc::msg::RunStatus::Completed);
+  std::printf("open loop miss %.3f km (down %.3f, cross %.3f), tracker %.3f km\n", o.miss.horizontal_km,
+              o.miss.downrange_km, o.miss.crossrange_km, f.miss.horizontal_km);
+  EXPECT_LT(o.miss.horizontal_km, 2.5);  // measured 1.89 km
+  EXPECT_LT(f.miss.horizontal_km, 2.0);
+}
+
+TEST(CampaignModes, UnknownOrRepeatedModesAreRefused) {
+  const gnc::scenario::Scenario s;
+  EXPECT_THROW(gc::make_modes({"two_dof"}, s), std::invalid_argument);
+  EXPECT_THROW(gc::make_modes({"fixed_reference", "fixed_reference"}, s), std::invalid_argument);
+  EXPECT_THROW(gc::make_modes({}, s), std::invalid_argument);
+}
