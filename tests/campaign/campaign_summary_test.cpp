@@ -1,0 +1,83 @@
+// summary.json from hand-made rows: statistics per mode over the completed runs, the counts of
+// constraint violations and of chute dynamic pressure over 550 Pa, ratios and failed runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "gnc/campaign/campaign_summary.hpp"
+
+namespace gc = gnc::campaign;
+
+namespace {
+gc::CaseRow row(uint64_t k, const std::string& mode, double horizontal, double q_pa, double peak_q_kpa, bool ok = true) {
+  gc::CaseRow r;
+  r.index = k;
+  r.mode = mode;
+  r.seed = 1000 + k;
+  r.completed = ok;
+  r.miss.horizontal_km = horizontal;
+  r.miss.downrange_km = -horizontal;
+  r.chute_q_pa = q_pa;
+  r.peaks.dynamic_pressure_kpa = peak_q_kpa;
+  r.message = ok ? "target energy reached" : "integration failed";
+  return r;
+}
+}  // namespace
+
+TEST(CampaignSummary, StatisticsCountsAndRatios) {
+  const std::vector<gc::CaseRow> rows = {
+      row(0, "a", 1.0, 500.0, 10.0), row(0, "b", 2.0, 560.0, 10.0),
+      row(1, "a", 3.0, 551.0, 17.5), row(1, "b", 6.0, 400.0, 10.0),
+      row(2, "a", 99.0, 900.0, 30.0, false), row(2, "b", 4.0, 550.0, 16.9)};
+  const nlohmann::json j = nlohmann::json::parse(gc::campaign_summary_json(rows, {"a", "b"}, 12.5));
+  EXPECT_EQ(j.at("cases"), 3);
+  EXPECT_EQ(j.at("wall_s"), 12.5);
+  const auto& a = j.at("modes").at("a");
+  EXPECT_EQ(a.at("completed"), 2);  // the failed run of case 2 is not in the statistics
+  EXPECT_EQ(a.at("failed"), 1);
+  EXPECT_DOUBLE_EQ(a.at("horizontal_km").at("mean").get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(a.at("horizontal_km").at("std").get<double>(), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(a.at("downrange_km").at("mean").get<double>(), -2.0);
+  EXPECT_DOUBLE_EQ(a.at("downrange_km").at("max").get<double>(), 3.0);  // of |x|
+  EXPECT_EQ(a.at("constraint_violations"), 1);  // 17.5 kPa > 17
+  EXPECT_EQ(a.at("chute_q_over_limit"), 1);     // 551 Pa
+  const auto& b = j.at("modes").at("b");
+  EXPECT_EQ(b.at("completed"), 3);
+  EXPECT_EQ(b.at("constraint_violations"), 0);
+  EXPECT_EQ(b.at("chute_q_over_limit"), 1);  // 560 Pa; 550 exactly is not over
+  // b: horizontal 2 4 6, p50 4; a: 1 3, p50 2 -> ratio 2; max 6 / 3 = 2.
+  const auto& r = j.at("ratios").at("b/a").at("horizontal_km");
+  EXPECT_DOUBLE_EQ(r.at("p50").get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(r.at("max").get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(r.at("std").get<double>(), 2.0 / std::sqrt(2.0));
+  ASSERT_EQ(j.at("failed_runs").size(), 1u);
+  EXPECT_EQ(j.at("failed_runs").at(0).at("case"), 2);
+  EXPECT_EQ(j.at("failed_runs").at(0).at("seed"), 1002);
+  EXPECT_THROW(gc::campaign_summary_json(rows, {"a"}, 0.0), std::invalid_argument);
+}
+
+TEST(CampaignSummary, CsvRowRoundTripAndBadInput) {
+  gc::CaseRow r = row(7, "open_loop", 1.0 / 3.0, 512.25, 9.0);
+  r.message = "say \"hi\", twice";
+  r.dispersion.wind_east_mps = -0.1;
+  r.ticks = 2334;
+  r.reversals = -1;
+  const std::string text = gc::csv_header() + gc::csv_row(r);
+  const std::vector<gc::CaseRow> back = gc::parse_cases_csv(text, "x.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].miss.horizontal_km, 1.0 / 3.0);
+  EXPECT_EQ(back[0].dispersion.wind_east_mps, -0.1);
+  EXPECT_EQ(back[0].message, r.message);
+  EXPECT_EQ(back[0].reversals, -1);
+  EXPECT_EQ(gc::csv_header() + gc::csv_row(back[0]), text);
+  try {
+    gc::parse_cases_csv(gc::csv_header() + "1,a,2,completed,3,\"m\"\n", "x.csv");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("x.csv:2:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(gc::parse_cases_csv("nope\n", "x.csv"), std::invalid_argument);
+}
