@@ -142,11 +142,12 @@ TEST_F(Campaign, DdsTransportReproducesTheInProcessRow) {
   ASSERT_EQ(rc_, 0);
   const fs::path d = dir("dds");
   fs::remove_all(d);
-  ASSERT_EQ(run("mc " + base_scenario() + " --case 1 --modes fixed_reference --transport dds --out " + d.string()), 0);
+  // Two cases, both modes, --jobs 2 (the dds transport runs the launches one at a time).
+  ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --jobs 2 --transport dds --out " + d.string()), 0);
   const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
   const std::vector<std::string> dds = lines(slurp(d / "cases.csv"));
-  ASSERT_EQ(dds.size(), 2u);
-  EXPECT_EQ(dds[1], all[3]);
+  ASSERT_EQ(dds.size(), 5u);
+  for (size_t i = 0; i < dds.size(); ++i) EXPECT_EQ(dds[i], all[i]);
   fs::remove_all(d);
 }
 

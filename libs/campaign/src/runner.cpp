@@ -95,7 +95,10 @@ std::vector<CaseRow> run_campaign(const scenario::Scenario& base, const std::vec
       if (o.progress) o.progress(done, total);
     }
   };
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<size_t>(total, 1))));
+  // dds: one launch at a time (each is four processes already; concurrent launches started from
+  // threads of one process hung in testing: fork from a multi-threaded process).
+  const int wanted = o.transport == Transport::Dds ? 1 : o.jobs;
+  const int jobs = std::max(1, std::min<int>(wanted, static_cast<int>(std::max<size_t>(total, 1))));
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
   work();

@@ -20,7 +20,7 @@ enum class Transport { InProcess, Dds };
 struct CampaignOptions {
   uint64_t seed = 1;                  // campaign seed
   std::vector<uint64_t> cases;        // case numbers to run, in output order
-  int jobs = 1;                       // worker threads (>= 1)
+  int jobs = 1;                       // worker threads (>= 1); dds: always 1
   Transport transport = Transport::InProcess;
   std::string bin_dir;                // dds: where the node executables are (empty: beside the program)
   // Test hook: called on each case's scenario after the mode configured it (may modify or throw).
