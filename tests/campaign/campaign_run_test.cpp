@@ -65,6 +65,7 @@ class Campaign : public ::testing::Test {
     fs::remove_all(full_);
     rc_ = run("mc " + base_scenario() + " --cases 4 --jobs 2 --out " + full_.string());
   }
+  static void TearDownTestSuite() { fs::remove_all(full_); }
   static fs::path full_;
   static int rc_;
 };
