@@ -122,15 +122,13 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
       run.message = std::string("interrupted by ") + ::strsignal(g_interrupt);
       break;
     }
-    int st = 0;
-    const pid_t pid = ::waitpid(-1, &st, WNOHANG);
-    if (pid <= 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      continue;
-    }
+    // Only this launch's children (several launches may run in one process, e.g. gnc mc).
+    bool reaped = false;
     for (std::size_t i = 0; i < run.children.size(); ++i) {
       ChildReport& c = run.children[i];
-      if (c.pid != pid || !running[i]) continue;
+      int st = 0;
+      if (!running[i] || ::waitpid(c.pid, &st, WNOHANG) != c.pid) continue;
+      reaped = true;
       running[i] = false;
       --left;
       if (WIFEXITED(st)) c.exit_code = WEXITSTATUS(st);
@@ -140,6 +138,7 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
       if (!ok && run.message.empty())
         run.message = std::string("node ") + msg::node_name(c.node) + " (pid " + std::to_string(c.pid) + ") " + c.status_text();
     }
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (!run.message.empty()) break;
   }
   // After a failure, or once the environment has finished, the rest get a grace period.
