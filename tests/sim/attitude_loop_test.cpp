@@ -6,13 +6,6 @@
 
 using namespace gnc::sim;
 
-TEST(AttitudeLoop, WrapAngle) {
-  EXPECT_NEAR(wrap_angle(3 * M_PI / 2), -M_PI / 2, 1e-15);
-  EXPECT_NEAR(wrap_angle(-3 * M_PI / 2), M_PI / 2, 1e-15);
-  EXPECT_NEAR(wrap_angle(0.3), 0.3, 1e-15);
-  EXPECT_NEAR(wrap_angle(M_PI), M_PI, 1e-15);
-}
-
 // Small errors: the loop is the linear PD loop sigma'' = kd (kp e - sigma').
 TEST(AttitudeLoop, LinearForSmallErrors) {
   AttitudeLoopConfig c;

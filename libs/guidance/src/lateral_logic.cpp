@@ -23,9 +23,11 @@ double bearing_to(double lon, double lat, double lon_t, double lat_t) {
 }
 
 double wrap_angle(double a) {
-  double w = std::fmod(a + kPi, 2.0 * kPi);
-  if (w <= 0.0) w += 2.0 * kPi;
-  return w - kPi;
+  if (a > -kPi && a <= kPi) return a;  // exact inside the range (no a + pi - pi rounding)
+  double w = std::fmod(a, 2.0 * kPi);  // exact, in (-2 pi, 2 pi)
+  if (w > kPi) w -= 2.0 * kPi;
+  else if (w <= -kPi) w += 2.0 * kPi;
+  return w;
 }
 
 int BankSignLogic::update(double e, double half_width) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/models/constants.hpp"
 
 namespace gnc::nodes {
@@ -14,13 +15,6 @@ double great_circle_distance(GeoPoint a, GeoPoint b, double r) {
   return 2.0 * r * std::asin(std::sqrt(std::fmin(1.0, s)));
 }
 
-double initial_bearing(GeoPoint a, GeoPoint b) {
-  const double dlon = b.longitude_rad - a.longitude_rad;
-  return std::atan2(std::sin(dlon) * std::cos(b.latitude_rad),
-                    std::cos(a.latitude_rad) * std::sin(b.latitude_rad) -
-                        std::sin(a.latitude_rad) * std::cos(b.latitude_rad) * std::cos(dlon));
-}
-
 Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, GeoPoint terminal,
                    double terminal_altitude_m) {
   const double r = models::kMarsRadius;
@@ -30,8 +24,10 @@ Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, Ge
   m.altitude_km = (terminal_altitude_m - target_altitude_m) / 1000.0;
   if (d == 0.0) return m;
   // Final course of the entry->target great circle = reverse of the bearing target->entry.
-  const double course = initial_bearing(target, entry) + models::kPi;
-  const double to_terminal = initial_bearing(target, terminal);
+  const double course =
+      guidance::bearing_to(target.longitude_rad, target.latitude_rad, entry.longitude_rad, entry.latitude_rad) + models::kPi;
+  const double to_terminal =
+      guidance::bearing_to(target.longitude_rad, target.latitude_rad, terminal.longitude_rad, terminal.latitude_rad);
   m.downrange_km = m.horizontal_km * std::cos(to_terminal - course);
   m.crossrange_km = m.horizontal_km * std::sin(to_terminal - course);
   return m;

@@ -89,7 +89,7 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::DragTracker
       ref.velocity_mps.push_back(x[3]);
       ref.flight_path_rad.push_back(x[4]);
       ref.heading_rad.push_back(x[5]);
-      ref.bank_rad.push_back(sim::wrap_angle(x[sim::kBank]));
+      ref.bank_rad.push_back(guidance::wrap_angle(x[sim::kBank]));
       last_sample_t = t;
       last_sample_e = e;
     }

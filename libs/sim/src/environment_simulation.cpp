@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/models/atmosphere_model.hpp"
 #include "gnc/models/csv_loaders.hpp"
 #include "gnc/models/energy.hpp"
@@ -133,7 +134,7 @@ msg::TruthState EnvironmentSimulation::truth() const {
   t.velocity_mps = xs[models::kV];
   t.flight_path_rad = xs[models::kGamma];
   t.heading_rad = xs[models::kChi];
-  t.bank_rad = wrap_angle(x[kBank]);
+  t.bank_rad = guidance::wrap_angle(x[kBank]);
   t.bank_rate_rps = x[kBankRate];
   t.bank_cmd_rad = bank_cmd_;
   t.mass_kg = model_.vehicle.mass;

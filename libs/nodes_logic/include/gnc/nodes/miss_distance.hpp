@@ -22,8 +22,6 @@ struct GeoPoint {
 
 // Great-circle distance (haversine) [m] on radius r.
 double great_circle_distance(GeoPoint a, GeoPoint b, double r);
-// Initial bearing from a to b, clockwise from north [rad].
-double initial_bearing(GeoPoint a, GeoPoint b);
 
 Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, GeoPoint terminal,
                    double terminal_altitude_m);

@@ -26,9 +26,6 @@ struct AttitudeRates {
   double error;          // d int_e / dt
 };
 
-// Angle difference a - b wrapped to (-pi, pi].
-double wrap_angle(double a_minus_b);
-
 AttitudeRates attitude_rates(const AttitudeLoopConfig& c, double bank_cmd, double bank,
                              double bank_rate, double error_integral);
 
