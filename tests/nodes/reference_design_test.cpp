@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gnc/guidance/reference_profile.hpp"
+#include "gnc/nodes/guidance_model_factory.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 #include "gnc/scenario/load.hpp"
 
@@ -27,7 +28,7 @@ TEST(ReferenceDesign, NominalHitsTargetAtStopEnergy) {
   ASSERT_TRUE(d.reference.valid) << d.reference.reason;
   EXPECT_EQ(guidance::check_reference(d.reference), guidance::ReferenceError::None);
   EXPECT_LT(std::fabs(d.miss.downrange_km), 0.05);
-  const nodes::DesignFlight f = nodes::fly_design(s, c, d.bank_start_deg * M_PI / 180, d.bank_end_deg * M_PI / 180, false);
+  const nodes::DesignFlight f = nodes::fly_design(s, nodes::make_guidance_model(s), c, d.bank_start_deg * M_PI / 180, d.bank_end_deg * M_PI / 180, false);
   EXPECT_NEAR(f.miss.downrange_km, d.miss.downrange_km, 1e-6);
   EXPECT_LT(std::fabs(f.miss.crossrange_km), 2.0);
 }

@@ -25,9 +25,9 @@ constexpr double kSampleEvery_s = 1.0;
 using Ext = sim::SimState;
 }  // namespace
 
-DesignFlight fly_design(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral,
-                        double bank_start, double bank_end, bool record) {
-  guidance::GuidanceModel g = make_guidance_model(s);
+DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
+                        const guidance::DragTrackerConfig& lateral, double bank_start, double bank_end,
+                        bool record) {
   models::Planet planet = models::Planet::simulation();
   planet.rotation = s.planet.rotation;
   planet.j2_on = s.planet.j2;
@@ -102,10 +102,11 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::DragTracker
 
 ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral) {
   ReferenceDesign d;
+  const guidance::GuidanceModel g = make_guidance_model(s);
   const double lo = lateral.bank_min_rad, hi = lateral.bank_max_rad;
   auto residual = [&](const Eigen::Vector2d& p) {
     ++d.flights;
-    const DesignFlight f = fly_design(s, lateral, p[0], p[1], false);
+    const DesignFlight f = fly_design(s, g, lateral, p[0], p[1], false);
     return Eigen::Vector2d(f.miss.downrange_km, f.miss.altitude_km);
   };
   auto clamp = [&](Eigen::Vector2d p) {
@@ -146,7 +147,7 @@ ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidan
     }
     if (!improved) break;
   }
-  const DesignFlight f = fly_design(s, lateral, p[0], p[1], true);
+  const DesignFlight f = fly_design(s, g, lateral, p[0], p[1], true);
   d.reference = f.samples;
   d.reference.valid = f.reached_energy && d.reference.energy_jkg.size() >= 4;
   d.reference.source = msg::ReferenceSource::Fixed;

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "gnc/guidance/drag_tracker_config.hpp"
+#include "gnc/guidance/guidance_model.hpp"
 #include "gnc/msg/messages.hpp"
 #include "gnc/nodes/miss_distance.hpp"
 #include "gnc/scenario/scenario.hpp"
@@ -39,9 +40,11 @@ struct DesignFlight {
   msg::ReferenceTrajectory samples;
 };
 
-// One flight of the design model with the linear bank profile.
-DesignFlight fly_design(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral,
-                        double bank_start_rad, double bank_end_rad, bool record);
+// One flight of the design model with the linear bank profile; g is the scenario's on-board
+// model (make_guidance_model), built once by the caller for all flights of a design.
+DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
+                        const guidance::DragTrackerConfig& lateral, double bank_start_rad,
+                        double bank_end_rad, bool record);
 
 ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral);
 
