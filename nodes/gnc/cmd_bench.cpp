@@ -7,9 +7,8 @@
 #include "registry.hpp"
 
 namespace {
-gnc::cli::Registrar reg{"bench", [](CLI::App& app, int& rc) {
-  CLI::App* bench = app.add_subcommand("bench", "Print performance figures");
-  bench->require_subcommand(1);
+gnc::cli::Registrar reg{"bench launch", [](CLI::App& app, int& rc) {
+  CLI::App* bench = gnc::cli::group(app, "bench", "Print performance figures");
   struct Opts {
     std::string scenario = "scenarios/mpl_nominal.yaml";
     int repeat = 3;
