@@ -1,0 +1,36 @@
+#include "gnc/feedback_law/catalog_file.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+namespace gnc::feedback_law {
+
+void write_catalog_file(const std::filesystem::path& path, const Catalog& catalog) {
+  const std::string problem = validate(catalog);
+  if (!problem.empty()) throw CatalogError(path.string() + ": refusing to write an inconsistent catalog: " + problem);
+  const std::vector<std::uint8_t> bytes = encode(catalog);
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw CatalogError(tmp.string() + ": cannot open for writing");
+    f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!f) throw CatalogError(tmp.string() + ": write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw CatalogError(path.string() + ": cannot rename " + tmp.string() + ": " + ec.message());
+}
+
+Catalog read_catalog_file(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw CatalogError(path.string() + ": cannot open catalog");
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  Catalog c;
+  const DecodeResult r = decode(bytes.data(), bytes.size(), c);
+  if (!r.ok()) throw CatalogError(path.string() + ": " + r.message);
+  return c;
+}
+
+}  // namespace gnc::feedback_law

@@ -1,0 +1,79 @@
+#include <cmath>
+#include <cstdio>
+
+#include "gnc/feedback_law/catalog.hpp"
+
+namespace gnc::feedback_law {
+
+namespace {
+
+std::string fmt(const char* f, long a, long b = 0, long c = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+std::string check_reference(const Catalog& c, int i, bool multipliers) {
+  const Reference& r = c.references[i];
+  const sensitivity::SensitivityData& d = r.data;
+  const long nz = c.nz(), np = c.np, na = d.na();
+  const std::string at = fmt("references[%ld]", i);
+  if (d.z0.size() != nz || d.z_offset.size() != nz || d.z_lower.size() != nz || d.z_upper.size() != nz)
+    return at + fmt(": z0, z_offset, z_lower, z_upper must have nz = %ld entries", nz);
+  if (d.p0.size() != np) return at + fmt(".p0: %ld entries, np = %ld", d.p0.size(), np);
+  if (d.dzdp.rows() != nz || d.dzdp.cols() != np) return at + fmt(".dzdp: must be nz x np = %ld x %ld", nz, np);
+  if (d.dzdq.rows() != nz || d.dzdq.cols() != na) return at + fmt(".dzdq: must be nz x na = %ld x %ld", nz, na);
+  if (multipliers) {
+    if (d.mu0.size() != na || d.dmudp.rows() != na || d.dmudp.cols() != np || d.dmudq.rows() != na ||
+        d.dmudq.cols() != na)
+      return at + fmt(": mu0, dmudp, dmudq must be na, na x np, na x na with na = %ld", na);
+  } else if (d.mu0.size() || d.dmudp.size() || d.dmudq.size()) {
+    return at + ": multiplier data present although references[0] has none";
+  }
+  const int ng = c.layout.ng();
+  for (std::size_t a = 0; a < d.active_constraints.size(); ++a) {
+    const int m = d.active_constraints[a];
+    if (m < 0 || m >= ng || (a > 0 && m <= d.active_constraints[a - 1]))
+      return at + fmt(".active_constraints[%ld] = %ld: must ascend inside [0, ng = %ld)", static_cast<long>(a), m, ng);
+  }
+  for (std::size_t a = 0; a < d.active_bounds.size(); ++a)
+    if (d.active_bounds[a].variable < 0 || d.active_bounds[a].variable >= nz)
+      return at + fmt(".active_bounds[%ld].variable = %ld outside [0, nz)", static_cast<long>(a), d.active_bounds[a].variable);
+  if (d.n_eq != c.layout.n_eq()) return at + fmt(".n_eq = %ld, layout has %ld equalities", d.n_eq, c.layout.n_eq());
+  if (d.n_controls != c.layout.n_controls() || d.nx != c.layout.nx || d.defects_per_state != c.layout.arcs())
+    return at + ": n_controls, nx, defects_per_state do not match the layout";
+  if (!(r.tau >= 0.0 && r.tau < 1.0)) return at + ".tau: must lie in [0, 1[";
+  if (i > 0 && !(r.tau > c.references[i - 1].tau)) return at + ".tau: references must ascend in tau";
+  return {};
+}
+
+}  // namespace
+
+std::string validate(const Catalog& c) {
+  const std::string layout = c.layout.validate();
+  if (!layout.empty()) return "layout: " + layout;
+  if (c.np <= 0) return fmt("np = %ld: must be positive", c.np);
+  if (!(c.nominal_duration > 0.0)) return "nominal_duration: must be positive";
+  if (static_cast<int>(c.weights.size()) != c.np) return fmt("weights: %ld entries, np = %ld", static_cast<long>(c.weights.size()), c.np);
+  for (std::size_t j = 0; j < c.weights.size(); ++j)
+    if (!(c.weights[j] >= 0.0 && std::isfinite(c.weights[j]))) return fmt("weights[%ld]: must be finite and >= 0", static_cast<long>(j));
+  const long nd = static_cast<long>(c.dense_tau.size());
+  if (nd == 0) return "dense_tau: empty";
+  for (long k = 0; k < nd; ++k)
+    if (!(c.dense_tau[k] >= 0.0 && c.dense_tau[k] < 1.0) || (k > 0 && !(c.dense_tau[k] > c.dense_tau[k - 1])))
+      return fmt("dense_tau[%ld]: must ascend strictly inside [0, 1[", k);
+  if (c.dense_p.rows() != c.np || c.dense_p.cols() != nd) return fmt("dense_p: must be np x |dense_tau| = %ld x %ld", c.np, nd);
+  if (c.references.empty()) return "references: empty";
+  const bool multipliers = c.with_multipliers();
+  std::size_t k = 0;
+  for (int i = 0; i < c.lp(); ++i) {
+    const std::string e = check_reference(c, i, multipliers);
+    if (!e.empty()) return e;
+    while (k < c.dense_tau.size() && c.dense_tau[k] < c.references[i].tau) ++k;
+    if (k == c.dense_tau.size() || c.dense_tau[k] != c.references[i].tau)
+      return fmt("references[%ld].tau: not a point of dense_tau (T_nom must be a subset of T_dense)", i);
+  }
+  return {};
+}
+
+}  // namespace gnc::feedback_law
