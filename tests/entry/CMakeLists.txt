@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(gnc_entry_tests time_problem_test.cpp)
+target_link_libraries(gnc_entry_tests PRIVATE gnc_entry gnc_ocp GTest::gtest_main)
+gtest_discover_tests(gnc_entry_tests)

@@ -1,0 +1,147 @@
+// Problem 6.15: the dynamics against (6.16b)-(6.16g) written out independently, AD derivatives
+// of every problem function against central differences, the parameter mappings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "entry_model_fixture.hpp"
+#include "gnc/entry/parameters.hpp"
+#include "gnc/ocp/models_scalar.hpp"
+
+namespace ge = gnc::entry;
+namespace gm = gnc::models;
+using gnc::ocp::ad::Dual1;
+
+namespace {
+
+constexpr int kNy = 7 + 1 + ge::kNumParams;  // x, u, p
+
+Eigen::VectorXd sample_point() {
+  Eigen::VectorXd y(kNy);
+  y << 42e3, 0.05, 0.42, 3900.0, -0.11, 1.7, 0.9,  // x
+      0.02 * 0.0174533,                            // u = sigma_dot [rad/s]
+      0.07, -0.05, 30.0, 120e3, 0.0, 0.436, 5440.8, -0.253, 1.70, 10e3, 0.197, 0.407;  // p
+  return y;
+}
+
+// (6.16b) with (6.16f, 6.16g), written out from the thesis, non-rotating planet.
+Eigen::VectorXd thesis_rates(const Eigen::VectorXd& y) {
+  const ge::Model& m = entry_test::model();
+  const double h = y[0], phi = y[2], v = y[3], g = y[4], chi = y[5], sigma = y[6];
+  const double dL = y[8 + ge::kDL], dD = y[8 + ge::kDD], dm = y[8 + ge::kDM];
+  const double r = gm::kMarsRadius + h, grav = gm::kMarsMu / (r * r);
+  const auto atm = m.atmosphere.eval(h);
+  const auto co = m.aero.eval(v / atm.c);
+  const double qs = 0.5 * atm.rho * v * v * m.vehicle.area / m.vehicle.mass;
+  const double k = 1050.0 / (1050.0 + dm);
+  const double L = qs * co.cl * (1 + dL) * k, D = qs * co.cd * (1 + dD) * k;
+  Eigen::VectorXd f(7);
+  f << v * std::sin(g), v * std::cos(g) * std::sin(chi) / (r * std::cos(phi)), v * std::cos(g) * std::cos(chi) / r,
+      -D - grav * std::sin(g), L / v * std::cos(sigma) + (v / r - grav / v) * std::cos(g),
+      L * std::sin(sigma) / (v * std::cos(g)) + v / r * std::cos(g) * std::sin(chi) * std::tan(phi), y[7];
+  return f;
+}
+
+// All problem functions stacked: dynamics (7), lagrange, mayer, initial (6), final (3), path (3).
+template <class T>
+std::vector<T> all_functions(const ge::TimeProblem& pb, const std::vector<T>& y) {
+  const T* x = y.data();
+  const T* u = x + 7;
+  const T* p = x + 8;
+  std::vector<T> out(7 + 1 + 1 + 6 + 3 + 3);
+  pb.dynamics(x, u, p, &out[0]);
+  out[7] = pb.lagrange(x, u, p);
+  out[8] = pb.mayer(x, T(200.0), p);
+  pb.initial(x, p, &out[9]);
+  pb.final(x, p, &out[15]);
+  pb.path(x, u, p, &out[18]);
+  return out;
+}
+
+}  // namespace
+
+TEST(EntryTimeProblem, DynamicsMatchThesisEquations) {
+  const ge::TimeProblem pb = entry_test::time_problem();
+  const Eigen::VectorXd y = sample_point();
+  double f[7];
+  pb.dynamics(y.data(), y.data() + 7, y.data() + 8, f);
+  const Eigen::VectorXd ref = thesis_rates(y);
+  for (int j = 0; j < 7; ++j) EXPECT_NEAR(f[j], ref[j], 1e-11 * (1 + std::fabs(ref[j]))) << "state " << j;
+}
+
+TEST(EntryTimeProblem, DynamicsMatchModelsEomAtNominalParameters) {
+  const ge::TimeProblem pb = entry_test::time_problem();
+  Eigen::VectorXd y = sample_point();
+  y.segment(8, 3).setZero();
+  double f[7];
+  pb.dynamics(y.data(), y.data() + 7, y.data() + 8, f);
+  gm::StateVector<double> s = y.head<6>();
+  const gm::StateVector<double> r = gm::time_rates(entry_test::model(), s, y[6]);
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(f[j], r[j]) << "state " << j;
+  EXPECT_EQ(f[6], y[7]);
+}
+
+TEST(EntryTimeProblem, PathConstraintsAreNormalisedTable62) {
+  const ge::TimeProblem pb = entry_test::time_problem();
+  const Eigen::VectorXd y = sample_point();
+  double c[3];
+  pb.path(y.data(), y.data() + 7, y.data() + 8, c);
+  const auto atm = entry_test::model().atmosphere.eval(y[0]);
+  const double v = y[3];
+  EXPECT_NEAR(c[0], gm::kSuttonGravesMars * std::sqrt(atm.rho / 0.7) * v * v * v / 1.6e6 - 1, 1e-12);
+  EXPECT_NEAR(c[1], 0.5 * atm.rho * v * v / 17e3 - 1, 1e-12);
+  const Eigen::VectorXd f = thesis_rates(y);
+  // load factor from D and L of (6.16f, g): D = -(v_dot + g sin gamma)
+  const double r = gm::kMarsRadius + y[0];
+  const double D = -(f[3] + gm::kMarsMu / (r * r) * std::sin(y[4]));
+  const double ld = entry_test::model().aero.eval(v / atm.c).cl / entry_test::model().aero.eval(v / atm.c).cd *
+                    (1 + y[8]) / (1 + y[9]);
+  EXPECT_NEAR(c[2], D * std::sqrt(1 + ld * ld) / gm::kEarthGravity / 15 - 1, 1e-10);
+}
+
+TEST(EntryTimeProblem, AdDerivativesMatchCentralDifferences) {
+  const ge::TimeProblem pb = entry_test::time_problem();
+  const Eigen::VectorXd y0 = sample_point();
+  std::vector<Dual1> yd(kNy);
+  for (int i = 0; i < kNy; ++i) yd[i] = Dual1::variable(y0[i], i, kNy);
+  const std::vector<Dual1> fd = all_functions(pb, yd);
+  for (int c = 0; c < kNy; ++c) {
+    const double step = 1e-6 * std::max(1.0, std::fabs(y0[c]));
+    std::vector<double> yp(y0.data(), y0.data() + kNy), ym = yp;
+    yp[c] += step;
+    ym[c] -= step;
+    const std::vector<double> fp = all_functions(pb, yp), fm = all_functions(pb, ym);
+    for (size_t r = 0; r < fd.size(); ++r) {
+      const double num = (fp[r] - fm[r]) / (2 * step);
+      const double ad = fd[r].constant() ? 0.0 : fd[r].g[c];
+      EXPECT_NEAR(ad, num, 1e-6 * (std::fabs(num) + std::fabs(fd[r].v) / std::max(1.0, std::fabs(y0[c])) + 1e-6))
+          << "function " << r << " variable " << c;
+    }
+  }
+}
+
+TEST(EntryParameters, NominalAndFromEstimate) {
+  const Eigen::VectorXd p0 = ge::nominal_parameters(gm::EntryState{}, ge::TerminalTarget{});
+  EXPECT_EQ(p0.size(), ge::kNumParams);
+  EXPECT_EQ(p0[ge::kHs], 120000.0);
+  EXPECT_NEAR(p0[ge::kChis], 97.4 * gm::kDegToRad, 1e-15);
+  EXPECT_NEAR(p0[ge::kLonf], 11.3 * gm::kDegToRad, 1e-15);
+  EXPECT_STREQ(ge::parameter_name(ge::kGammas), "gamma_s");
+  EXPECT_STREQ(ge::parameter_unit(ge::kDM), "kg");
+  gnc::msg::NavEstimate n;
+  n.altitude_m = 50e3;
+  n.velocity_mps = 3000;
+  n.flight_path_rad = -0.1;
+  n.lift_factor = 1.1;
+  n.drag_factor = 0.95;
+  n.mass_factor = 1.02;
+  const Eigen::VectorXd p = ge::parameters_from_estimate(n, ge::TerminalTarget{}, 1050.0);
+  EXPECT_NEAR(p[ge::kDL], 0.1, 1e-15);
+  EXPECT_NEAR(p[ge::kDD], -0.05, 1e-15);
+  EXPECT_NEAR(p[ge::kDM], 21.0, 1e-12);
+  EXPECT_EQ(p[ge::kHs], 50e3);
+  EXPECT_EQ(p[ge::kGammas], -0.1);
+  EXPECT_EQ(p[ge::kHf], 10e3);
+  // The mass factor enters like the thesis's 1050/(1050 + dm): kL/km of parameter_ekf.hpp.
+  EXPECT_NEAR((1 + p[ge::kDL]) * 1050 / (1050 + p[ge::kDM]), 1.1 / 1.02, 1e-15);
+}
