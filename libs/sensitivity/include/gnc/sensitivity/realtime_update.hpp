@@ -50,9 +50,37 @@ struct RealtimeResult {
   std::vector<int> clamped;      // controls fixed on their bound (Remark 5.30)
 };
 
-// Runs Algorithm 1 for parameter p.
+// Runs Algorithm 1 for parameter p. The Taylor step is taken as z0 + dz/dp (p - p0), equal to
+// z_offset + dz/dp p of (5.13b) but free of the cancellation in z_offset for large |p|, and
+// exact (bit for bit) at p = p0. The multiplier data (mu0, dmudp, dmudq) may be empty: then no
+// multiplier estimate is formed and the deactivation criterion is skipped.
 RealtimeResult realtime_update(const SensitivityData& data, const ConstraintFunction& g,
                                const Eigen::VectorXd& p, const RealtimeOptions& options);
+
+// Optional instrumentation (thesis Table 6.6): a monotonic clock in seconds, injectable so
+// that a target without std::chrono can pass its own timer.
+struct RealtimeClock {
+  double (*now)(void* context) = nullptr;  // nullptr: no timing
+  void* context = nullptr;
+  double operator()() const { return now ? now(context) : 0.0; }
+};
+
+struct RealtimeTimings {  // seconds, accumulated over one call
+  double p_step = 0.0;       // Taylor step (5.13b) incl. the multiplier estimate (5.12)
+  double q_step = 0.0;       // corrector steps (5.17), (5.18f)
+  double constraints = 0.0;  // evaluations of G(z, p) and of g_a, defect norms, checks
+};
+
+// Scratch storage reused between calls (no heap allocation after the first call of a size).
+struct RealtimeWorkspace {
+  Eigen::VectorXd g, ga, dp, dz, prev_defects;
+  std::vector<char> bound_active, fixed, constraint_active;
+};
+
+// In-place variant: fills `result` (its storage is reused) and, if given, `timings`.
+void realtime_update(const SensitivityData& data, const ConstraintFunction& g, const Eigen::VectorXd& p,
+                     const RealtimeOptions& options, RealtimeResult& result, RealtimeWorkspace& workspace,
+                     RealtimeTimings* timings = nullptr, RealtimeClock clock = {});
 
 // Active constraint values g_a(z, p) for a full constraint vector g, in active-set order.
 Eigen::VectorXd active_values(const SensitivityData& data, const Eigen::VectorXd& z,
