@@ -9,6 +9,7 @@ add_library(gnc_mcap STATIC
   src/info.cpp
   src/input_file.cpp
   src/message_stream.cpp
+  src/metadata.cpp
   src/output_file.cpp
   src/reader.cpp
   src/record_codec.cpp

@@ -113,6 +113,24 @@ TEST_P(JsReader, ReadsLargeChunks) {
   for (const auto& [topic, n] : counts_by_topic(s)) EXPECT_EQ(j["indexed"]["counts"][topic], n);
 }
 
+// Metadata records (the recorder's scenario) through both @mcap/core readers.
+TEST(JsReaderMetadata, ReadsMetadataRecords) {
+  TempDir dir;
+  const std::string path = dir.file("meta.mcap");
+  Writer w;
+  w.open(path);
+  w.add_metadata("gnc.scenario", {{"yaml", "name: x\n"}});
+  test::write_sample(w, 2, 50, 8);
+  w.close();
+  const nlohmann::json j = read_json(path);
+  const nlohmann::json expected =
+      nlohmann::json::array({{{"name", "gnc.scenario"}, {"metadata", {{"yaml", "name: x\n"}}}}});
+  EXPECT_EQ(j["indexed"]["metadata"], expected) << j.dump();
+  EXPECT_EQ(j["stream"]["metadata"], expected) << j.dump();
+  EXPECT_EQ(j["indexed"]["statistics"]["metadataCount"], 1);
+  EXPECT_EQ(j["indexed"]["messages"], 50);
+}
+
 std::string write_small(const TempDir& dir, Compression c) {
   Writer w;
   WriterOptions opt;

@@ -13,6 +13,8 @@
 #include "gnc/mcap/compression.hpp"
 #include "gnc/mcap/crc32.hpp"
 #include "gnc/mcap/error.hpp"
+#include "gnc/mcap/metadata.hpp"
+#include "metadata_codec.hpp"
 #include "output_file.hpp"
 #include "record_codec.hpp"
 
@@ -31,6 +33,11 @@ struct Writer::State {
   std::vector<Channel> channels;
   Statistics stats;
   std::vector<ChunkIndex> chunk_indexes;
+  struct MetadataEntry {
+    uint64_t offset, length;
+    std::string name;
+  };
+  std::vector<MetadataEntry> metadata_index;
 
   ByteBuffer chunk;  // uncompressed records of the open chunk
   uint64_t chunk_start = 0;
@@ -166,6 +173,19 @@ void Writer::write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
   });
 }
 
+void Writer::add_metadata(const std::string& name, const std::map<std::string, std::string>& metadata) {
+  if (!s_) throw Error("writer is not open");
+  s_->guarded([&] {
+    State& s = *s_;
+    const uint64_t at = s.file.offset();
+    encode(s.scratch, Metadata{name, metadata});
+    const uint64_t length = s.scratch.size();
+    s.emit(s.scratch);
+    s.metadata_index.push_back({at, length, name});
+    ++s.stats.metadata_count;
+  });
+}
+
 void Writer::flush_chunk() {
   if (!s_) throw Error("writer is not open");
   s_->guarded([&] {
@@ -236,6 +256,9 @@ void Writer::close() {
     s.stats.channel_count = static_cast<uint32_t>(s.channels.size());
     group(Opcode::Statistics, [&] { encode(sum, s.stats); });
     group(Opcode::ChunkIndex, [&] { for (const ChunkIndex& x : s.chunk_indexes) encode(sum, x); });
+    group(Opcode::MetadataIndex, [&] {
+      for (const State::MetadataEntry& m : s.metadata_index) encode_metadata_index(sum, m.offset, m.length, m.name);
+    });
     const uint64_t summary_offset_start = summary_start + sum.size();
     for (const SummaryOffset& g : groups) encode(sum, g);
     // Footer; its CRC covers the summary, the summary offsets and the footer up to the CRC.

@@ -21,6 +21,10 @@ std::map<std::string, std::string> qos_metadata(msg::Topic t) {
   };
 }
 
+mcap::Metadata scenario_metadata(const std::string& scenario_yaml) {
+  return {kScenarioMetadataName, {{kScenarioMetadataKey, scenario_yaml}}};
+}
+
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
@@ -35,6 +39,8 @@ void McapSink::open(const std::string& path, const std::vector<msg::Topic>& topi
     channel_[static_cast<int>(t)] = writer_.add_channel(msg::topic_name(t), "cdr", schema, qos_metadata(t));
   }
 }
+
+void McapSink::add_metadata(const mcap::Metadata& m) { writer_.add_metadata(m.name, m.metadata); }
 
 void McapSink::write(const msg::Message& m, std::uint64_t log_time_ns) {
   const int i = static_cast<int>(msg::topic_of(m));

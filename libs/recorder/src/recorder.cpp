@@ -18,6 +18,7 @@ Recorder::~Recorder() {
 
 void Recorder::start() {
   sink_.open(o_.out_path, o_.topics, o_.compression);
+  for (const mcap::Metadata& m : o_.metadata) sink_.add_metadata(m);
   bus_ = std::make_unique<dds::DdsBus>(o_.dds, "gnc-recorder");
   // The handler runs on the writing thread (the bus's poll()).
   for (msg::Topic t : o_.topics) bus_->subscribe(t, [this](const msg::Message& m) { sink_.write(m, now_ns()); });

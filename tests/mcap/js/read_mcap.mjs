@@ -59,6 +59,8 @@ async function readIndexed(path) {
       };
     }
     for (const topic of Object.keys(sequences)) sequences[topic].sort((a, b) => a - b);
+    const metadata = [];
+    for await (const m of reader.readMetadata()) metadata.push({ name: m.name, metadata: Object.fromEntries(m.metadata) });
     const stats = reader.statistics;
     return {
       profile: reader.header.profile,
@@ -68,12 +70,14 @@ async function readIndexed(path) {
       ordered,
       sequences,
       channels,
+      metadata,
       chunks: reader.chunkIndexes.length,
       compressions: [...new Set(reader.chunkIndexes.map((c) => c.compression))],
       statistics: {
         messageCount: Number(stats.messageCount),
         chunkCount: stats.chunkCount,
         channelCount: stats.channelCount,
+        metadataCount: stats.metadataCount,
         messageStartTime: stats.messageStartTime.toString(),
         messageEndTime: stats.messageEndTime.toString(),
       },
@@ -92,6 +96,7 @@ function readStream(bytes) {
   let messages = 0;
   let dataSectionCrc;
   let footer = false;
+  const metadata = [];
   const topics = new Map();
   for (let rec; (rec = reader.nextRecord()); ) {
     if (rec.type === "Channel") topics.set(rec.id, rec.topic);
@@ -99,12 +104,13 @@ function readStream(bytes) {
       tally(counts, topics.get(rec.channelId));
       messages++;
     }
+    if (rec.type === "Metadata") metadata.push({ name: rec.name, metadata: Object.fromEntries(rec.metadata) });
     if (rec.type === "DataEnd") dataSectionCrc = rec.dataSectionCrc;
     if (rec.type === "Footer") footer = true;
   }
   if (!reader.done()) throw new Error("stream reader: file ends before the closing magic");
   if (!footer) throw new Error("stream reader: no footer");
-  return { messages, counts, dataSectionCrc };
+  return { messages, counts, metadata, dataSectionCrc };
 }
 
 try {
@@ -118,7 +124,7 @@ try {
   const computed = crc32(bytes.subarray(0, dataEnd));
   if (stream.dataSectionCrc !== 0 && computed !== stream.dataSectionCrc)
     throw new Error(`data section CRC ${computed} != stored ${stream.dataSectionCrc}`);
-  console.log(JSON.stringify({ indexed, stream: { messages: stream.messages, counts: stream.counts }, dataSectionCrcValid: true }));
+  console.log(JSON.stringify({ indexed, stream: { messages: stream.messages, counts: stream.counts, metadata: stream.metadata }, dataSectionCrcValid: true }));
 } catch (e) {
   console.error(`read_mcap: ${e.message}`);
   process.exit(1);

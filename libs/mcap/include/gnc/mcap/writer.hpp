@@ -55,6 +55,9 @@ class Writer {
                        uint16_t schema_id, const std::map<std::string, std::string>& metadata = {});
   void write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
              uint64_t publish_time_ns, const uint8_t* data, size_t size);
+  // Writes a metadata record (name and string map) now, outside any chunk; the summary lists
+  // it in a metadata index and the statistics count it (gnc/mcap/metadata.hpp reads it back).
+  void add_metadata(const std::string& name, const std::map<std::string, std::string>& metadata);
   // Writes the open chunk and its message indexes now (bounds what a SIGKILL loses).
   void flush_chunk();
   // Last chunk, data end (data section CRC), summary, summary offsets, footer (summary CRC),

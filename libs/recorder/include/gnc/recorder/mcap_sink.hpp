@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "gnc/mcap/metadata.hpp"
 #include "gnc/mcap/records.hpp"
 #include "gnc/mcap/writer.hpp"
 #include "gnc/msg/messages.hpp"
@@ -24,6 +25,12 @@ using TopicCounts = std::array<std::uint64_t, msg::kTopicCount>;
 // The channel metadata of topic t (its QoS from gnc/dds/topic_qos.hpp, as strings).
 std::map<std::string, std::string> qos_metadata(msg::Topic t);
 
+// The metadata record that carries a run's resolved scenario (scenario::dump_scenario text)
+// under key "yaml"; `gnc replay --drive` takes the scenario from it.
+inline constexpr const char* kScenarioMetadataName = "gnc.scenario";
+inline constexpr const char* kScenarioMetadataKey = "yaml";
+mcap::Metadata scenario_metadata(const std::string& scenario_yaml);
+
 // Nanoseconds since the Unix epoch (system clock).
 std::uint64_t now_ns();
 
@@ -32,6 +39,8 @@ class McapSink {
   // Opens path (written as path.tmp until close()) and adds schemas and channels of `topics`.
   // Throws mcap::Error on a file problem.
   void open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression);
+  // Writes a metadata record now (e.g. scenario_metadata(...)).
+  void add_metadata(const mcap::Metadata& m);
   // Records m when its topic was selected (others are ignored); publish time = log time.
   void write(const msg::Message& m, std::uint64_t log_time_ns);
   // Finalises and renames the file. No-op when not open.

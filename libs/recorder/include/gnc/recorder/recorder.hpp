@@ -34,6 +34,7 @@ struct RecorderOptions {
   std::vector<msg::Topic> topics;  // select_topics()
   std::string out_path;
   mcap::Compression compression = mcap::Compression::Zstd;
+  std::vector<mcap::Metadata> metadata;  // written right after the schemas and channels
   double quiet_s = 0.2;        // stop(): drain until nothing arrives for this long ...
   double drain_limit_s = 2.0;  // ... or this long has passed since stop()
 };
