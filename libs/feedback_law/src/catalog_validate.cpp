@@ -72,6 +72,10 @@ std::string validate(const Catalog& c) {
     while (k < c.dense_tau.size() && c.dense_tau[k] < c.references[i].tau) ++k;
     if (k == c.dense_tau.size() || c.dense_tau[k] != c.references[i].tau)
       return fmt("references[%ld].tau: not a point of dense_tau (T_nom must be a subset of T_dense)", i);
+    for (int j = 0; j < c.np; ++j)
+      if (c.dense_p(j, static_cast<Eigen::Index>(k)) != c.references[i].data.p0[j])
+        return fmt("dense_p(%ld, %ld) differs from references[%ld].p0: p0(tau) on T_dense must hold the reference parameters", j,
+                   static_cast<long>(k), i);
   }
   return {};
 }
