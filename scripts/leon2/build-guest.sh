@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Builds the LEON2 guidance guest images (pure V8) from one set of objects:
+#   OUTDIR/gnc_guest_bare.elf  bare metal, UART link (gnc launch, guidance.target: leon2-qemu)
+#   OUTDIR/gnc_guest_user.elf  Linux user mode, stdin/stdout link (qemu-sparc: the fast tests)
+# Sources: scripts/leon2/guest/main.cpp and the portable libraries it needs (msg, models,
+# guidance, wire, guidance_guest), compiled directly (independent of other portable folders);
+# host-only sources of those folders (HOST_ONLY below) are left out.
+# Usage: scripts/leon2/build-guest.sh OUTDIR   (the CMake target gnc_leon2_guest runs it into
+# BUILD/leon2). Skipped (exit 0) when the images are newer than every source.
+set -euo pipefail
+source "$(dirname "$0")/common.sh"
+OUT=${1:?usage: build-guest.sh OUTDIR}
+R=$LEON2_ROOT
+LIBS=(msg models guidance wire guidance_guest)
+HOST_ONLY='/csv_loaders\.cpp$'  # libs/models: file I/O with exceptions (gnc_models_io)
+lib_sources() { find "$R/libs/$1/src" -name '*.cpp' | grep -Ev "$HOST_ONLY" | sort; }
+mkdir -p "$OUT"
+exec 9>"$OUT/.build.lock"
+flock 9
+srcs=("$LEON2_DIR/guest/main.cpp")
+incs=(-isystem /usr/include/eigen3)
+for l in "${LIBS[@]}"; do
+  incs+=(-I"$R/libs/$l/include")
+  while IFS= read -r f; do srcs+=("$f"); done < <(lib_sources "$l")
+done
+newest=$(find "${srcs[@]}" "$R"/libs/{msg,models,guidance,wire,guidance_guest}/include "$LEON2_DIR/rt" "$LEON2_DIR"/*.sh \
+  -type f -printf '%T@\n' | sort -n | tail -1)
+up_to_date() { [[ -f "$1" ]] && [[ $(stat -c %Y "$1") -ge ${newest%.*} ]]; }
+if up_to_date "$OUT/gnc_guest_bare.elf" && up_to_date "$OUT/gnc_guest_user.elf"; then
+  echo "build-guest: up to date: $OUT/gnc_guest_bare.elf $OUT/gnc_guest_user.elf"
+  exit 0
+fi
+OBJ=$OUT/obj
+rm -rf "$OBJ"
+objs=()
+compile() { # dir sources...
+  local d=$1; shift
+  "$LEON2_DIR/build.sh" --objects "$OBJ/$d" "${incs[@]}" "$@" >/dev/null
+  for f in "$@"; do objs+=("$OBJ/$d/$(basename "${f%.*}").o"); done
+}
+compile guest "$LEON2_DIR/guest/main.cpp"
+for l in "${LIBS[@]}"; do
+  mapfile -t ls < <(lib_sources "$l")
+  compile "$l" "${ls[@]}"
+done
+"$LEON2_DIR/build.sh" --bare -o "$OUT/gnc_guest_bare.elf" "${objs[@]}"
+"$LEON2_DIR/build.sh" --user -o "$OUT/gnc_guest_user.elf" "${objs[@]}"
