@@ -1,0 +1,46 @@
+// Internal: the node executable as a child process over DDS on a leased domain; this process
+// holds one stand-in participant per other node of the launch, with exactly the endpoints of
+// that node that face the driven node (topology.hpp), so the child's discovery gating is met.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "child_process.hpp"
+#include "gnc/dds/dds_bus.hpp"
+#include "gnc/dds/domain_lease.hpp"
+#include "gnc/scenario/scenario.hpp"
+#include "node_harness.hpp"
+
+namespace gnc::replay::detail {
+
+class DdsHarness final : public NodeHarness {
+ public:
+  DdsHarness(msg::NodeId id, const scenario::Scenario& s, const std::string& scenario_path, const std::string& bin_dir,
+             const std::string& work_dir);
+  ~DdsHarness() override;
+  void start() override;
+  void feed(const msg::Message& m) override;
+  bool settle(std::size_t expected, double timeout_s) override;
+  std::string finish(double timeout_s) override;
+  const std::vector<msg::Message>& outputs() const override { return outputs_; }
+  std::string failure() const override { return failure_; }
+
+ private:
+  bool poll_all();  // dispatches what has arrived on every stand-in; true if anything did
+  std::string node_log_tail() const;
+
+  msg::NodeId id_;
+  double timeout_s_;
+  std::string executable_, scenario_path_, work_dir_;
+  dds::DomainLease lease_;
+  std::map<msg::NodeId, std::unique_ptr<dds::DdsBus>> stand_ins_;
+  std::optional<ChildProcess> child_;
+  std::vector<msg::Message> outputs_;
+  std::string failure_;
+};
+
+}  // namespace gnc::replay::detail
