@@ -1,6 +1,7 @@
 # Drag-tracking guidance (portable: std + Eigen + gnc_models + gnc_msg).
 add_library(gnc_guidance STATIC
   src/bank_magnitude.cpp
+  src/blend_gain.cpp
   src/drag_law.cpp
   src/drag_tracker.cpp
   src/drag_tracker_config.cpp

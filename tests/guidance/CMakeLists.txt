@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gnc_guidance_tests
   bank_magnitude_test.cpp
+  blend_gain_test.cpp
   closed_loop.cpp
   closed_loop_test.cpp
   drag_tracker_test.cpp

@@ -103,10 +103,11 @@ TEST_F(ClosedLoop, NominalFollowsTheReferenceWithoutChattering) {
 
 TEST_F(ClosedLoop, ExactAtmosphereCurvatureChatters) {
   // The decision of guidance_model.hpp: without the altitude window the linearising command
-  // follows the spline ringing of (ln rho)'' and spends a fifth of the time at a bank limit.
+  // follows the spline ringing of (ln rho)'' and spends about a tenth of the time at a bank limit
+  // (with the window: about 1 %).
   DragTrackerConfig c = config();
   c.altitude_window_m = 0.0;
-  EXPECT_GT(tracked(FlightSetup{}, c, "nominal, window 0").saturated_fraction, 0.15);
+  EXPECT_GT(tracked(FlightSetup{}, c, "nominal, window 0").saturated_fraction, 0.08);
 }
 
 TEST_F(ClosedLoop, HigherDragCoefficientIsTracked) {

@@ -1,5 +1,5 @@
-// DragTracker: reference handling (validation, integral reset / keep), engagement, the command
-// message, determinism.
+// DragTracker: reference handling (validation, integral reset / keep), engagement, the blend
+// (6.36), the command at a trajectory switch, the EKF factors, the command message, determinism.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -136,13 +136,103 @@ TEST_F(Tracker, SaturationFreezesTheIntegral) {
 TEST_F(Tracker, BelowTheEngageDragFollowsTheFeedforward) {
   DragTracker tr(DragTrackerConfig{}, guidance_model());
   ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
-  const size_t i = first_with_drag(3.0);
-  tr.step(nav_at(i, 0.5));
+  const size_t i = first_with_drag(0.3);
+  tr.step(nav_at(i, 0.2));  // below the default engage level of 1 m/s^2
   EXPECT_FALSE(tr.last().engaged);
   EXPECT_EQ(tr.last().lod_cmd, tr.last().ref.lod_vertical);
   EXPECT_EQ(tr.drag_error_integral(), 0.0);
-  tr.step(nav_at(first_with_drag(20.0)));
+  tr.step(nav_at(first_with_drag(2.0)));
   EXPECT_TRUE(tr.last().engaged);
+}
+
+// (6.36): u = u_ref + s (l - u_ref) + o, with s from the reference's peak drag.
+TEST_F(Tracker, BlendFollowsSixThirtySix) {
+  DragTracker tr(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  double peak = 0.0;
+  for (double d : ref_->drag_mps2) peak = std::fmax(peak, d);
+  EXPECT_DOUBLE_EQ(tr.blend_range().full_mps2, 0.5 * peak);
+  for (double d : {3.0, 0.25 * peak, 0.45 * peak}) {
+    tr.step(nav_at(first_with_drag(d), 0.3));
+    const TrackingTerms& t = tr.last();
+    ASSERT_TRUE(t.engaged);
+    EXPECT_EQ(t.blend_gain, blend_gain(tr.blend_range(), t.drag_sensed_mps2));
+    EXPECT_GT(t.blend_gain, 0.0);
+    EXPECT_LT(t.blend_gain, 1.0);
+    const double u = t.lod_feedforward + t.blend_gain * (t.lod_linearising - t.lod_feedforward) + t.lod_feedback;
+    EXPECT_NEAR(t.lod_cmd, u, 1e-15 * (1.0 + std::fabs(t.lod_linearising)));
+    EXPECT_NE(t.lod_feedback, 0.0);  // o acts in the low-drag phase too
+  }
+}
+
+TEST_F(Tracker, BlendLimits) {
+  // s -> 0 (drag below D_0): the command is u_ref + o, the linearising part drops out entirely.
+  DragTrackerConfig c;
+  c.blend.start_fraction = 0.5;  // D_0 = 25 % of the peak
+  DragTracker low(c, guidance_model());
+  ASSERT_EQ(low.set_reference(*ref_), ReferenceError::None);
+  low.step(nav_at(first_with_drag(5.0), 0.3));
+  ASSERT_TRUE(low.last().engaged);
+  EXPECT_EQ(low.last().blend_gain, 0.0);
+  EXPECT_EQ(low.last().lod_cmd, low.last().lod_feedforward + low.last().lod_feedback);
+  // s -> 1 (drag above D_1, after the peak): the plain feedback linearisation l + o (3.34).
+  DragTracker high(DragTrackerConfig{}, guidance_model());
+  ASSERT_EQ(high.set_reference(*ref_), ReferenceError::None);
+  size_t ipk = 0;
+  for (size_t i = 0; i < flight_->samples.size(); ++i)
+    if (flight_->samples[i].drag_mps2 > flight_->samples[ipk].drag_mps2) ipk = i;
+  high.step(nav_at(ipk + 50, 0.3));
+  const TrackingTerms& t = high.last();
+  EXPECT_EQ(t.blend_gain, 1.0);
+  EXPECT_NEAR(t.lod_cmd, t.lod_linearising + t.lod_feedback, 1e-15);
+}
+
+// At a trajectory switch the law is continuous except for what the mode prescribes: republishing
+// the same trajectory leaves the command unchanged when the integral is kept (asynchronous mode),
+// and changes it by exactly the removed integral term K_I J / b when it is reset (synchronous).
+TEST_F(Tracker, CommandAtATrajectorySwitch) {
+  DragTracker kept(DragTrackerConfig{}, guidance_model()), reset(DragTrackerConfig{}, guidance_model()),
+      none(DragTrackerConfig{}, guidance_model());
+  for (DragTracker* tr : {&kept, &reset, &none}) ASSERT_EQ(tr->set_reference(*ref_), ReferenceError::None);
+  const size_t i0 = first_with_drag(30.0);
+  for (size_t i = i0; i < i0 + 30; ++i)
+    for (DragTracker* tr : {&kept, &reset, &none}) tr->step(nav_at(i, 0.05));
+  const double j = none.drag_error_integral();
+  ASSERT_NE(j, 0.0);
+  msg::ReferenceTrajectory same = *ref_;
+  same.seq = 2;
+  ASSERT_EQ(kept.set_reference(same, /*keep_integral=*/true), ReferenceError::None);
+  ASSERT_EQ(reset.set_reference(same), ReferenceError::None);
+  const msg::NavEstimate n = nav_at(i0 + 30, 0.05);
+  const msg::BankCommand c_none = none.step(n);
+  const msg::BankCommand c_kept = kept.step(n);
+  reset.step(n);
+  EXPECT_EQ(c_kept.bank_cmd_rad, c_none.bank_cmd_rad);
+  EXPECT_EQ(kept.last().lod_cmd, none.last().lod_cmd);
+  EXPECT_EQ(reset.drag_error_integral(), 0.0);
+  const double b = none.last().law.b, ki = none.gains().ki;
+  // none integrated one more trapezoid than it had at the switch; reset restarted from zero.
+  const double jump = reset.last().lod_cmd - none.last().lod_cmd;
+  EXPECT_NEAR(jump, ki * none.drag_error_integral() / b, 1e-12);
+  EXPECT_NE(jump, 0.0);
+}
+
+TEST_F(Tracker, EkfFactorsScaleTheModelLiftOverDrag) {
+  DragTracker a(DragTrackerConfig{}, guidance_model()), b(DragTrackerConfig{}, guidance_model());
+  a.set_reference(*ref_);
+  b.set_reference(*ref_);
+  msg::NavEstimate n = nav_at(first_with_drag(40.0));
+  a.step(n);
+  n.lift_factor = 0.9;
+  n.drag_factor = 1.1;
+  n.mass_factor = 1.05;
+  b.step(n);
+  EXPECT_NEAR(b.last().lod_model, a.last().lod_model * 0.9 / 1.1, 1e-15);
+  EXPECT_NEAR(b.last().drag_model_mps2, a.last().drag_model_mps2 * 1.1 / 1.05, 1e-12);
+  // Same commanded vertical L/D, less lift authority: the bank magnitude is smaller.
+  EXPECT_EQ(b.last().lod_cmd, a.last().lod_cmd);
+  EXPECT_NEAR(std::cos(b.last().bank.bank_rad) * b.last().lod_model, b.last().lod_cmd, 1e-12);
+  EXPECT_LT(b.last().bank.bank_rad, a.last().bank.bank_rad);
 }
 
 TEST_F(Tracker, OnTheReferenceTheCommandIsTheReferenceControl) {

@@ -1,5 +1,6 @@
 #include "gnc/guidance/drag_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gnc::guidance {
@@ -14,6 +15,7 @@ ReferenceError DragTracker::set_reference(const msg::ReferenceTrajectory& ref, b
   if (err != ReferenceError::None) return err;
   profile_ = ReferenceProfile(ref, &model_, config_.altitude_window_m);
   ref_seq_ = ref.seq;
+  blend_range_ = guidance::blend_range(config_.blend, *std::max_element(ref.drag_mps2.begin(), ref.drag_mps2.end()));
   if (!keep_integral) {  // synchronous mode (Section 6.4): the accumulated error starts anew
     integral_ = 0.0;
     have_previous_ = false;
@@ -57,8 +59,12 @@ msg::BankCommand DragTracker::step(const msg::NavEstimate& nav) {
   t.nu = -gains_.kp * t.drag_error - gains_.kd * t.drag_error_d1 - gains_.ki * integral_;  // (3.33)
   t.lod_linearising = (-t.law.a + t.ref.drag_d2) / t.law.b;  // l of (6.35)
   t.lod_feedback = t.nu / t.law.b;                           // o of (6.35)
-  const double u_law = t.lod_linearising + t.lod_feedback;   // (3.34)
-  t.lod_cmd = t.engaged && std::isfinite(u_law) ? u_law : t.lod_feedforward;
+  t.blend_gain = has_reference() ? blend_gain(blend_range_, nav.drag_mps2) : 0.0;
+  // (6.36); with s = 0 the linearising part is not used (it may be huge at low drag).
+  const double u_blend = t.lod_feedforward +
+                         (t.blend_gain > 0.0 ? t.blend_gain * (t.lod_linearising - t.lod_feedforward) : 0.0) +
+                         t.lod_feedback;
+  t.lod_cmd = t.engaged && std::isfinite(u_blend) ? u_blend : t.lod_feedforward;
   t.bank = bank_magnitude(t.lod_cmd, t.lod_model, config_.bank_min_rad, config_.bank_max_rad);
 
   // Lateral logic: bank sign from the heading error to the target (Section 3.1.4).

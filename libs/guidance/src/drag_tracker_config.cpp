@@ -13,6 +13,7 @@ const char* check_config(const DragTrackerConfig& c) {
     return "bank_min_rad, bank_max_rad must satisfy 0 <= bank_min_rad < bank_max_rad <= pi";
   if (!(c.altitude_window_m >= 0.0)) return "altitude_window_m must be >= 0";
   if (!(c.engage_drag_mps2 > 0.0)) return "engage_drag_mps2 must be > 0";
+  if (const char* bad = check_blend(c.blend); *bad) return bad;
   if (!(c.deadband.width_high_rad >= 0.0 && c.deadband.width_low_rad >= 0.0))
     return "deadband widths must be >= 0";
   if (!(c.deadband.velocity_low_mps < c.deadband.velocity_high_mps))

@@ -20,6 +20,8 @@ const std::map<std::string, Setter>& setters() {
       {"bank_min_deg", [](auto& c, double v) { c.bank_min_rad = v * kDeg; }},
       {"bank_max_deg", [](auto& c, double v) { c.bank_max_rad = v * kDeg; }},
       {"engage_drag_mps2", [](auto& c, double v) { c.engage_drag_mps2 = v; }},
+      {"blend_full_fraction", [](auto& c, double v) { c.blend.full_fraction = v; }},
+      {"blend_start_fraction", [](auto& c, double v) { c.blend.start_fraction = v; }},
       {"deadband_high_deg", [](auto& c, double v) { c.deadband.width_high_rad = v * kDeg; }},
       {"deadband_low_deg", [](auto& c, double v) { c.deadband.width_low_rad = v * kDeg; }},
       {"deadband_velocity_high_mps", [](auto& c, double v) { c.deadband.velocity_high_mps = v; }},

@@ -11,9 +11,11 @@
 // dD = D_sensed - D_ref uses the sensed drag (IMU), dD' = D' - D'_ref the model rate at that
 // drag level (Section 3.1.5).
 //
-// The commanded vertical L/D is split as in (6.35): u = l + o with the linearising part
-// l = (-a + D''_ref)/b and the feedback part o = nu/b; the reference feedforward u_ref(E) is
-// reported alongside (TrackingTerms) for the two-degree-of-freedom blend (6.36).
+// The commanded vertical L/D is the two-degree-of-freedom blend (6.36) of the split (6.35):
+// u = u_ref + s(D) (l - u_ref) + o with the linearising part l = (-a + D''_ref)/b, the
+// feedback part o = nu/b, the reference's vertical L/D u_ref(E) and the gain s(D) of
+// blend_gain.hpp (one at half the reference's peak drag). Below config.engage_drag_mps2 the
+// command is u_ref alone.
 // No dynamic allocation in step(); set_reference() copies the reference into splines.
 #pragma once
 
@@ -45,8 +47,9 @@ struct TrackingTerms {
   double lod_linearising = 0.0;    // l of (6.35)
   double lod_feedback = 0.0;       // o of (6.35)
   double lod_feedforward = 0.0;    // u_ref(E)
-  double lod_cmd = 0.0;            // u before saturation (l + o when engaged, else u_ref)
-  bool engaged = false;            // law active (reference present, sensed drag >= engage level)
+  double blend_gain = 0.0;         // s(D) of (6.36)
+  double lod_cmd = 0.0;            // u before saturation: (6.36) when engaged, else u_ref
+  bool engaged = false;            // feedback active (reference present, sensed drag >= engage level)
   BankMagnitude bank;              // |sigma| and the vertical L/D after saturation
   double bearing_rad = 0.0;        // to the target
   double heading_error_rad = 0.0;
@@ -61,7 +64,8 @@ class DragTracker {
 
   // Accepts a reference that passes check_reference (else returns the reason and keeps the
   // current one). A new reference resets the drag-error integral (synchronous mode, Section
-  // 6.4) unless keep_integral (asynchronous mode).
+  // 6.4) unless keep_integral (asynchronous mode). The blend range follows the new
+  // reference's peak drag.
   ReferenceError set_reference(const msg::ReferenceTrajectory& ref, bool keep_integral = false);
 
   // One guidance step. Without a reference the command is lift-neutral (u = 0, |sigma| = 90
@@ -73,6 +77,7 @@ class DragTracker {
   uint32_t reference_seq() const { return ref_seq_; }
   const ReferenceProfile& reference() const { return profile_; }
   const DragTrackerConfig& config() const { return config_; }
+  const BlendRange& blend_range() const { return blend_range_; }
   const TrackingGains& gains() const { return gains_; }
   double drag_error_integral() const { return integral_; }
   int32_t reversals() const { return sign_logic_.reversals(); }
@@ -83,6 +88,7 @@ class DragTracker {
   TrackingGains gains_;
   ReferenceProfile profile_;
   uint32_t ref_seq_ = 0;
+  BlendRange blend_range_;
   BankSignLogic sign_logic_;
   double integral_ = 0.0;
   // Previous step, for the trapezoidal integral over energy.

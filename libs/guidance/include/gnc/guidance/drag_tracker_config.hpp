@@ -2,6 +2,7 @@
 // defaults so that the scenario parser can fill it; angles in radians, SI units elsewhere.
 #pragma once
 
+#include "gnc/guidance/blend_gain.hpp"
 #include "gnc/guidance/lateral_logic.hpp"
 
 namespace gnc::guidance {
@@ -25,9 +26,14 @@ struct DragTrackerConfig {
   double bank_min_rad = 10.0 * 3.14159265358979323846 / 180.0;
   double bank_max_rad = 170.0 * 3.14159265358979323846 / 180.0;
 
-  // Below this sensed drag the law is not engaged (a and b are singular as D -> 0): the command
-  // is the reference feedforward u_ref(E), the integral is not accumulated.
-  double engage_drag_mps2 = 10.0;
+  // Below this sensed drag the law is not engaged (the drag is not sensed meaningfully, a and
+  // D' are singular as D -> 0): the command is the reference feedforward u_ref(E) and the
+  // integral is not accumulated. Above it the feedback o of (6.35) always acts, and the
+  // linearising part l enters with the blend gain s(D) (6.36, blend_gain.hpp).
+  double engage_drag_mps2 = 1.0;
+
+  // The gain s(D) of the two-degree-of-freedom blend (6.36).
+  BlendConfig blend;
 
   // Heading-error deadband for bank reversals (Section 3.1.4), narrowing with velocity.
   DeadbandConfig deadband{6.0 * 3.14159265358979323846 / 180.0,   // half-width at high speed
