@@ -230,6 +230,9 @@ void read_payload(Reader& r, bool multipliers, Catalog& c) {
     ref.time = r.f64();
     read_data(r, at, multipliers, ref.data);
   }
+  read_doubles(r, "nominal_tau", c.nominal_tau);
+  read_mat(r, "nominal_u", c.nominal_u);
+  read_mat(r, "nominal_x", c.nominal_x);
 }
 
 DecodeResult fail(Catalog& out, DecodeStatus s, const std::string& message) {

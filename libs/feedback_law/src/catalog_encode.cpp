@@ -104,6 +104,9 @@ std::vector<std::uint8_t> encode(const Catalog& c) {
     w.f64(r.time);
     write_data(w, r.data, multipliers);
   }
+  w.doubles(c.nominal_tau);
+  w.mat(c.nominal_u);
+  w.mat(c.nominal_x);
   const std::size_t payload = out.size() - detail::kHeaderSize;
   detail::put_u32(out.data(), kCatalogMagic);
   detail::put_u16(out.data() + 4, kCatalogVersion);

@@ -77,6 +77,18 @@ std::string validate(const Catalog& c) {
         return fmt("dense_p(%ld, %ld) differs from references[%ld].p0: p0(tau) on T_dense must hold the reference parameters", j,
                    static_cast<long>(k), i);
   }
+  const long nn = static_cast<long>(c.nominal_tau.size());
+  if (nn == 0 && (c.nominal_u.size() || c.nominal_x.size())) return "nominal_u, nominal_x: given without nominal_tau";
+  if (nn > 0) {
+    if (nn < 2 || c.nominal_tau.front() != 0.0 || c.nominal_tau.back() != 1.0)
+      return "nominal_tau: must run from 0 to 1 (at least 2 points)";
+    for (long k = 1; k < nn; ++k)
+      if (!(c.nominal_tau[k] > c.nominal_tau[k - 1])) return fmt("nominal_tau[%ld]: must ascend strictly", k);
+    if (c.nominal_u.rows() != c.layout.nu || c.nominal_u.cols() != nn)
+      return fmt("nominal_u: must be nu x |nominal_tau| = %ld x %ld", c.layout.nu, nn);
+    if (c.nominal_x.rows() != c.layout.nx || c.nominal_x.cols() != nn)
+      return fmt("nominal_x: must be nx x |nominal_tau| = %ld x %ld", c.layout.nx, nn);
+  }
   return {};
 }
 

@@ -39,4 +39,41 @@ void interpolate_reference(const sensitivity::SensitivityData& a, const sensitiv
   out.defects_per_state = a.defects_per_state;
 }
 
+namespace {
+
+// Linear interpolation of row `row` of m (columns on grid t) at tau; `k` is a hint that moves
+// monotonically (the grid points are visited in ascending order).
+double at(const std::vector<double>& t, const Eigen::MatrixXd& m, Eigen::Index row, double tau, std::size_t& k) {
+  while (k + 2 < t.size() && t[k + 1] <= tau) ++k;
+  while (k > 0 && t[k] > tau) --k;
+  const double w = (tau - t[k]) / (t[k + 1] - t[k]);
+  return (1.0 - w) * m(row, static_cast<Eigen::Index>(k)) + w * m(row, static_cast<Eigen::Index>(k + 1));
+}
+
+}  // namespace
+
+void nominal_solution_at(const Catalog& c, double tau0, Eigen::VectorXd& z) {
+  const sensitivity::Layout& L = c.layout;
+  z.resize(L.nz());
+  for (int j = 0; j < L.nu; ++j) {
+    std::size_t k = 0;
+    for (int i = 0; i < L.lu(); ++i)
+      z[L.u(i, j)] = at(c.nominal_tau, c.nominal_u, j, tau0 + (1.0 - tau0) * L.tau[i], k);  // (5.68), (5.69a)
+  }
+  for (int j = 0; j < L.nx; ++j) {
+    std::size_t k = 0;
+    for (int n = 0; n < L.lx(); ++n)
+      z[L.x(n, j)] = at(c.nominal_tau, c.nominal_x, j, tau0 + (1.0 - tau0) * L.tau[L.nodes[n]], k);  // (5.69b)
+  }
+  if (L.free_duration) z[L.td()] = c.nominal_duration * (1.0 - tau0);  // (5.70)
+}
+
+void reference_solution(const Catalog& c, int j, double s, double tau_r, Eigen::VectorXd& z, Eigen::VectorXd& n) {
+  nominal_solution_at(c, tau_r, z);
+  nominal_solution_at(c, c.references[j].tau, n);
+  z += (1.0 - s) * (c.references[j].data.z0 - n);
+  nominal_solution_at(c, c.references[j + 1].tau, n);
+  z += s * (c.references[j + 1].data.z0 - n);
+}
+
 }  // namespace gnc::feedback_law

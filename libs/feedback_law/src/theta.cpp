@@ -29,6 +29,10 @@ const ThetaResult& Theta::update(const Eigen::VectorXd& p, sensitivity::Realtime
     const sensitivity::SensitivityData& b = c_.references[n.upper].data;
     if (options_.interpolate && same_active_set(*data, b)) {  // lines 7-27
       interpolate_reference(*data, b, n.s, interpolated_);
+      if (c_.with_nominal()) {  // line 9: the solution at tau(r) from the nominal, p(r) = p0(tau(r))
+        reference_solution(c_, n.lower, n.s, n.tau, interpolated_.z0, scratch_);
+        interpolated_.p0 = c_.dense_p.col(n.dense);
+      }
       data = &interpolated_;
       r.interpolated = true;
     } else if (n.s >= 0.5) {

@@ -41,9 +41,16 @@ struct Catalog {
   std::vector<double> dense_tau;            // T_dense in [0, 1[, strictly ascending, contains every tau(i) (5.79)
   Eigen::MatrixXd dense_p;                  // np x |T_dense|: p0(tau) on T_dense (5.52)
   std::vector<Reference> references;        // ascending tau(i): T_nom, tau(1) = 0 (5.63)
+  // Optional: the nominal open-loop solution (Algorithm 2, line 3) on its own normalised grid,
+  // from which Theta takes the solution at tau(r) between references by the Principle of
+  // Optimality (5.67-5.69) (docs/feedback_law.md). All empty, or all of one length.
+  std::vector<double> nominal_tau;          // strictly ascending from 0 to 1
+  Eigen::MatrixXd nominal_u;                // nu x |nominal_tau|
+  Eigen::MatrixXd nominal_x;                // nx x |nominal_tau|
 
   int nz() const { return layout.nz(); }
   int lp() const { return static_cast<int>(references.size()); }
+  bool with_nominal() const { return !nominal_tau.empty(); }
   bool with_multipliers() const { return !references.empty() && references.front().data.mu0.size() > 0; }
 };
 

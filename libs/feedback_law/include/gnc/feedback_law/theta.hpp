@@ -64,6 +64,7 @@ class Theta {
   ThetaOptions options_;
   NearestSearch search_;
   sensitivity::SensitivityData interpolated_;
+  Eigen::VectorXd scratch_;
   sensitivity::RealtimeWorkspace workspace_;
   ThetaResult result_;
 };

@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(gnc_feedback_law_tests catalog_format_test.cpp catalog_errors_test.cpp nearest_reference_test.cpp
+  theta_rocket_car_test.cpp)
+target_link_libraries(gnc_feedback_law_tests PRIVATE gnc_feedback_analysis GTest::gtest_main)
+gtest_discover_tests(gnc_feedback_law_tests DISCOVERY_TIMEOUT 60)
