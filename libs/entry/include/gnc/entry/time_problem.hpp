@@ -62,7 +62,7 @@ class TimeProblem {
   template <class T>
   T mayer(const T* xf, const T&, const T*) const {
     const T dv = xf[kXV] - cfg_.target_velocity;
-    return dv * dv * cfg_.weights.terminal_velocity;  // (6.16a)
+    return dv * dv * (cfg_.weights.terminal_velocity / cfg_.normalisation.terminal_velocity);  // (6.16a)
   }
 
   template <class T>

@@ -1,0 +1,38 @@
+// The transcribed entry problem (Problem 6.15 on a Layout) as an Ipopt-ready OcpNlp with the
+// project's bounds: v_f <= max_final_velocity on the terminal state node (6.16d), duration in
+// [kMinDuration, kMaxDuration], |sigma_dot| <= kMaxBankRate (never active at a solution: a
+// safeguard against wild Newton steps), |sigma| <= 180 deg.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gnc/entry/time_problem.hpp"
+#include "gnc/ocp/ipopt_solver.hpp"
+#include "gnc/ocp/models_scalar.hpp"
+#include "gnc/ocp/ocp_nlp.hpp"
+
+namespace gnc::entry_ocp {
+
+using EntryNlp = ocp::OcpNlp<entry::TimeProblem>;
+
+enum class Method { MultipleShooting, SingleShooting, FullDiscretisation };
+
+constexpr double kMinDuration = 30.0;               // [s]
+constexpr double kMaxDuration = 1000.0;             // [s]
+constexpr double kMaxBankRate = 0.5;                // [rad/s]
+
+// "multiple-shooting" | "single-shooting" | "full-discretisation"; throws std::invalid_argument.
+Method parse_method(const std::string& name);
+const char* method_name(Method m);
+
+// State nodes for a method: multiple shooting `arcs` arcs, single shooting 1, full lu - 1.
+sensitivity::Layout make_layout(const std::vector<double>& tau, Method method, int arcs);
+
+EntryNlp make_nlp(const entry::TimeProblem& problem, const sensitivity::Layout& layout, const Eigen::VectorXd& p);
+
+// Tolerances 1e-10 (thesis Section 6.3 uses 1e-12; 1e-10 is ample for the sensitivities and
+// twice as fast), Appendix F scaling on.
+ocp::SolverOptions solver_options();
+
+}  // namespace gnc::entry_ocp
