@@ -1,6 +1,8 @@
 // Each bad-input class of the brief, from a fixture file: exact file:line:column: key message.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "expect_error.hpp"
 
 namespace gnc::scenario::test {
@@ -87,10 +89,23 @@ TEST(BadInputFile, DomainIdOutOfRange) {
             kData + "/domain_id.yaml:3:14: transport.domain_id: must be auto or an integer in [0, 232], got 233");
 }
 
-TEST(BadInputFile, SensitivityModeIsNotAvailableYet) {
-  ScenarioError e = file_error("sensitivity_mode.yaml");
-  expect_at(e, "sensitivity_mode.yaml", 4, 11, "guidance.trajectory_update.mode");
-  EXPECT_NE(std::string(e.what()).find("sensitivity is not available yet"), std::string::npos) << e.what();
+TEST(BadInputFile, MissingCatalogOfTheSensitivityMode) {
+  ScenarioError e = file_error("missing_catalog.yaml");
+  expect_at(e, "missing_catalog.yaml", 5, 14, "guidance.trajectory_update.catalog");
+  const std::string path = (std::filesystem::absolute(kData) / "catalogs/none.gnccat").lexically_normal().string();
+  EXPECT_EQ(std::string(e.what()), kData + "/missing_catalog.yaml:5:14: guidance.trajectory_update.catalog: "
+                                           "catalog file not found: " + path);
+}
+
+TEST(BadInputFile, MissingCatalogIsFineWhereNoModeReadsIt) {
+  // mode fixed with the designed reference, and open_loop, never read the catalog.
+  EXPECT_NO_THROW(parse_scenario("guidance: {trajectory_update: {catalog: none.gnccat}}\n", "t.yaml", kData));
+  EXPECT_NO_THROW(parse_scenario("guidance: {trajectory_update: {mode: open_loop, catalog: none.gnccat,"
+                                 " fixed_reference: catalog}}\n", "t.yaml", kData));
+  ScenarioError e = error_of([] {
+    parse_scenario("guidance: {trajectory_update: {catalog: none.gnccat, fixed_reference: catalog}}\n", "t.yaml", kData);
+  });
+  EXPECT_EQ(e.key(), "guidance.trajectory_update.catalog");
 }
 
 TEST(BadInputFile, MissingScenarioFile) {

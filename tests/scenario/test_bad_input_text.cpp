@@ -24,6 +24,18 @@ TEST(BadInputText, TopLevelUnknownKeyWithoutCloseMatchListsAllowedKeys) {
   EXPECT_NE(std::string(e.what()).find("unknown key; allowed here: name, seed, entry"), std::string::npos) << e.what();
 }
 
+TEST(BadInputText, TrajectoryUpdateKeys) {
+  expect_error("guidance:\n  trajectory_update:\n    asynchronous: {position_error_km: -1}\n", 3, 39,
+               "guidance.trajectory_update.asynchronous.position_error_km", "must be > 0, got -1");
+  expect_error("guidance:\n  trajectory_update:\n    catalog: \"\"\n", 3, 14, "guidance.trajectory_update.catalog",
+               "must be auto or a catalog file path, got an empty text");
+  expect_error("guidance:\n  trajectory_update:\n    fixed_reference: catalogue\n", 3, 22,
+               "guidance.trajectory_update.fixed_reference",
+               "must be one of design, catalog; got 'catalogue' (did you mean 'catalog'?)");
+  expect_error("guidance:\n  trajectory_update:\n    asynchronous: {enabld: true}\n", 3, 20,
+               "guidance.trajectory_update.asynchronous.enabld", "unknown key (did you mean 'enabled'?)");
+}
+
 TEST(BadInputText, UnknownNestedKeySuggestion) {
   expect_error("guidance:\n  trajectory_update:\n    perod_s: 10\n", 3, 5, "guidance.trajectory_update.perod_s",
                "unknown key (did you mean 'period_s'?)");

@@ -61,6 +61,11 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.guidance.trajectory_update.mode, UpdateMode::Fixed);
   EXPECT_EQ(s.guidance.trajectory_update.period_s, 10.0);
   EXPECT_EQ(s.guidance.trajectory_update.latency_s, 0.1);
+  EXPECT_EQ(s.guidance.trajectory_update.catalog, "auto");
+  EXPECT_EQ(s.guidance.trajectory_update.fixed_reference, FixedReference::Design);
+  EXPECT_FALSE(s.guidance.trajectory_update.asynchronous.enabled);
+  EXPECT_EQ(s.guidance.trajectory_update.asynchronous.position_error_km, 2.0);
+  EXPECT_EQ(s.guidance.trajectory_update.asynchronous.drag_error_fraction, 0.02);
   EXPECT_EQ(s.guidance.open_loop.constant_bank_deg, 0.0);
   EXPECT_TRUE(s.guidance.open_loop.schedule.empty());
   EXPECT_EQ(s.guidance.tracking.rate_hz, 10.0);

@@ -32,6 +32,13 @@ TEST(Paths, RelativeTablesResolveAgainstTheScenarioFolder) {
   EXPECT_TRUE(fs::is_regular_file(s.atmosphere.table));
 }
 
+TEST(Paths, RelativeCatalogResolvesAgainstTheScenarioFolder) {
+  Scenario s = parse_scenario("guidance: {trajectory_update: {catalog: ../c/n.gnccat}}\n", "x.yaml", kData + "/tables");
+  EXPECT_EQ(s.guidance.trajectory_update.catalog, (fs::absolute(kData) / "c/n.gnccat").lexically_normal().string());
+  s = parse_scenario("guidance: {trajectory_update: {catalog: auto}}\n", "x.yaml", kData);
+  EXPECT_EQ(s.guidance.trajectory_update.catalog, "auto");
+}
+
 TEST(Paths, ParseResolvesAgainstTheGivenBaseDir) {
   Scenario s = parse_scenario("atmosphere: {table: atmosphere.csv}\n", "x.yaml", kData + "/tables");
   EXPECT_EQ(s.atmosphere.table, (fs::absolute(kData) / "tables/atmosphere.csv").lexically_normal().string());

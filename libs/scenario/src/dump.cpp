@@ -66,6 +66,13 @@ void guidance(Writer& w, const Guidance& g) {
   w.kv("mode", to_string(g.trajectory_update.mode));
   w.kv("period_s", g.trajectory_update.period_s);
   w.kv("latency_s", g.trajectory_update.latency_s);
+  w.kv("catalog", quoted(g.trajectory_update.catalog));
+  w.kv("fixed_reference", to_string(g.trajectory_update.fixed_reference));
+  w.open("asynchronous");
+  w.kv("enabled", boolean(g.trajectory_update.asynchronous.enabled));
+  w.kv("position_error_km", g.trajectory_update.asynchronous.position_error_km);
+  w.kv("drag_error_fraction", g.trajectory_update.asynchronous.drag_error_fraction);
+  w.close();
   w.close();
   w.open("open_loop");
   if (g.open_loop.schedule.empty()) {

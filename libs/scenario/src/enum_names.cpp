@@ -30,6 +30,12 @@ const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names() {
   return n;
 }
 
+const std::vector<std::pair<std::string, FixedReference>>& fixed_reference_names() {
+  static const std::vector<std::pair<std::string, FixedReference>> n{
+      {"design", FixedReference::Design}, {"catalog", FixedReference::Catalog}};
+  return n;
+}
+
 namespace {
 template <class E>
 const char* name_of(const std::vector<std::pair<std::string, E>>& names, E v) {
@@ -43,5 +49,6 @@ const char* to_string(AtmosphereVariant v) { return name_of(variant_names(), v);
 const char* to_string(WindModel m) { return name_of(wind_model_names(), m); }
 const char* to_string(GuidanceTarget t) { return name_of(guidance_target_names(), t); }
 const char* to_string(UpdateMode m) { return name_of(update_mode_names(), m); }
+const char* to_string(FixedReference r) { return name_of(fixed_reference_names(), r); }
 
 }  // namespace gnc::scenario

@@ -35,6 +35,21 @@ void table_path(Section& s, const std::string& key, std::string& out) {
   out = p.lexically_normal().string();
 }
 
+// "auto", or a catalog path made absolute against the scenario's folder.
+void catalog_path(Section& s, std::string& out) {
+  std::string text;
+  s.string("catalog", text);
+  if (!s.value("catalog")) return;
+  if (text.empty()) s.fail("catalog", "must be auto or a catalog file path, got an empty text");
+  if (text == "auto") {
+    out = text;
+    return;
+  }
+  std::filesystem::path p(text);
+  if (p.is_relative()) p = std::filesystem::path(s.context().base_dir()) / p;
+  out = p.lexically_normal().string();
+}
+
 bool valid_ipv4(const std::string& t) {
   int parts = 0;
   size_t i = 0;
@@ -216,10 +231,18 @@ void read_tracking(Section s, Tracking& t) {
 
 void read_guidance(Section s, Guidance& g) {
   s.choice("target", g.target, guidance_target_names());
-  Section u = s.section("trajectory_update", {"mode", "period_s", "latency_s"});
-  u.choice("mode", g.trajectory_update.mode, update_mode_names());
-  u.number("period_s", g.trajectory_update.period_s, greater_than(0.0));
-  u.number("latency_s", g.trajectory_update.latency_s, greater_than(0.0));
+  Section u = s.section("trajectory_update",
+                        {"mode", "period_s", "latency_s", "catalog", "fixed_reference", "asynchronous"});
+  TrajectoryUpdate& t = g.trajectory_update;
+  u.choice("mode", t.mode, update_mode_names());
+  u.number("period_s", t.period_s, greater_than(0.0));
+  u.number("latency_s", t.latency_s, greater_than(0.0));
+  catalog_path(u, t.catalog);
+  u.choice("fixed_reference", t.fixed_reference, fixed_reference_names());
+  Section a = u.section("asynchronous", {"enabled", "position_error_km", "drag_error_fraction"});
+  a.boolean("enabled", t.asynchronous.enabled);
+  a.number("position_error_km", t.asynchronous.position_error_km, greater_than(0.0));
+  a.number("drag_error_fraction", t.asynchronous.drag_error_fraction, greater_than(0.0));
   read_open_loop(s.section("open_loop", {"bank_deg"}), g.open_loop);
   read_tracking(s.section("tracking", {"rate_hz", "parameters"}), g.tracking);
 }

@@ -56,9 +56,6 @@ void check_timing(const Checker& c, const Scenario& s) {
   const double rate = s.simulation.rate_hz;
   const std::string step_text = " (" + num(1.0 / rate) + " s at simulation.rate_hz " + num(rate) + ")";
   const TrajectoryUpdate& u = s.guidance.trajectory_update;
-  if (u.mode == UpdateMode::Sensitivity)
-    c.fail("guidance.trajectory_update.mode",
-           "sensitivity is not available yet (it comes with the sensitivity engine); use fixed or open_loop");
   if (!whole_steps(u.period_s * rate))
     c.fail(c.pick({"guidance.trajectory_update.period_s", "simulation.rate_hz"}),
            "the trajectory-update period must be a whole number of simulation steps" + step_text + ", got " +
@@ -109,11 +106,17 @@ void check_states(const Checker& c, const Scenario& s) {
                " J/kg");
 }
 
-void check_file(const Checker& c, const std::string& key, const std::string& path) {
-  if (path.empty() || path == "builtin") return;
+void check_file(const Checker& c, const std::string& key, const std::string& path, const char* what = "table") {
+  if (path.empty() || path == "builtin" || path == "auto") return;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) c.fail(key, "table file not found: " + path);
-  if (!std::ifstream(path)) c.fail(key, "table file cannot be read: " + path);
+  if (!std::filesystem::is_regular_file(path, ec)) c.fail(key, std::string(what) + " file not found: " + path);
+  if (!std::ifstream(path)) c.fail(key, std::string(what) + " file cannot be read: " + path);
+}
+
+// The catalog is read only by the modes that use it; a named file must exist then.
+bool uses_catalog(const TrajectoryUpdate& u) {
+  return u.mode == UpdateMode::Sensitivity ||
+         (u.mode == UpdateMode::Fixed && u.fixed_reference == FixedReference::Catalog);
 }
 
 }  // namespace
@@ -125,6 +128,8 @@ void validate(const Context& ctx, const Scenario& s) {
   check_file(c, "atmosphere.table", s.atmosphere.table);
   check_file(c, "aerodynamics.table", s.aerodynamics.table);
   check_file(c, "wind.table", s.wind.table);
+  if (uses_catalog(s.guidance.trajectory_update))
+    check_file(c, "guidance.trajectory_update.catalog", s.guidance.trajectory_update.catalog, "catalog");
 }
 
 }  // namespace gnc::scenario::detail

@@ -137,10 +137,28 @@ struct Attitude {
 enum class GuidanceTarget { Native, Leon2Qemu };
 enum class UpdateMode { Fixed, OpenLoop, Sensitivity };
 
+// Mode fixed: which fixed reference is tracked.
+enum class FixedReference { Design, Catalog };
+
+// Asynchronous operation (Section 6.4): on an update slot the trajectory is recomputed only
+// when the estimated position is farther than position_error_km from the tracked trajectory
+// at the same energy, or when the drag error accumulated since it was accepted,
+// |int (D - D_ref) dE| / int D_ref dE, exceeds drag_error_fraction (docs/two_dof.md).
+struct Asynchronous {
+  bool enabled = false;
+  double position_error_km = 2.0;
+  double drag_error_fraction = 0.02;
+};
+
 struct TrajectoryUpdate {
   UpdateMode mode = UpdateMode::Fixed;
   double period_s = 10.0;
   double latency_s = 0.1;
+  // Sensitivity catalog (gnc prepare): "auto" (prepared on first use and cached, docs/two_dof.md)
+  // or an absolute path (resolved at load against the scenario's folder).
+  std::string catalog = "auto";
+  FixedReference fixed_reference = FixedReference::Design;  // mode fixed only
+  Asynchronous asynchronous;                                // mode sensitivity only
 };
 
 struct BankPoint {
@@ -216,5 +234,6 @@ const char* to_string(AtmosphereVariant v);
 const char* to_string(WindModel m);
 const char* to_string(GuidanceTarget t);
 const char* to_string(UpdateMode m);
+const char* to_string(FixedReference r);
 
 }  // namespace gnc::scenario

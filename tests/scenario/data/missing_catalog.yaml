@@ -1,0 +1,5 @@
+# Bad input: the sensitivity mode names a catalog file that does not exist.
+guidance:
+  trajectory_update:
+    mode: sensitivity
+    catalog: catalogs/none.gnccat
