@@ -9,8 +9,10 @@ add_library(gnc_replay STATIC
   src/drive.cpp
   src/in_process_harness.cpp
   src/message_fields.cpp
+  src/publish.cpp
   src/recording.cpp
-  src/scenario_source.cpp)
+  src/scenario_source.cpp
+  src/stand_ins.cpp)
 target_include_directories(gnc_replay PUBLIC include PRIVATE src)
 target_link_libraries(gnc_replay PUBLIC gnc_msg gnc_bus gnc_dds gnc_mcap gnc_recorder gnc_nodes_logic gnc_scenario
   gnc_launch PRIVATE yaml-cpp Threads::Threads)

@@ -8,8 +8,6 @@
 #include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/supervisor.hpp"
 #include "gnc/nodes/node_factory.hpp"
-#include "gnc/nodes/topology.hpp"
-#include "gnc/replay/drive.hpp"
 
 namespace gnc::replay::detail {
 
@@ -28,31 +26,13 @@ DdsHarness::DdsHarness(msg::NodeId id, const scenario::Scenario& s, const std::s
   dds::DdsConfig cfg;  // loopback only (dds_config.hpp defaults)
   cfg.domain_id = lease_.domain_id();
   cfg.timeout_s = s.transport.timeout_s;
-  std::vector<bool> collected(msg::kTopicCount, false);
-  for (msg::NodeId other : nodes::launch_nodes(s)) {
-    if (other == id) continue;
-    auto bus = std::make_unique<dds::DdsBus>(cfg, std::string("gnc-replay-") + msg::node_name(other));
-    for (int i = 0; i < msg::kTopicCount; ++i) {
-      const auto t = static_cast<msg::Topic>(i);
-      if (nodes::publishers(t).count(other) && nodes::subscribers(t).count(id)) bus->advertise(t);
-      if (!nodes::subscribers(t).count(other) || !nodes::publishers(t).count(id)) continue;
-      // One stand-in collects each output topic; the others only hold a reader for matching.
-      if (collected[i]) {
-        bus->subscribe(t, [](const msg::Message&) {});
-      } else {
-        collected[i] = true;
-        bus->subscribe(t, [this](const msg::Message& m) {
-          if (is_output(id_, m)) outputs_.push_back(m);
-        });
-      }
-    }
-    stand_ins_[other] = std::move(bus);
-  }
+  stand_ins_.emplace(cfg, nodes::launch_nodes(s), std::set<msg::NodeId>{id},
+                     [this](const msg::Message& m) { outputs_.push_back(m); });
 }
 
 DdsHarness::~DdsHarness() {
   child_.reset();  // ends a child still running
-  stand_ins_.clear();
+  stand_ins_.reset();
   dds::remove_domain_ports(lease_.domain_id());
 }
 
@@ -60,41 +40,21 @@ void DdsHarness::start() {
   child_.emplace(std::vector<std::string>{executable_, "--scenario", scenario_path_, "--domain",
                                           std::to_string(lease_.domain_id()), "--out", work_dir_},
                  work_dir_ + "/node.log");
-  for (auto& [other, bus] : stand_ins_) {
-    std::vector<msg::Topic> facing;
-    for (int i = 0; i < msg::kTopicCount; ++i) {
-      const auto t = static_cast<msg::Topic>(i);
-      if ((nodes::publishers(t).count(other) && nodes::subscribers(t).count(id_)) ||
-          (nodes::subscribers(t).count(other) && nodes::publishers(t).count(id_)))
-        facing.push_back(t);
-    }
-    if (!bus->wait_matched(facing, 1, timeout_s_))
-      throw std::runtime_error(launch::node_executable(id_) + " did not match the " + msg::node_name(other) +
-                               " stand-in within " + std::to_string(timeout_s_) + " s" + node_log_tail());
-  }
+  const std::string unmatched = stand_ins_->wait_matched(timeout_s_);
+  if (!unmatched.empty())
+    throw std::runtime_error(launch::node_executable(id_) + " did not match the " + unmatched + " stand-in within " +
+                             std::to_string(timeout_s_) + " s" + node_log_tail());
 }
 
 void DdsHarness::feed(const msg::Message& m) {
-  const auto& pubs = nodes::publishers(msg::topic_of(m));
-  for (auto& [other, bus] : stand_ins_)
-    if (pubs.count(other)) {
-      bus->publish(m);
-      return;
-    }
-  throw std::logic_error(std::string("no stand-in publishes ") + msg::topic_name(msg::topic_of(m)));
-}
-
-bool DdsHarness::poll_all() {
-  bool any = false;
-  for (auto& [other, bus] : stand_ins_)
-    while (bus->poll(0.0)) any = true;
-  return any;
+  if (!stand_ins_->publish(m))
+    throw std::logic_error(std::string("no stand-in publishes ") + msg::topic_name(msg::topic_of(m)));
 }
 
 bool DdsHarness::settle(std::size_t expected, double timeout_s) {
   auto last = Clock::now();
   while (outputs_.size() < expected) {
-    if (poll_all()) {
+    if (stand_ins_->poll(0.002)) {
       last = Clock::now();
       continue;
     }
@@ -109,7 +69,6 @@ bool DdsHarness::settle(std::size_t expected, double timeout_s) {
                  node_log_tail();
       return false;
     }
-    stand_ins_.begin()->second->poll(0.002);
   }
   return true;
 }
@@ -119,7 +78,7 @@ std::string DdsHarness::finish(double timeout_s) {
   if (failure_.empty() && !child_->wait(timeout_s))
     failure_ = launch::node_executable(id_) + " did not end within " + std::to_string(timeout_s) + " s after the run";
   child_->terminate(2.0);
-  poll_all();
+  stand_ins_->poll(0.0);
   if (failure_.empty() && !child_->exited_cleanly())
     failure_ = launch::node_executable(id_) + " ended with " + child_->status_text() + node_log_tail();
   return failure_;

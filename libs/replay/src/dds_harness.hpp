@@ -1,6 +1,5 @@
-// Internal: the node executable as a child process over DDS on a leased domain; this process
-// holds one stand-in participant per other node of the launch, with exactly the endpoints of
-// that node that face the driven node (topology.hpp), so the child's discovery gating is met.
+// Internal: the node executable as a child process over DDS on a leased domain, the other
+// nodes of the launch played by stand-in participants (stand_ins.hpp).
 #pragma once
 
 #include <map>
@@ -10,10 +9,10 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "gnc/dds/dds_bus.hpp"
 #include "gnc/dds/domain_lease.hpp"
 #include "gnc/scenario/scenario.hpp"
 #include "node_harness.hpp"
+#include "stand_ins.hpp"
 
 namespace gnc::replay::detail {
 
@@ -30,14 +29,13 @@ class DdsHarness final : public NodeHarness {
   std::string failure() const override { return failure_; }
 
  private:
-  bool poll_all();  // dispatches what has arrived on every stand-in; true if anything did
   std::string node_log_tail() const;
 
   msg::NodeId id_;
   double timeout_s_;
   std::string executable_, scenario_path_, work_dir_;
   dds::DomainLease lease_;
-  std::map<msg::NodeId, std::unique_ptr<dds::DdsBus>> stand_ins_;
+  std::optional<StandIns> stand_ins_;
   std::optional<ChildProcess> child_;
   std::vector<msg::Message> outputs_;
   std::string failure_;
