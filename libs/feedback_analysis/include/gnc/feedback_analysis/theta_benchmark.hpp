@@ -1,0 +1,37 @@
+// Timing of one Theta update (thesis Table 6.6): median and p99 over parameters near the
+// nominal, with a fixed number of corrector iterations (tolerance 0, contraction and defect
+// criteria off) so that every sample does the same work.
+#pragma once
+
+#include <string>
+
+#include "gnc/feedback_law/catalog.hpp"
+#include "gnc/sensitivity/constraint_function.hpp"
+
+namespace gnc::feedback_analysis {
+
+struct ThetaBenchmarkOptions {
+  int samples = 200;
+  int corrector_iterations = 15;    // q-steps per update (max_iterations = this + 1 iterates)
+  double relative_perturbation = 1e-3;  // of each parameter, times max(|p_j|, 1e-2)
+  unsigned long long seed = 1;
+};
+
+struct ThetaBenchmark {
+  int samples = 0, full_iteration_samples = 0;  // samples that ran all corrector iterations
+  int corrector_iterations = 0;
+  double update_median_ms = 0, update_p99_ms = 0;
+  // medians per part (ms): nearest_search, interpolation, p_step, q_step, constraints
+  double nearest_search_ms = 0, interpolation_ms = 0, p_step_ms = 0, q_step_ms = 0, constraints_ms = 0;
+  std::size_t catalog_bytes = 0;
+  int references = 0, nz = 0, na_max = 0, np = 0, dense_points = 0;
+  std::string problem, prepare_wall_time;  // from the catalog metadata ("prepare_wall_s"), if present
+};
+
+ThetaBenchmark benchmark_theta(const feedback_law::Catalog& catalog, const sensitivity::ConstraintFunction& g,
+                               std::size_t catalog_bytes, const ThetaBenchmarkOptions& options = {});
+
+std::string to_text(const ThetaBenchmark& b);
+std::string to_json(const ThetaBenchmark& b);
+
+}  // namespace gnc::feedback_analysis

@@ -1,0 +1,129 @@
+#include "gnc/feedback_analysis/theta_benchmark.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "gnc/feedback_law/host_clock.hpp"
+#include "gnc/feedback_law/theta.hpp"
+
+namespace gnc::feedback_analysis {
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {  // nearest rank
+  std::sort(v.begin(), v.end());
+  const std::size_t k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+}
+
+std::string metadata_value(const std::string& metadata, const std::string& key) {
+  std::istringstream s(metadata);
+  std::string line;
+  while (std::getline(s, line)) {
+    const std::size_t at = line.find(key);
+    if (at == std::string::npos) continue;
+    std::size_t v = line.find_first_not_of(" \t\":", at + key.size());
+    if (v == std::string::npos) continue;
+    std::string value = line.substr(v);
+    while (!value.empty() && (value.back() == ',' || value.back() == '"' || value.back() == ' ')) value.pop_back();
+    return value;
+  }
+  return {};
+}
+
+}  // namespace
+
+ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity::ConstraintFunction& g,
+                               std::size_t catalog_bytes, const ThetaBenchmarkOptions& o) {
+  feedback_law::ThetaOptions to;
+  to.realtime.tolerance = 0.0;
+  to.realtime.check_contraction = false;
+  to.realtime.check_defects = false;
+  to.realtime.max_iterations = o.corrector_iterations + 1;
+  feedback_law::Theta theta(c, g, to);
+  std::mt19937_64 rng(o.seed);
+  const int nd = static_cast<int>(c.dense_tau.size());
+  std::vector<double> total, nearest, interp, pstep, qstep, cons;
+  ThetaBenchmark b;
+  for (int s = 0; s < o.samples; ++s) {
+    Eigen::VectorXd p = c.dense_p.col(static_cast<Eigen::Index>(rng() % static_cast<unsigned long long>(nd)));
+    for (int j = 0; j < c.np; ++j) {
+      const double u = static_cast<double>(rng() >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+      p[j] += u * o.relative_perturbation * std::max(std::fabs(p[j]), 1e-2);
+    }
+    const feedback_law::ThetaResult& r = theta.update(p, feedback_law::host_clock());
+    if (r.iterations == o.corrector_iterations) ++b.full_iteration_samples;
+    total.push_back(1e3 * r.timings.total);
+    nearest.push_back(1e3 * r.timings.nearest_search);
+    interp.push_back(1e3 * r.timings.interpolation);
+    pstep.push_back(1e3 * r.timings.p_step);
+    qstep.push_back(1e3 * r.timings.q_step);
+    cons.push_back(1e3 * r.timings.constraints);
+  }
+  b.samples = o.samples;
+  b.corrector_iterations = o.corrector_iterations;
+  b.update_median_ms = quantile(total, 0.5);
+  b.update_p99_ms = quantile(total, 0.99);
+  b.nearest_search_ms = quantile(nearest, 0.5);
+  b.interpolation_ms = quantile(interp, 0.5);
+  b.p_step_ms = quantile(pstep, 0.5);
+  b.q_step_ms = quantile(qstep, 0.5);
+  b.constraints_ms = quantile(cons, 0.5);
+  b.catalog_bytes = catalog_bytes;
+  b.references = c.lp();
+  b.nz = c.nz();
+  for (const feedback_law::Reference& r : c.references) b.na_max = std::max(b.na_max, r.data.na());
+  b.np = c.np;
+  b.dense_points = nd;
+  b.problem = c.problem;
+  b.prepare_wall_time = metadata_value(c.metadata, "prepare_wall_s");
+  return b;
+}
+
+std::string to_text(const ThetaBenchmark& b) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "Theta update (Algorithm 3), %s: %d references, nz %d, na <= %d, np %d, |T_dense| %d\n"
+                "catalog size: %zu bytes (%.2f MB)\n"
+                "gnc prepare wall time: %s\n"
+                "%d samples, %d corrector iterations each (%d ran all of them)\n"
+                "update: median %.4f ms, p99 %.4f ms\n"
+                "breakdown (medians, ms): nearest search %.4f, sensitivity interpolation %.4f, p-step %.4f, "
+                "q-step %.4f, constraint evaluation G(z,p) %.4f\n",
+                b.problem.c_str(), b.references, b.nz, b.na_max, b.np, b.dense_points, b.catalog_bytes,
+                static_cast<double>(b.catalog_bytes) / 1e6,
+                b.prepare_wall_time.empty() ? "not recorded in the catalog" : (b.prepare_wall_time + " s").c_str(),
+                b.samples, b.corrector_iterations, b.full_iteration_samples, b.update_median_ms, b.update_p99_ms,
+                b.nearest_search_ms, b.interpolation_ms, b.p_step_ms, b.q_step_ms, b.constraints_ms);
+  return buf;
+}
+
+std::string to_json(const ThetaBenchmark& b) {
+  nlohmann::json j;
+  j["problem"] = b.problem;
+  j["samples"] = b.samples;
+  j["corrector_iterations"] = b.corrector_iterations;
+  j["full_iteration_samples"] = b.full_iteration_samples;
+  j["update_median_ms"] = b.update_median_ms;
+  j["update_p99_ms"] = b.update_p99_ms;
+  j["breakdown_ms"] = {{"nearest_search", b.nearest_search_ms},
+                       {"interpolation", b.interpolation_ms},
+                       {"p_step", b.p_step_ms},
+                       {"q_step", b.q_step_ms},
+                       {"constraints", b.constraints_ms}};
+  j["catalog_bytes"] = b.catalog_bytes;
+  j["references"] = b.references;
+  j["nz"] = b.nz;
+  j["na_max"] = b.na_max;
+  j["np"] = b.np;
+  j["dense_points"] = b.dense_points;
+  if (!b.prepare_wall_time.empty()) j["prepare_wall_s"] = b.prepare_wall_time;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace gnc::feedback_analysis

@@ -1,0 +1,44 @@
+// gnc bench guidance CATALOG [--json] [--samples N] [--iterations K]
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+#include "gnc/feedback_analysis/problem_registry.hpp"
+#include "gnc/feedback_analysis/theta_benchmark.hpp"
+#include "gnc/feedback_law/catalog_file.hpp"
+#include "registry.hpp"
+
+namespace {
+gnc::cli::Registrar reg{"bench guidance", [](CLI::App& app, int& rc) {
+  CLI::App* bench = gnc::cli::group(app, "bench", "Print performance figures");
+  struct Opts {
+    std::string catalog;
+    bool json = false;
+    gnc::feedback_analysis::ThetaBenchmarkOptions bench;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* g = bench->add_subcommand(
+      "guidance", "Median and p99 time of one Theta update (Algorithm 3) with 15 corrector iterations, Table 6.6 breakdown");
+  g->add_option("catalog", o->catalog, "Sensitivity catalog (gnc prepare --out)")->required();
+  g->add_flag("--json", o->json, "JSON output (update_median_ms, update_p99_ms, breakdown_ms{...})");
+  g->add_option("--samples", o->bench.samples, "Updates timed")->check(CLI::Range(1, 1000000));
+  g->add_option("--iterations", o->bench.corrector_iterations, "Corrector iterations per update")->check(CLI::Range(0, 1000));
+  g->callback([o, &rc] {
+    try {
+      const gnc::feedback_law::Catalog c = gnc::feedback_law::read_catalog_file(o->catalog);
+      const auto constraints = gnc::feedback_analysis::constraints_for(c);
+      const auto b = gnc::feedback_analysis::benchmark_theta(
+          c, *constraints, static_cast<std::size_t>(std::filesystem::file_size(o->catalog)), o->bench);
+      std::cout << (o->json ? gnc::feedback_analysis::to_json(b) : gnc::feedback_analysis::to_text(b));
+      rc = 0;
+    } catch (const gnc::feedback_law::CatalogError& e) {
+      std::cerr << "bench guidance: " << e.what() << "\n";
+      rc = 2;
+    } catch (const std::exception& e) {
+      std::cerr << "bench guidance: " << o->catalog << ": " << e.what() << "\n";
+      rc = 1;
+    }
+  });
+}};
+}  // namespace
