@@ -4,3 +4,5 @@ find_package(benchmark REQUIRED)
 
 add_executable(gnc_bench_models bench_models.cpp)
 target_link_libraries(gnc_bench_models PRIVATE gnc_models benchmark::benchmark_main)
+add_executable(gnc_bench_feedback_law bench_feedback_law.cpp)
+target_link_libraries(gnc_bench_feedback_law PRIVATE gnc_feedback_analysis benchmark::benchmark_main)
