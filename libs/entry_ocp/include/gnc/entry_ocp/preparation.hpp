@@ -27,7 +27,7 @@ struct PrepareOptions {
   GridOptions grid;
   int refine_passes = 2;
   int references = 60;     // |T_nom|
-  double tnom_end = 0.9;   // last tau(i) <= tnom_end
+  double tnom_end = 0.8;   // last tau(i) <= tnom_end (later sub-problems, under ~50 s to go, get ill-posed)
   int jobs = 2;
   ocp::SolverOptions solver = solver_options();
 };

@@ -1,0 +1,114 @@
+// gnc prepare SCENARIO.yaml --out CATALOG [--jobs N] [--points N] [--arcs N] [--method M]
+//              [--refine K] [--references N] [--tnom-end T] [--no-plots]
+// Algorithm 2: solves the nominal entry problem (Problem 6.15) of the scenario on the refined
+// grid, the sub-problems along it, their sensitivities, and writes the sensitivity catalog
+// CATALOG (feedback_law format), CATALOG.json (metadata) and nominal_*.png next to it
+// (docs/entry_ocp.md).
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "gnc/entry/parameters.hpp"
+#include "gnc/entry_ocp/preparation_report.hpp"
+#include "gnc/feedback_law/catalog_file.hpp"
+#include "gnc/models/atmosphere_model.hpp"
+#include "gnc/models/csv_loaders.hpp"
+#include "gnc/scenario/load.hpp"
+#include "registry.hpp"
+
+namespace {
+
+// The on-board model of the scenario, as gnc::nodes::make_guidance_model builds it (nominal
+// atmosphere or the scenario's table, its aero table, the nominal vehicle, non-rotating planet).
+gnc::entry::Model guidance_model(const gnc::scenario::Scenario& s) {
+  using namespace gnc::models;
+  Vehicle v;
+  v.mass = s.vehicle.mass_kg;
+  v.area = s.vehicle.reference_area_m2;
+  v.nose_radius = s.vehicle.nose_radius_m;
+  return make_entry_model(Planet::guidance(), v,
+                          s.atmosphere.table == "builtin" ? make_atmosphere(AtmosphereVariant::Nominal)
+                                                          : load_atmosphere_csv(s.atmosphere.table),
+                          s.aerodynamics.table == "builtin" ? AeroTable::representative() : load_aero_csv(s.aerodynamics.table));
+}
+
+struct PrepareCli {
+  std::string scenario, out;
+  std::string method = "multiple-shooting";
+  bool no_plots = false;
+  gnc::entry_ocp::PrepareOptions options;
+};
+
+int run(const PrepareCli& c) {
+  namespace fs = std::filesystem;
+  using namespace gnc;
+  scenario::Scenario s;
+  entry_ocp::PrepareOptions o = c.options;
+  try {
+    s = scenario::load_scenario(c.scenario);
+    o.grid.method = entry_ocp::parse_method(c.method);
+  } catch (const std::exception& e) {
+    std::cerr << "gnc prepare: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    entry::ProblemConfig cfg;
+    cfg.target_velocity = s.target.velocity_mps;
+    const entry::TimeProblem pb(guidance_model(s), cfg);
+    models::EntryState e;
+    e.h = s.entry.altitude_m;
+    e.lon = s.entry.longitude_deg * models::kDegToRad;
+    e.lat = s.entry.latitude_deg * models::kDegToRad;
+    e.v = s.entry.velocity_mps;
+    e.gamma = s.entry.flight_path_deg * models::kDegToRad;
+    e.chi = s.entry.heading_deg * models::kDegToRad;
+    const entry::TerminalTarget t{s.target.altitude_m, s.target.longitude_deg * models::kDegToRad,
+                                  s.target.latitude_deg * models::kDegToRad};
+    const Eigen::VectorXd p0 = entry::nominal_parameters(e, t);
+    entry_ocp::Preparation prep = entry_ocp::prepare(pb, p0, o, &std::cerr);
+    prep.catalog.metadata = entry_ocp::metadata_json(pb, p0, prep, o);
+    const fs::path out(c.out);
+    const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+    fs::create_directories(dir);
+    feedback_law::write_catalog_file(out, prep.catalog);
+    std::ofstream(out.string() + ".json") << prep.catalog.metadata << "\n";
+    std::vector<fs::path> plots;
+    if (!c.no_plots) plots = entry_ocp::write_nominal_plots(pb, prep.nominal.solved, p0, dir);
+    const entry_ocp::NominalFigures f = entry_ocp::nominal_figures(pb, prep.nominal.solved, p0);
+    std::printf("nominal: duration %.2f s, v_f %.2f m/s, objective %.4f (split %.1f/%.1f/%.1f/%.1f %%)\n",
+                f.duration_s, f.final_velocity, f.objective, f.split.percent(0), f.split.percent(1),
+                f.split.percent(2), f.split.percent(3));
+    std::printf("path margins: heat flux %.1f %%, dynamic pressure %.1f %%, load factor %.1f %%\n",
+                100 * f.heat_margin, 100 * f.pressure_margin, 100 * f.load_margin);
+    std::printf("catalog: %s, %zu bytes, %d references; metadata %s.json\n", out.c_str(),
+                static_cast<size_t>(fs::file_size(out)), prep.catalog.lp(), out.c_str());
+    for (const fs::path& p : plots) std::printf("plot: %s\n", p.c_str());
+    std::printf("wall time: %.1f s (nominal %.1f s, sub-problems %.1f s, %d jobs)\n", prep.wall_s, prep.nominal_s,
+                prep.subproblems_s, o.jobs);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "gnc prepare: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+gnc::cli::Registrar reg{"prepare", [](CLI::App& app, int& rc) {
+  auto c = std::make_shared<PrepareCli>();
+  CLI::App* cmd = app.add_subcommand("prepare", "Algorithm 2: nominal entry OCP, sub-problems, sensitivity catalog");
+  cmd->add_option("scenario", c->scenario, "Scenario YAML")->required();
+  cmd->add_option("--out", c->out, "Catalog file to write (CATALOG.json and nominal_*.png go next to it)")->required();
+  cmd->add_option("--jobs", c->options.jobs, "Worker processes for the sub-problems (default 2)")->check(CLI::Range(1, 64));
+  cmd->add_option("--points", c->options.grid.points, "Control grid points l_u (default 81)")->check(CLI::Range(5, 2001));
+  cmd->add_option("--arcs", c->options.grid.arcs, "Multiple-shooting arcs (default 20)")->check(CLI::Range(1, 2000));
+  cmd->add_option("--method", c->method, "multiple-shooting (default), single-shooting or full-discretisation");
+  cmd->add_option("--refine", c->options.refine_passes, "Grid refinement passes (default 2)")->check(CLI::Range(0, 10));
+  cmd->add_option("--references", c->options.references, "Sub-problems |T_nom| (default 60)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--tnom-end", c->options.tnom_end, "Last tau of T_nom (default 0.8)")->check(CLI::Range(0.0, 0.99));
+  cmd->add_flag("--no-plots", c->no_plots, "Do not write the PNG plots");
+  cmd->callback([c, &rc] { rc = run(*c); });
+}};
+
+}  // namespace
