@@ -131,8 +131,14 @@ TEST(EntryNominal, LocalErrorEstimateIsFifthOrder) {
   const Eigen::VectorXd zf = eo::interpolate_solution(entry_test::time_problem(), L, s.solution.z, entry_test::p0(), fine);
   const std::vector<double> e1 = eo::local_errors(entry_test::time_problem(), L, s.solution.z, entry_test::p0());
   const std::vector<double> e2 = eo::local_errors(entry_test::time_problem(), fine, zf, entry_test::p0());
-  const double m1 = *std::max_element(e1.begin(), e1.end()), m2 = *std::max_element(e2.begin(), e2.end());
-  // RK4 local error O(h^5): halving h divides it by about 32.
-  EXPECT_GT(m1 / m2, 16.0);
-  EXPECT_LT(m1 / m2, 64.0);
+  // Sum over pairs of fine steps covering one coarse step. RK4 local error O(h^5): halving h
+  // divides a step's error by about 32, so a coarse step's error by about 16 (two fine steps).
+  // Steps where the tabulated models are not smooth (spline knots, the aero table's clamped
+  // ends) converge more slowly; the median ratio is the order check.
+  std::vector<double> r;
+  for (size_t i = 0; i < e1.size(); ++i) r.push_back(e1[i] / (e2[2 * i] + e2[2 * i + 1]));
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  const double median = r[r.size() / 2];
+  EXPECT_GT(median, 10.0);
+  EXPECT_LT(median, 24.0);
 }
