@@ -6,5 +6,5 @@ file(GLOB campaign_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(gnc_campaign STATIC ${campaign_sources})
 target_include_directories(gnc_campaign PUBLIC include)
 target_link_libraries(gnc_campaign PUBLIC gnc_launch gnc_nodes_logic gnc_scenario gnc_random
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE gnc_plot nlohmann_json::nlohmann_json Threads::Threads)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_campaign)

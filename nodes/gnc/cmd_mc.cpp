@@ -1,6 +1,7 @@
 // gnc mc SCENARIO [--cases N] [--jobs J] [--out DIR] [--case K] [--modes a,b]
-//        [--transport in-process|dds] [--shard I/N] [--seed S]
+//        [--transport in-process|dds] [--shard I/N] [--seed S] [--histories H] [--no-plots]
 // gnc mc merge DIR1 DIR2 ... --out DIR
+// gnc mc plot DIR [--out DIR2]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -24,14 +25,24 @@ gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
   c->add_option("--transport", o->transport, "in-process (default) or dds (the distributed nodes)");
   c->add_option("--shard", o->shard, "Run only cases k with k % N == I");
   CLI::Option* seed_opt = c->add_option("--seed", *seed, "Campaign seed (default: the scenario's seed)");
+  c->add_option("--histories", o->histories, "Keep the 1 Hz state histories of the first H cases (default 20)");
+  CLI::Option* no_plots = c->add_flag("--no-plots", "Do not write the PNG figures");
   auto merge_dirs = std::make_shared<std::vector<std::string>>();
   auto merge_out = std::make_shared<std::string>("out/mc");
   CLI::App* m = c->add_subcommand("merge", "Merge the cases.csv of shards and recompute summary.json");
   m->add_option("dirs", *merge_dirs, "Shard output folders")->required();
   m->add_option("--out", *merge_out, "Output folder")->required();
   m->callback([merge_dirs, merge_out, &rc] { rc = gnc::campaign::merge_mc(*merge_dirs, *merge_out, std::cout, std::cerr); });
-  c->callback([c, m, o, case_k, seed, case_opt, seed_opt, &rc] {
-    if (m->parsed()) return;
+  auto plot_dir = std::make_shared<std::string>();
+  auto plot_out = std::make_shared<std::string>();
+  CLI::App* p = c->add_subcommand("plot", "PNG figures from a campaign folder's cases.csv (and histories.csv)");
+  p->add_option("dir", *plot_dir, "Campaign output folder")->required();
+  p->add_option("--out", *plot_out, "Folder for the figures (default: DIR)");
+  p->callback([plot_dir, plot_out, &rc] {
+    rc = gnc::campaign::plot_mc(*plot_dir, plot_out->empty() ? *plot_dir : *plot_out, std::cout, std::cerr);
+  });
+  c->callback([c, m, p, o, case_k, seed, case_opt, seed_opt, no_plots, &rc] {
+    if (m->parsed() || p->parsed()) return;
     if (o->scenario_path.empty()) {
       std::cerr << "mc: the base scenario is required\n";
       rc = 2;
@@ -39,6 +50,7 @@ gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
     }
     if (*case_opt) o->only_case = *case_k;
     if (*seed_opt) o->seed = *seed;
+    o->plots = !*no_plots;
     rc = gnc::campaign::run_mc(*o, std::cout, std::cerr);
   });
 }};

@@ -18,6 +18,7 @@
 
 #include "gnc/campaign/campaign_cli.hpp"
 #include "gnc/campaign/case_row.hpp"
+#include "gnc/campaign/history.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -99,6 +100,46 @@ TEST_F(Campaign, FourCasesBothModesComplete) {
     EXPECT_TRUE(mj.contains("chute_q_over_limit"));
   }
   EXPECT_TRUE(s.at("ratios").contains("open_loop/fixed_reference"));
+  // The first 20 cases (default --histories) keep their 1 Hz histories; the figures are written.
+  const std::vector<gc::History> hs = gc::parse_histories_csv(slurp(full_ / "histories.csv"), "histories.csv");
+  ASSERT_EQ(hs.size(), 8u);
+  for (size_t i = 0; i < hs.size(); ++i) {
+    EXPECT_EQ(hs[i].index, rows[i].index);
+    EXPECT_EQ(hs[i].mode, rows[i].mode);
+    EXPECT_GT(hs[i].size(), 100u);
+    EXPECT_NEAR(hs[i].columns[gc::kTime].back(), rows[i].time_s, 0.11);
+    EXPECT_NEAR(hs[i].columns[gc::kTime][1] - hs[i].columns[gc::kTime][0], 1.0, 0.05);
+  }
+  for (const char* png : {"footprint.png", "ellipses.png", "miss_cdf.png", "peaks.png", "states_open_loop.png",
+                          "path_constraints_fixed_reference.png"})
+    EXPECT_EQ(slurp(full_ / png).substr(0, 4), "\x89PNG") << png;
+}
+
+TEST_F(Campaign, PlotCommandRedrawsFromTheFolder) {
+  ASSERT_EQ(rc_, 0);
+  const fs::path d = dir("plots");
+  fs::remove_all(d);
+  ASSERT_EQ(run("mc plot " + full_.string() + " --out " + d.string()), 0);
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(d)) {
+    ++n;
+    EXPECT_EQ(slurp(e.path()).substr(0, 4), "\x89PNG") << e.path();
+  }
+  EXPECT_EQ(n, 8u);  // 4 campaign figures + 2 history figures per mode
+  EXPECT_EQ(run("mc plot " + dir("nonexistent").string()), 2);
+  fs::remove_all(d);
+}
+
+TEST_F(Campaign, HistoriesAreBoundedAndPlotsOptional) {
+  ASSERT_EQ(rc_, 0);
+  const fs::path d = dir("histories1");
+  fs::remove_all(d);
+  ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --histories 1 --no-plots --modes open_loop --out " + d.string()), 0);
+  const std::vector<gc::History> hs = gc::parse_histories_csv(slurp(d / "histories.csv"), "histories.csv");
+  ASSERT_EQ(hs.size(), 1u);
+  EXPECT_EQ(hs[0].index, 0u);
+  EXPECT_FALSE(fs::exists(d / "footprint.png"));
+  fs::remove_all(d);
 }
 
 TEST_F(Campaign, OneThreadGivesTheSameRowsAsTwo) {
@@ -143,8 +184,8 @@ TEST_F(Campaign, DdsTransportReproducesTheInProcessRow) {
   ASSERT_EQ(rc_, 0);
   const fs::path d = dir("dds");
   fs::remove_all(d);
-  // Two cases, both modes, --jobs 2 (the dds transport runs the launches one at a time).
-  ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --jobs 2 --transport dds --out " + d.string()), 0);
+  // Two cases, both modes, two launches at a time.
+  ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --jobs 2 --transport dds --no-plots --out " + d.string()), 0);
   const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
   const std::vector<std::string> dds = lines(slurp(d / "cases.csv"));
   ASSERT_EQ(dds.size(), 5u);
@@ -172,6 +213,8 @@ TEST(CampaignFailure, AFailingCaseIsReportedAndTheRestComplete) {
   EXPECT_TRUE(rows[1].completed) << rows[1].message;
   EXPECT_NE(err.str().find("case 0 (fixed_reference, seed " + std::to_string(gc::case_seed(2026, 0)) + ") failed"),
             std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("2/2 runs  100 %  elapsed"), std::string::npos) << err.str();  // progress with ETA
+  EXPECT_NE(err.str().find("ETA"), std::string::npos) << err.str();
   const nlohmann::json s = nlohmann::json::parse(slurp(d / "summary.json"));
   EXPECT_EQ(s.at("modes").at("fixed_reference").at("failed"), 1);
   EXPECT_EQ(s.at("failed_runs").at(0).at("seed"), gc::case_seed(2026, 0));
@@ -179,7 +222,7 @@ TEST(CampaignFailure, AFailingCaseIsReportedAndTheRestComplete) {
 }
 
 TEST(CampaignCli, BadInputExits2) {
-  EXPECT_EQ(run("mc " + base_scenario() + " --modes two_dof --cases 1 --out " + dir("bad").string()), 2);
+  EXPECT_EQ(run("mc " + base_scenario() + " --modes nonsense --cases 1 --out " + dir("bad").string()), 2);
   EXPECT_EQ(run("mc " + base_scenario() + " --shard 2/2 --cases 1 --out " + dir("bad").string()), 2);
   EXPECT_EQ(run("mc /nonexistent.yaml --cases 1 --out " + dir("bad").string()), 2);
 }

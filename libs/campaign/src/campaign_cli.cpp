@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gnc/campaign/campaign_plots.hpp"
 #include "gnc/campaign/campaign_summary.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 #include "gnc/scenario/scenario_error.hpp"
@@ -59,16 +60,24 @@ std::string seconds(double s) {
   return buf;
 }
 
-// Progress on stderr: a line rewritten in place on a terminal, else only the final line.
+// Progress on stderr with the elapsed time and the ETA (elapsed x remaining / done): on a
+// terminal a line rewritten in place after every run; otherwise (a log file) one line per 5 % of
+// the runs. Then the final line with the wall time and cases per second.
 class Progress {
  public:
   explicit Progress(std::ostream& err) : err_(err), tty_(::isatty(STDERR_FILENO) != 0), t0_(clock::now()) {}
   void update(size_t done, size_t total) {
-    if (!tty_) return;
+    if (!tty_ && done * 20 / std::max<size_t>(total, 1) == last_twentieth_) return;
+    last_twentieth_ = done * 20 / std::max<size_t>(total, 1);
     const double el = elapsed();
     const double eta = done ? el * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
-    err_ << "\r  mc  " << done << "/" << total << " runs  " << (total ? 100 * done / total : 100) << " %  elapsed "
-         << seconds(el) << "  ETA " << seconds(eta) << "   " << std::flush;
+    err_ << (tty_ ? "\r" : "") << "  mc  " << done << "/" << total << " runs  " << (total ? 100 * done / total : 100)
+         << " %  elapsed " << seconds(el) << "  ETA " << seconds(eta) << (tty_ ? "   " : "\n") << std::flush;
+  }
+  // A failed run, reported at once with its seed (on a terminal, on a line of its own).
+  void failed(const CaseRow& r) {
+    err_ << (tty_ ? "\r" : "") << "  case " << r.index << " (" << r.mode << ", seed " << r.seed
+         << ") failed: " << r.message << "\n";
   }
   void finish(size_t runs, size_t cases, size_t failed) {
     const double el = elapsed();
@@ -84,6 +93,7 @@ class Progress {
   std::ostream& err_;
   bool tty_;
   clock::time_point t0_;
+  size_t last_twentieth_ = 0;
 };
 
 void print_table(std::ostream& out, const std::string& summary_json, const std::vector<std::string>& modes) {
@@ -107,15 +117,44 @@ void print_table(std::ostream& out, const std::string& summary_json, const std::
   }
 }
 
+// The figures into dir, listed on out; a plotting failure (e.g. no gnuplot) is a warning on err.
+void plots(const std::string& dir, const std::vector<CaseRow>& rows, const std::vector<std::string>& modes,
+           const std::vector<History>& histories, std::ostream& out, std::ostream& err) {
+  try {
+    const std::vector<fs::path> pngs = write_campaign_plots(dir, rows, modes, histories);
+    out << "  plots     ";
+    for (size_t i = 0; i < pngs.size(); ++i) out << (i ? ", " : " ") << pngs[i].string();
+    out << "\n";
+  } catch (const std::exception& e) {
+    err << "  warning: no plots: " << e.what() << "\n";
+  }
+}
+
+// The histories.csv of dir, or none when the file does not exist.
+std::vector<History> read_histories(const fs::path& dir) {
+  const fs::path p = dir / "histories.csv";
+  if (!fs::exists(p)) return {};
+  return parse_histories_csv(read_text(p), p.string());
+}
+
+// Modes in order of first appearance.
+std::vector<std::string> modes_of(const std::vector<CaseRow>& rows) {
+  std::vector<std::string> modes;
+  for (const CaseRow& r : rows)
+    if (std::find(modes.begin(), modes.end(), r.mode) == modes.end()) modes.push_back(r.mode);
+  return modes;
+}
+
 }  // namespace
 
 void write_campaign(const std::string& dir, const std::vector<CaseRow>& rows, const std::vector<std::string>& modes,
-                    double wall_s) {
+                    double wall_s, const std::vector<History>& histories) {
   fs::create_directories(dir);
   std::string csv = csv_header();
   for (const CaseRow& r : rows) csv += csv_row(r);
   write_text(fs::path(dir) / "cases.csv", csv);
   write_text(fs::path(dir) / "summary.json", campaign_summary_json(rows, modes, wall_s));
+  if (!histories.empty()) write_text(fs::path(dir) / "histories.csv", histories_csv(histories));
 }
 
 int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
@@ -154,21 +193,22 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   c.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   c.bin_dir = o.bin_dir;
   c.case_hook = o.case_hook;
+  c.histories = o.histories;
   Progress progress(err);
-  c.progress = [&progress](size_t done, size_t total) { progress.update(done, total); };
-  const std::vector<CaseRow> rows = run_campaign(base, modes, c);
+  c.progress = [&progress](size_t done, size_t total, const CaseRow& r) {
+    if (!r.completed) progress.failed(r);
+    progress.update(done, total);
+  };
+  const CampaignRuns runs = run_campaign(base, modes, c);
+  const std::vector<CaseRow>& rows = runs.rows;
   const double wall_s = progress.elapsed();
   std::vector<std::string> names;
   for (const GuidanceMode& m : modes) names.push_back(m.name);
   size_t failed = 0;
-  for (const CaseRow& r : rows)
-    if (!r.completed) {
-      ++failed;
-      err << "  case " << r.index << " (" << r.mode << ", seed " << r.seed << ") failed: " << r.message << "\n";
-    }
+  for (const CaseRow& r : rows) failed += !r.completed;
   progress.finish(rows.size(), c.cases.size(), failed);
   try {
-    write_campaign(o.out_dir, rows, names, wall_s);
+    write_campaign(o.out_dir, rows, names, wall_s, runs.histories);
   } catch (const std::exception& e) {
     err << e.what() << "\n";
     return 2;
@@ -176,11 +216,14 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   print_table(out, read_text(fs::path(o.out_dir) / "summary.json"), names);
   out << "  outputs    " << (fs::path(o.out_dir) / "cases.csv").string() << ", "
       << (fs::path(o.out_dir) / "summary.json").string() << "\n";
+  if (o.plots) plots(o.out_dir, rows, names, runs.histories, out, err);
   return failed ? 1 : 0;
 }
 
-int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, std::ostream& out, std::ostream& err) {
+int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, std::ostream& out, std::ostream& err,
+             bool with_plots) {
   std::vector<CaseRow> rows;
+  std::vector<History> histories;
   std::vector<std::string> modes;
   double wall_s = 0.0;
   try {
@@ -191,6 +234,7 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
         if (std::find(modes.begin(), modes.end(), r.mode) == modes.end()) modes.push_back(r.mode);
         rows.push_back(r);
       }
+      for (History& h : read_histories(d)) histories.push_back(std::move(h));
       const fs::path summary = fs::path(d) / "summary.json";
       try {
         wall_s += nlohmann::json::parse(read_text(summary)).at("wall_s").get<double>();
@@ -208,7 +252,10 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
       if (rows[i].index == rows[i - 1].index && rows[i].mode == rows[i - 1].mode)
         throw std::invalid_argument("merge: case " + std::to_string(rows[i].index) + " (" + rows[i].mode +
                                     ") appears twice");
-    write_campaign(out_dir, rows, modes, wall_s);
+    std::stable_sort(histories.begin(), histories.end(), [&rank](const History& a, const History& b) {
+      return a.index != b.index ? a.index < b.index : rank[a.mode] < rank[b.mode];
+    });
+    write_campaign(out_dir, rows, modes, wall_s, histories);
   } catch (const std::exception& e) {
     err << e.what() << "\n";
     return 2;
@@ -217,7 +264,29 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
   size_t failed = 0;
   for (const CaseRow& r : rows) failed += !r.completed;
   out << "  merged " << dirs.size() << " folders, " << rows.size() << " runs -> " << out_dir << "\n";
+  if (with_plots) plots(out_dir, rows, modes, histories, out, err);
   return failed ? 1 : 0;
+}
+
+int plot_mc(const std::string& dir, const std::string& out_dir, std::ostream& out, std::ostream& err) {
+  std::vector<CaseRow> rows;
+  std::vector<History> histories;
+  try {
+    const fs::path csv = fs::path(dir) / "cases.csv";
+    rows = parse_cases_csv(read_text(csv), csv.string());
+    histories = read_histories(dir);
+  } catch (const std::exception& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const std::vector<fs::path> pngs = write_campaign_plots(out_dir, rows, modes_of(rows), histories);
+    for (const fs::path& p : pngs) out << "  " << p.string() << "\n";
+  } catch (const std::exception& e) {
+    err << e.what() << "\n";
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace gnc::campaign

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gnc/campaign/ellipse.hpp"
 #include "gnc/campaign/statistics.hpp"
 
 namespace gnc::campaign {
@@ -27,6 +28,25 @@ double quantity(const CaseRow& r, int q) {
 nlohmann::ordered_json stats_json(const Stats& s) {
   return {{"mean", s.mean}, {"std", s.std}, {"p50", s.p50}, {"p95", s.p95}, {"p99", s.p99}, {"p997", s.p997},
           {"max", s.max}, {"normal_1s", s.normal_1s}, {"normal_2s", s.normal_2s}, {"normal_3s", s.normal_3s}};
+}
+
+// The sigma ellipse of (downrange, crossrange) [km] and the fractions of the runs inside its
+// 1, 2, 3 sigma contours (a normal scatter: 0.393, 0.865, 0.989); null below 3 runs.
+nlohmann::ordered_json ellipse_json(const std::vector<double>& down, const std::vector<double>& cross) {
+  if (down.size() < 3) return nullptr;
+  const Ellipse e = sigma_ellipse(down, cross);
+  nlohmann::ordered_json j = {{"downrange_mean", e.cx}, {"crossrange_mean", e.cy}, {"cov_dd", e.sxx},
+                              {"cov_cc", e.syy}, {"cov_dc", e.sxy}, {"major_1s", e.major}, {"minor_1s", e.minor},
+                              {"major_angle_deg", e.angle_rad * 180.0 / 3.14159265358979323846}};
+  const bool singular = !(e.sxx * e.syy - e.sxy * e.sxy > 0.0);
+  for (int k = 1; k <= 3; ++k) {
+    int inside = 0;
+    if (!singular)
+      for (size_t i = 0; i < down.size(); ++i) inside += mahalanobis(e, down[i], cross[i]) <= k;
+    j["inside_" + std::to_string(k) + "s"] = singular ? nlohmann::ordered_json(nullptr)
+                                                      : nlohmann::ordered_json(inside / static_cast<double>(down.size()));
+  }
+  return j;
 }
 
 double ratio(double a, double b) { return b != 0.0 ? a / b : 0.0; }
@@ -68,6 +88,7 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
       st.push_back(describe(x[q]));
       mj[kQuantities[q]] = stats_json(st.back());
     }
+    mj["ellipse_km"] = ellipse_json(x[1], x[2]);
     mj["constraint_violations"] = violations;
     mj["chute_q_over_limit"] = chute;
     j["modes"][m] = mj;

@@ -15,7 +15,8 @@ const char* const kNumberColumns[] = {
     "d_heading_deg", "d_mass_kg", "atm_blend", "atm_amplitude_entry", "atm_amplitude_chute",
     "atm_wavelength_m", "atm_phase_deg", "cd_amplitude", "cd_wavelength_mach", "cd_phase_deg",
     "cl_amplitude", "cl_wavelength_mach", "cl_phase_deg", "wind_north_mps", "wind_east_mps",
-    "horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_error_mps", "time_s",
+    "horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_error_mps", "terminal_course_deg",
+    "time_s",
     "chute_q_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g", "ticks",
     "reversals", "references"};
 constexpr size_t kNumbers = sizeof(kNumberColumns) / sizeof(kNumberColumns[0]);
@@ -29,7 +30,7 @@ std::vector<double*> number_fields(CaseRow& r, double& ticks, double& reversals,
           &d.cd_sine.amplitude, &d.cd_sine.wavelength_mach, &d.cd_sine.phase_deg, &d.cl_sine.amplitude,
           &d.cl_sine.wavelength_mach, &d.cl_sine.phase_deg, &d.wind_north_mps, &d.wind_east_mps,
           &r.miss.horizontal_km, &r.miss.downrange_km, &r.miss.crossrange_km, &r.miss.altitude_km,
-          &r.velocity_error_mps, &r.time_s, &r.chute_q_pa, &r.peaks.heat_flux_kw_m2,
+          &r.velocity_error_mps, &r.terminal_course_deg, &r.time_s, &r.chute_q_pa, &r.peaks.heat_flux_kw_m2,
           &r.peaks.dynamic_pressure_kpa, &r.peaks.load_factor_g, &ticks, &reversals, &references};
 }
 

@@ -11,8 +11,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
+#include "gnc/models/constants.hpp"
 #include "gnc/random/random_source.hpp"
 #include "gnc/scenario/dump.hpp"
 
@@ -26,8 +28,13 @@ std::string read_text(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
 }
 
+struct Flown {
+  nodes::RunSummary summary;
+  std::string trajectory_csv;
+};
+
 // One run through the distributed nodes (gnc launch) in a private temporary folder.
-nodes::RunSummary run_dds(const scenario::Scenario& s, const std::string& bin_dir, uint64_t case_index,
+Flown run_dds(const scenario::Scenario& s, const std::string& bin_dir, uint64_t case_index,
                           const std::string& mode) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
@@ -49,7 +56,12 @@ nodes::RunSummary run_dds(const scenario::Scenario& s, const std::string& bin_di
   const std::filesystem::path summary = dir / "out" / "summary.json";
   if (!std::filesystem::exists(summary))
     throw std::runtime_error("gnc launch exited " + std::to_string(rc) + ": " + err.str());
-  return nodes::parse_summary_json(read_text(summary));
+  return {nodes::parse_summary_json(read_text(summary)), read_text(dir / "out" / "trajectory.csv")};
+}
+
+Flown run_local(const scenario::Scenario& s) {
+  launch::InProcessRun r = launch::run_in_process(s);
+  return {r.summary, std::move(r.trajectory_csv)};
 }
 
 }  // namespace
@@ -64,10 +76,18 @@ scenario::Scenario case_scenario(const scenario::Scenario& base, const GuidanceM
   return s;
 }
 
-std::vector<CaseRow> run_campaign(const scenario::Scenario& base, const std::vector<GuidanceMode>& modes,
-                                  const CampaignOptions& o) {
+double approach_course_rad(const scenario::Scenario& s) {
+  const double d = models::kPi / 180.0;
+  // Reverse of the bearing target -> entry (as in nodes::miss_distance).
+  return guidance::bearing_to(s.target.longitude_deg * d, s.target.latitude_deg * d, s.entry.longitude_deg * d,
+                              s.entry.latitude_deg * d) + models::kPi;
+}
+
+CampaignRuns run_campaign(const scenario::Scenario& base, const std::vector<GuidanceMode>& modes,
+                          const CampaignOptions& o) {
   const size_t total = o.cases.size() * modes.size();
   std::vector<CaseRow> rows(total);
+  std::vector<History> histories(total);  // empty where not kept
   std::atomic<size_t> next{0};
   std::mutex progress_mutex;
   size_t done = 0;
@@ -83,27 +103,35 @@ std::vector<CaseRow> run_campaign(const scenario::Scenario& base, const std::vec
       try {
         scenario::Scenario s = case_scenario(base, mode, o.seed, k);
         if (o.case_hook) o.case_hook(k, mode.name, s);
-        const nodes::RunSummary r = o.transport == Transport::Dds ? run_dds(s, o.bin_dir, k, mode.name)
-                                                                  : launch::run_in_process(s).summary;
-        set_outcome(row, r, s.target.velocity_mps);
+        const Flown r = o.transport == Transport::Dds ? run_dds(s, o.bin_dir, k, mode.name) : run_local(s);
+        set_outcome(row, r.summary, s.target.velocity_mps);
+        row.terminal_course_deg = guidance::wrap_angle(terminal_heading_deg(r.trajectory_csv) * models::kPi / 180.0 -
+                                                       approach_course_rad(s)) * 180.0 / models::kPi;
+        if (k < o.histories && row.completed) {
+          histories[i] = decimate_trajectory(r.trajectory_csv, o.history_period_s);
+          histories[i].index = k;
+          histories[i].mode = mode.name;
+        }
       } catch (const std::exception& e) {
         row.completed = false;
         row.message = std::string("exception: ") + e.what();
       }
       std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
-      if (o.progress) o.progress(done, total);
+      if (o.progress) o.progress(done, total, row);
     }
   };
-  // dds: one launch at a time (each is four processes already; concurrent launches started from
-  // threads of one process hung in testing: fork from a multi-threaded process).
-  const int wanted = o.transport == Transport::Dds ? 1 : o.jobs;
-  const int jobs = std::max(1, std::min<int>(wanted, static_cast<int>(std::max<size_t>(total, 1))));
+  // dds: each worker runs one launch at a time (four node processes on a domain of its own lease).
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<size_t>(total, 1))));
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
-  return rows;
+  CampaignRuns out;
+  out.rows = std::move(rows);
+  for (History& h : histories)
+    if (h.size()) out.histories.push_back(std::move(h));
+  return out;
 }
 
 std::vector<uint64_t> shard_cases(uint64_t cases, uint64_t shard, uint64_t shards) {

@@ -1,8 +1,11 @@
 // `gnc mc` (docs/montecarlo.md):
 //   gnc mc SCENARIO [--cases N] [--jobs J] [--out DIR] [--case K] [--modes a,b] [--transport
 //          in-process|dds] [--shard I/N] [--seed S]
+//          [--histories H] [--no-plots]
 //   gnc mc merge DIR1 DIR2 ... --out DIR
-// write DIR/cases.csv and DIR/summary.json. Exit codes: 0 every run completed, 1 a run failed
+//   gnc mc plot DIR [--out DIR2]
+// write DIR/cases.csv, DIR/summary.json, DIR/histories.csv (the first H cases' state histories at
+// 1 Hz) and the PNG figures of campaign_plots.hpp (a missing gnuplot is a warning). Exit codes: 0 every run completed, 1 a run failed
 // (its row says so, with its seed), 2 bad input.
 #pragma once
 
@@ -27,15 +30,20 @@ struct McOptions {
   std::string shard;  // "I/N" or empty
   std::optional<uint64_t> seed;  // default: the scenario's seed
   std::string bin_dir;
+  uint64_t histories = 20;  // cases k < histories keep their state histories
+  bool plots = true;
   // Test hook, passed to CampaignOptions::case_hook.
   std::function<void(uint64_t, const std::string&, scenario::Scenario&)> case_hook;
 };
 
 int run_mc(const McOptions& o, std::ostream& out, std::ostream& err);
-int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, std::ostream& out, std::ostream& err);
+int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, std::ostream& out, std::ostream& err,
+             bool plots = true);
+// The figures of DIR/cases.csv (and DIR/histories.csv when present) into out_dir.
+int plot_mc(const std::string& dir, const std::string& out_dir, std::ostream& out, std::ostream& err);
 
-// cases.csv + summary.json into dir (created).
+// cases.csv + summary.json (+ histories.csv when histories is not empty) into dir (created).
 void write_campaign(const std::string& dir, const std::vector<CaseRow>& rows, const std::vector<std::string>& modes,
-                    double wall_s);
+                    double wall_s, const std::vector<History>& histories = {});
 
 }  // namespace gnc::campaign

@@ -26,6 +26,9 @@ struct CaseRow {
   Dispersion dispersion;
   nodes::Miss miss;
   double velocity_error_mps = 0.0;  // terminal velocity - target velocity
+  // Terminal velocity direction relative to the approach course (the downrange axis of the miss),
+  // in (-180, 180] deg, > 0 turned to the right (towards +crossrange).
+  double terminal_course_deg = 0.0;
   double time_s = 0.0;
   double chute_q_pa = 0.0;  // dynamic pressure at the terminal point
   nodes::Peaks peaks;
