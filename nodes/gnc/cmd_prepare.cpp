@@ -1,5 +1,5 @@
 // gnc prepare SCENARIO.yaml --out CATALOG [--jobs N] [--points N] [--arcs N] [--method M]
-//              [--refine K] [--references N] [--tnom-end T] [--no-plots]
+//              [--refine K] [--references N] [--tnom-end T] [--no-plots] [--no-multipliers]
 // Algorithm 2: solves the nominal entry problem (Problem 6.15) of the scenario on the refined
 // grid, the sub-problems along it, their sensitivities, and writes the sensitivity catalog
 // CATALOG (feedback_law format), CATALOG.json (metadata) and nominal_*.png next to it
@@ -108,6 +108,8 @@ gnc::cli::Registrar reg{"prepare", [](CLI::App& app, int& rc) {
   cmd->add_option("--references", c->options.references, "Sub-problems |T_nom| (default 60)")->check(CLI::Range(1, 1000));
   cmd->add_option("--tnom-end", c->options.tnom_end, "Last tau of T_nom (default 0.8)")->check(CLI::Range(0.0, 0.99));
   cmd->add_flag("--no-plots", c->no_plots, "Do not write the PNG plots");
+  cmd->add_flag("--no-multipliers", [c](std::int64_t) { c->options.multipliers = false; },
+                "Leave the multiplier sensitivities out of the catalog (smaller; no deactivation test online)");
   cmd->callback([c, &rc] { rc = run(*c); });
 }};
 

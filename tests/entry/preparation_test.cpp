@@ -44,6 +44,7 @@ TEST(EntryPreparation, CatalogIsConsistentAndValid) {
   const eo::Preparation& p = prepared(2);
   const gnc::feedback_law::Catalog& c = p.catalog;
   EXPECT_EQ(gnc::feedback_law::validate(c), "");
+  EXPECT_TRUE(c.with_multipliers());
   ASSERT_EQ(c.lp(), 3);
   EXPECT_EQ(c.np, ge::kNumParams);
   EXPECT_EQ(c.references[0].tau, 0.0);

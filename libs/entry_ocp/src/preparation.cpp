@@ -248,6 +248,11 @@ Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, con
     r.tau = sp.tau;
     r.time = sp.tau * c.nominal_duration;
     r.data = sp.analysis.data;
+    if (!o.multipliers) {
+      r.data.mu0.resize(0);
+      r.data.dmudp.resize(0, 0);
+      r.data.dmudq.resize(0, 0);
+    }
     c.references.push_back(std::move(r));
   }
   c.nominal_tau = L.tau;

@@ -114,6 +114,8 @@ std::string metadata_json(const entry::TimeProblem& pb, const Eigen::VectorXd& p
                     {"kkt_rcond", sp.analysis.kkt_rcond}});
   j["subproblems"] = subs;
   j["norm_weights"] = prep.catalog.weights;
+  j["multipliers"] = o.multipliers;
+  j["references"] = prep.catalog.lp();
   j["timing_s"] = {{"nominal", prep.nominal_s}, {"subproblems", prep.subproblems_s}, {"total", prep.wall_s}, {"jobs", o.jobs}};
   return j.dump(2);
 }

@@ -29,6 +29,9 @@ struct PrepareOptions {
   int references = 60;     // |T_nom|
   double tnom_end = 0.8;   // last tau(i) <= tnom_end (later sub-problems, under ~50 s to go, get ill-posed)
   int jobs = 2;
+  // Keep mu0, dmu/dp, dmu/dq in the catalog (Remark 5.31 deactivation test online); without
+  // them the catalog is about 40 % smaller (feedback_law::Catalog::with_multipliers).
+  bool multipliers = true;
   ocp::SolverOptions solver = solver_options();
 };
 
