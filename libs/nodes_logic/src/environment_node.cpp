@@ -151,6 +151,10 @@ RunSummary EnvironmentNode::summary() const {
   s.ticks = result_.ticks;
   if (!log_.rows().empty()) s.reversals = log_.rows().back().command.reversals;
   s.references = refs_published_;
+  std::set<uint32_t> flown;
+  for (const LogRow& r : log_.rows())
+    if (r.command.ref_seq != 0) flown.insert(r.command.ref_seq);
+  s.references_flown = static_cast<uint32_t>(flown.size());
   return s;
 }
 

@@ -79,7 +79,8 @@ std::string summary_json(const RunSummary& s) {
   j["peaks"] = {{"heat_flux_kw_m2", s.peaks.heat_flux_kw_m2},
                 {"dynamic_pressure_kpa", s.peaks.dynamic_pressure_kpa},
                 {"load_factor_g", s.peaks.load_factor_g}};
-  j["guidance"] = {{"ticks", s.ticks}, {"reversals", s.reversals}, {"references", s.references}};
+  j["guidance"] = {{"ticks", s.ticks}, {"reversals", s.reversals}, {"references", s.references},
+                   {"references_flown", s.references_flown}};
   return j.dump(2) + "\n";
 }
 
@@ -105,6 +106,7 @@ RunSummary parse_summary_json(const std::string& text) {
   s.result.ticks = s.ticks;
   s.reversals = g.at("reversals");
   s.references = g.at("references");
+  s.references_flown = g.value("references_flown", 0u);  // absent in summaries of older runs
   return s;
 }
 

@@ -1,32 +1,53 @@
 #include "gnc/nodes/trajectory_update_node.hpp"
 
+#include "gnc/nodes/catalog_cache.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 #include "gnc/scenario/derived.hpp"
 
 namespace gnc::nodes {
 
 TrajectoryUpdateNode::TrajectoryUpdateNode(const scenario::Scenario& s, bus::Bus& bus)
-    : scenario_(s), bus_(bus), period_ticks_(scenario::update_period_ticks(s)), next_update_tick_(period_ticks_) {
+    : scenario_(s),
+      bus_(bus),
+      period_ticks_(scenario::update_period_ticks(s)),
+      latency_ticks_(scenario::update_latency_ticks(s)),
+      trigger_(s.guidance.trajectory_update.asynchronous),
+      next_update_tick_(period_ticks_) {
   bus_.subscribe(msg::Topic::NavEstimate, [this](const msg::Message& m) { on_nav(std::get<msg::NavEstimate>(m)); });
   bus_.subscribe(msg::Topic::RunResult, [this](const msg::Message&) { finished_ = true; });
 }
 
+TrajectoryUpdateNode::~TrajectoryUpdateNode() = default;
+
+void TrajectoryUpdateNode::publish(msg::ReferenceTrajectory ref, uint32_t computed_tick, uint32_t valid_from_tick) {
+  ref.seq = ++refs_published_;
+  ref.computed_tick = computed_tick;
+  ref.valid_from_tick = valid_from_tick;
+  if (ref.valid) trigger_.track(ref);
+  bus_.publish(ref);
+}
+
 void TrajectoryUpdateNode::start() {
-  if (scenario_.guidance.trajectory_update.mode == scenario::UpdateMode::Fixed) {
+  const scenario::TrajectoryUpdate& u = scenario_.guidance.trajectory_update;
+  if (scenario::uses_catalog(u)) {
+    generator_ = std::make_unique<SensitivityReference>(scenario_, load_catalog(scenario_));
+    publish(generator_->nominal(), 0, 0);
+  } else if (u.mode == scenario::UpdateMode::Fixed) {
     design_ = design_fixed_reference(scenario_, make_tracker_config(scenario_));
-    msg::ReferenceTrajectory ref = design_.reference;
-    ref.seq = ++refs_published_;
-    ref.computed_tick = 0;
-    ref.valid_from_tick = 0;
-    bus_.publish(ref);
+    publish(design_.reference, 0, 0);
   }
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Ready, 0, refs_published_, ""});
 }
 
 void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
+  const scenario::TrajectoryUpdate& u = scenario_.guidance.trajectory_update;
+  const bool updating = u.mode == scenario::UpdateMode::Sensitivity;
+  if (updating && u.asynchronous.enabled) trigger_.observe(n);
   if (n.tick != next_update_tick_) return;
   next_update_tick_ += period_ticks_;
-  // Fixed and open-loop modes compute nothing new: acknowledge the update slot.
+  if (updating && (!u.asynchronous.enabled || trigger_.needs_update()))
+    publish(generator_->update(n), n.tick, n.tick + latency_ticks_);
+  // Acknowledge the update slot (with the count including a reference just published).
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Running, n.tick, refs_published_, ""});
 }
 

@@ -46,6 +46,11 @@ Entry perturbed_entry(const Scenario& s) {
 
 double perturbed_mass_kg(const Scenario& s) { return s.vehicle.mass_kg + s.perturbations.mass_kg; }
 
+bool uses_catalog(const TrajectoryUpdate& u) {
+  return u.mode == UpdateMode::Sensitivity ||
+         (u.mode == UpdateMode::Fixed && u.fixed_reference == FixedReference::Catalog);
+}
+
 double open_loop_bank_deg(const OpenLoop& o, double time_s) {
   const std::vector<BankPoint>& p = o.schedule;
   if (p.empty()) return o.constant_bank_deg;

@@ -113,12 +113,6 @@ void check_file(const Checker& c, const std::string& key, const std::string& pat
   if (!std::ifstream(path)) c.fail(key, std::string(what) + " file cannot be read: " + path);
 }
 
-// The catalog is read only by the modes that use it; a named file must exist then.
-bool uses_catalog(const TrajectoryUpdate& u) {
-  return u.mode == UpdateMode::Sensitivity ||
-         (u.mode == UpdateMode::Fixed && u.fixed_reference == FixedReference::Catalog);
-}
-
 }  // namespace
 
 void validate(const Context& ctx, const Scenario& s) {
@@ -128,7 +122,7 @@ void validate(const Context& ctx, const Scenario& s) {
   check_file(c, "atmosphere.table", s.atmosphere.table);
   check_file(c, "aerodynamics.table", s.aerodynamics.table);
   check_file(c, "wind.table", s.wind.table);
-  if (uses_catalog(s.guidance.trajectory_update))
+  if (uses_catalog(s.guidance.trajectory_update))  // a named catalog must exist where a mode reads it
     check_file(c, "guidance.trajectory_update.catalog", s.guidance.trajectory_update.catalog, "catalog");
 }
 

@@ -31,7 +31,8 @@ struct RunSummary {
   Peaks peaks;
   uint32_t ticks = 0;
   int32_t reversals = 0;
-  uint32_t references = 0;
+  uint32_t references = 0;         // published by the trajectory-update node (valid or not)
+  uint32_t references_flown = 0;   // distinct references the tracker used (BankCommand.ref_seq)
   double wall_s = 0.0;  // not part of the deterministic output
 };
 

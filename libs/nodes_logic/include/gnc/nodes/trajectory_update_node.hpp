@@ -1,12 +1,24 @@
-// The trajectory-update node (0.1 Hz). Mode `fixed`: publishes the offline-designed reference
-// (reference_design.hpp) once at start (seq 1, valid from tick 0) and, on every update tick,
-// acknowledges with its status. Mode `open_loop`: publishes no reference, acknowledges only.
-// NavEstimate(k) on update ticks -> [ReferenceTrajectory] + NodeStatus{tick k, refs_published}.
+// The trajectory-update node (0.1 Hz). NavEstimate(k) on update ticks -> [ReferenceTrajectory]
+// + NodeStatus{tick k, refs_published}. Modes (guidance.trajectory_update):
+//  - fixed: publishes one reference at start (seq 1, valid from tick 0) and only acknowledges
+//    afterwards; the reference is the offline design (reference_design.hpp) or, with
+//    fixed_reference: catalog, the catalog's nominal optimal trajectory;
+//  - open_loop: publishes no reference, acknowledges only;
+//  - sensitivity (two-degree-of-freedom guidance, Section 6.4, docs/two_dof.md): publishes the
+//    catalog's nominal at start, then on every update tick k runs Theta on NavEstimate(k)
+//    (sensitivity_reference.hpp) and publishes the result with valid_from_tick = k + latency,
+//    valid or rejected with its reason. Asynchronous (asynchronous.enabled): on an update tick
+//    it recomputes only when the tracked trajectory's errors cross a threshold
+//    (update_trigger.hpp), else it only acknowledges.
 #pragma once
+
+#include <memory>
 
 #include "gnc/bus/bus.hpp"
 #include "gnc/nodes/node.hpp"
 #include "gnc/nodes/reference_design.hpp"
+#include "gnc/nodes/sensitivity_reference.hpp"
+#include "gnc/nodes/update_trigger.hpp"
 #include "gnc/scenario/scenario.hpp"
 
 namespace gnc::nodes {
@@ -14,6 +26,7 @@ namespace gnc::nodes {
 class TrajectoryUpdateNode final : public Node {
  public:
   TrajectoryUpdateNode(const scenario::Scenario& s, bus::Bus& bus);
+  ~TrajectoryUpdateNode() override;
   msg::NodeId id() const override { return msg::NodeId::TrajectoryUpdate; }
   void start() override;
   bool finished() const override { return finished_; }
@@ -22,11 +35,15 @@ class TrajectoryUpdateNode final : public Node {
 
  private:
   void on_nav(const msg::NavEstimate& n);
+  void publish(msg::ReferenceTrajectory ref, uint32_t computed_tick, uint32_t valid_from_tick);
 
   scenario::Scenario scenario_;
   bus::Bus& bus_;
   uint32_t period_ticks_;
+  uint32_t latency_ticks_;
   ReferenceDesign design_;
+  std::unique_ptr<SensitivityReference> generator_;  // modes using the catalog
+  UpdateTrigger trigger_;
   uint32_t refs_published_ = 0;
   uint32_t next_update_tick_;
   bool finished_ = false;

@@ -30,4 +30,8 @@ double perturbed_mass_kg(const Scenario& s);
 // The open-loop bank command at time t, deg.
 double open_loop_bank_deg(const OpenLoop& o, double time_s);
 
+// True if the trajectory-update mode reads guidance.trajectory_update.catalog: mode
+// sensitivity, or mode fixed with fixed_reference catalog.
+bool uses_catalog(const TrajectoryUpdate& u);
+
 }  // namespace gnc::scenario

@@ -1,0 +1,83 @@
+// Catalog cache (catalog_cache.hpp): the key depends on what the catalog depends on and on
+// nothing else; the cache folder; a named catalog is used as it is; an `auto` catalog already in
+// the cache is not prepared again; a corrupt catalog file is refused naming the key and file.
+#include "gnc/nodes/catalog_cache.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "gnc/scenario/load.hpp"
+
+namespace gnc::nodes {
+namespace {
+
+namespace fs = std::filesystem;
+
+scenario::Scenario parsed(const std::string& yaml) { return scenario::parse_scenario(yaml, "t.yaml", "."); }
+
+// Sets GNC_CACHE_DIR to a fresh folder for the test and restores the environment after it.
+struct TempCache {
+  TempCache() : dir(fs::temp_directory_path() / ("gnc_cache_test_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    if (const char* old = std::getenv("GNC_CACHE_DIR")) saved = old, had = true;
+    ::setenv("GNC_CACHE_DIR", dir.c_str(), 1);
+  }
+  ~TempCache() {
+    if (had) ::setenv("GNC_CACHE_DIR", saved.c_str(), 1);
+    else ::unsetenv("GNC_CACHE_DIR");
+    fs::remove_all(dir);
+  }
+  fs::path dir;
+  std::string saved;
+  bool had = false;
+};
+
+TEST(CatalogCache, KeyFollowsTheProblemOnly) {
+  const std::string base = catalog_cache_key(parsed(""));
+  EXPECT_EQ(base.size(), 16u);
+  // Case dispersions, noise, seed and guidance settings do not change the problem.
+  EXPECT_EQ(catalog_cache_key(parsed("seed: 7\nperturbations: {flight_path_deg: 0.5, mass_kg: 10}\n"
+                                     "atmosphere: {variant: cold_clear}\naerodynamics: {cd_scale: 1.1}\n"
+                                     "imu: {drag_noise_mps2: 0.01}\nwind: {model: constant, north_mps: 20}\n"
+                                     "guidance: {trajectory_update: {mode: sensitivity, period_s: 5}}\n")),
+            base);
+  // The entry, the target, the vehicle do.
+  EXPECT_NE(catalog_cache_key(parsed("entry: {flight_path_deg: -14.0}\n")), base);
+  EXPECT_NE(catalog_cache_key(parsed("target: {longitude_deg: 11.2}\n")), base);
+  EXPECT_NE(catalog_cache_key(parsed("target: {velocity_mps: 440}\n")), base);
+  EXPECT_NE(catalog_cache_key(parsed("vehicle: {mass_kg: 1000}\n")), base);
+}
+
+TEST(CatalogCache, FolderComesFromTheEnvironment) {
+  TempCache cache;
+  EXPECT_EQ(catalog_cache_dir(), cache.dir);
+}
+
+TEST(CatalogCache, NamedCatalogIsUsedAsGiven) {
+  scenario::Scenario s = parsed("");
+  s.guidance.trajectory_update.catalog = "/some/where/c.gnccat";
+  EXPECT_EQ(resolve_catalog(s), fs::path("/some/where/c.gnccat"));
+}
+
+TEST(CatalogCache, AutoCatalogInTheCacheIsNotPreparedAgain) {
+  TempCache cache;
+  const scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  const fs::path file = cache.dir / ("catalog-" + catalog_cache_key(s) + ".gnccat");
+  fs::create_directories(cache.dir);
+  std::ofstream(file) << "not a catalog";
+  EXPECT_EQ(resolve_catalog(s), file);  // returns at once: no preparation (that takes minutes)
+  try {
+    load_catalog(s);
+    FAIL() << "a corrupt catalog was read";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("guidance.trajectory_update.catalog"), std::string::npos) << m;
+    EXPECT_NE(m.find(file.string()), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace gnc::nodes

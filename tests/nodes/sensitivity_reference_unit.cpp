@@ -1,0 +1,131 @@
+// SensitivityReference on a real (small) entry catalog, prepared once for the suite by
+// Algorithm 2 (entry_ocp::prepare: 6 references, 41 points, 10 arcs, no refinement, about 10 s):
+// the catalog's nominal as a tracker reference, Theta at the nominal entry state gives the
+// nominal back, a small entry error gives a valid adapted trajectory to the same target, a
+// state far outside the correction space is rejected with its reason and no samples, and a
+// catalog of another scenario is refused.
+#include "gnc/nodes/sensitivity_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "gnc/entry_ocp/preparation.hpp"
+#include "gnc/guidance/reference_profile.hpp"
+#include "gnc/models/constants.hpp"
+#include "gnc/nodes/entry_problem_factory.hpp"
+#include "gnc/scenario/load.hpp"
+
+namespace gnc::nodes {
+namespace {
+
+constexpr double kDeg = models::kDegToRad;
+
+class SensitivityReferenceTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scenario_ = new scenario::Scenario(scenario::parse_scenario("guidance: {trajectory_update: {mode: sensitivity}}\n", "t.yaml", "."));
+    entry_ocp::PrepareOptions o;
+    o.references = 6;
+    o.grid.points = 41;
+    o.grid.arcs = 10;
+    o.refine_passes = 0;
+    catalog_ = new feedback_law::Catalog(
+        entry_ocp::prepare(make_entry_problem(*scenario_), nominal_entry_parameters(*scenario_), o, nullptr).catalog);
+  }
+  static void TearDownTestSuite() {
+    delete catalog_;
+    delete scenario_;
+  }
+  static msg::NavEstimate entry_nav() {  // the unperturbed entry interface, factors at 1
+    const scenario::Entry& e = scenario_->entry;
+    msg::NavEstimate n;
+    n.altitude_m = e.altitude_m;
+    n.longitude_rad = e.longitude_deg * kDeg;
+    n.latitude_rad = e.latitude_deg * kDeg;
+    n.velocity_mps = e.velocity_mps;
+    n.flight_path_rad = e.flight_path_deg * kDeg;
+    n.heading_rad = e.heading_deg * kDeg;
+    return n;
+  }
+  static scenario::Scenario* scenario_;
+  static feedback_law::Catalog* catalog_;
+};
+scenario::Scenario* SensitivityReferenceTest::scenario_ = nullptr;
+feedback_law::Catalog* SensitivityReferenceTest::catalog_ = nullptr;
+
+TEST_F(SensitivityReferenceTest, NominalIsATrackerReferenceEndingAtTheTarget) {
+  const SensitivityReference g(*scenario_, *catalog_);
+  const msg::ReferenceTrajectory r = g.nominal();
+  EXPECT_TRUE(r.valid);
+  EXPECT_EQ(r.source, msg::ReferenceSource::Sensitivity);
+  EXPECT_EQ(guidance::check_reference(r), guidance::ReferenceError::None);
+  ASSERT_EQ(r.energy_jkg.size(), 41u);
+  EXPECT_NEAR(r.altitude_m.front(), 120000.0, 1e-3);
+  EXPECT_EQ(r.time_s.front(), 0.0);
+  EXPECT_NEAR(r.altitude_m.back(), scenario_->target.altitude_m, 1.0);  // (6.16d)
+  EXPECT_NEAR(r.longitude_rad.back(), scenario_->target.longitude_deg * kDeg, 1e-6);
+  EXPECT_NEAR(r.latitude_rad.back(), scenario_->target.latitude_deg * kDeg, 1e-6);
+}
+
+TEST_F(SensitivityReferenceTest, ThetaAtTheNominalEntryGivesTheNominal) {
+  SensitivityReference g(*scenario_, *catalog_);
+  const msg::ReferenceTrajectory nom = g.nominal();
+  const msg::ReferenceTrajectory r = g.update(entry_nav());
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_EQ(r.reason, "converged");
+  ASSERT_EQ(r.drag_mps2.size(), nom.drag_mps2.size());
+  for (size_t i = 0; i < r.drag_mps2.size(); ++i) {
+    EXPECT_NEAR(r.drag_mps2[i], nom.drag_mps2[i], 1e-6 * (1.0 + nom.drag_mps2[i])) << i;
+    EXPECT_NEAR(r.lod_vertical[i], nom.lod_vertical[i], 1e-6) << i;
+  }
+  ASSERT_NE(g.last(), nullptr);
+  EXPECT_TRUE(g.last()->valid);
+}
+
+TEST_F(SensitivityReferenceTest, SmallEntryErrorIsCorrectedToTheSameTarget) {
+  SensitivityReference g(*scenario_, *catalog_);
+  msg::NavEstimate n = entry_nav();
+  n.time_s = 3.0;
+  n.flight_path_rad += 0.02 * kDeg;
+  n.drag_factor = 1.01;
+  const msg::ReferenceTrajectory r = g.update(n);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_EQ(r.time_s.front(), 3.0);  // times from the estimate on
+  EXPECT_NEAR(r.flight_path_rad.front(), n.flight_path_rad, 1e-6);
+  EXPECT_NEAR(r.altitude_m.back(), scenario_->target.altitude_m, 1.0);
+  EXPECT_NEAR(r.longitude_rad.back(), scenario_->target.longitude_deg * kDeg, 1e-6);
+  const msg::ReferenceTrajectory nom = g.nominal();
+  double diff = 0.0;
+  for (size_t i = 0; i < r.drag_mps2.size(); ++i) diff = std::fmax(diff, std::fabs(r.drag_mps2[i] - nom.drag_mps2[i]));
+  EXPECT_GT(diff, 1e-3);  // an adapted trajectory, not the nominal
+}
+
+TEST_F(SensitivityReferenceTest, StateOutsideTheCorrectionSpaceIsRejected) {
+  SensitivityReference g(*scenario_, *catalog_);
+  msg::NavEstimate n = entry_nav();
+  n.velocity_mps -= 1500.0;
+  n.flight_path_rad -= 5.0 * kDeg;
+  const msg::ReferenceTrajectory r = g.update(n);
+  EXPECT_FALSE(r.valid);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_NE(r.reason, "converged");
+  EXPECT_TRUE(r.energy_jkg.empty());
+  EXPECT_EQ(guidance::check_reference(r), guidance::ReferenceError::NotValid);
+}
+
+TEST_F(SensitivityReferenceTest, CatalogOfAnotherScenarioIsRefused) {
+  scenario::Scenario other = *scenario_;
+  other.target.longitude_deg = 11.0;
+  try {
+    SensitivityReference g(other, *catalog_);
+    FAIL() << "accepted a catalog prepared for another target";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("prepared for another scenario"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gnc::nodes
