@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gnc/entry/reference_output.hpp"
+#include "gnc/entry_ocp/energy_nlp.hpp"
 #include "gnc/entry_ocp/objective_split.hpp"
 #include "gnc/entry_ocp/preparation_report.hpp"
 #include "gnc/models/rk4.hpp"
@@ -141,4 +142,23 @@ TEST(EntryNominal, LocalErrorEstimateIsFifthOrder) {
   const double median = r[r.size() / 2];
   EXPECT_GT(median, 10.0);
   EXPECT_LT(median, 24.0);
+}
+
+// Problem 6.21 solved from the time-domain nominal mapped into energy: the thesis finds both
+// formulations' optimal values equal to 1e-3 and their controls to 1e-2 (Section 6.3.1).
+TEST(EntryNominal, EnergyDomainAgreesWithTimeDomain) {
+  const eo::Solved& s = entry_test::nominal();
+  const ge::EnergyProblem ep(entry_test::model(), ge::ProblemConfig{});
+  const eo::EnergySolved e = eo::solve_energy_from_time(ep, s, entry_test::p0());
+  ASSERT_TRUE(e.solution.success) << e.solution.status_name;
+  EXPECT_NEAR(e.solution.f, s.solution.f, 1e-3 * s.solution.f);
+  const gnc::sensitivity::Layout& Lt = s.nlp.layout();
+  const gnc::sensitivity::Layout& Le = e.nlp.layout();
+  EXPECT_NEAR(e.solution.z[Le.x(Le.lx() - 1, ge::kXV)], s.solution.z[Lt.x(Lt.lx() - 1, ge::kXV)], 0.5);
+  // The energy drop E_f - E_s from (2.20) at the two ends.
+  const double es = 0.5 * 5440.8 * 5440.8 - (gm::kMarsMu / (gm::kMarsRadius + 120e3) - gm::kMarsMu / gm::kMarsRadius);
+  EXPECT_NEAR(e.solution.z[Le.td()], -es, 0.02 * es);
+  // Controls point by point (the same state at each grid point): within 1e-2 of the largest.
+  const double umax = s.solution.z.head(Lt.lu()).cwiseAbs().maxCoeff();
+  for (int i = 0; i < Lt.lu(); ++i) EXPECT_NEAR(e.solution.z[Le.u(i, 0)], s.solution.z[Lt.u(i, 0)], 1e-2 * umax) << i;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "entry_model_fixture.hpp"
+#include "gnc/entry/energy_problem.hpp"
 #include "gnc/entry/parameters.hpp"
 #include "gnc/ocp/models_scalar.hpp"
 
@@ -144,4 +145,50 @@ TEST(EntryParameters, NominalAndFromEstimate) {
   EXPECT_EQ(p[ge::kHf], 10e3);
   // The mass factor enters like the thesis's 1050/(1050 + dm): kL/km of parameter_ekf.hpp.
   EXPECT_NEAR((1 + p[ge::kDL]) * 1050 / (1050 + p[ge::kDM]), 1.1 / 1.02, 1e-15);
+}
+
+// Problem 6.21: x'(E) = f_time / E_dot with E_dot = -v D (2.21): the energy-domain rates times
+// the time-domain ones' inverse relation, checked against the time problem, and AD vs FD.
+TEST(EntryEnergyProblem, RatesAreTimeRatesOverEnergyRate) {
+  const ge::TimeProblem tp = entry_test::time_problem();
+  const ge::EnergyProblem ep(entry_test::model(), ge::ProblemConfig{});
+  const Eigen::VectorXd y = sample_point();
+  double ft[7], fe[7];
+  tp.dynamics(y.data(), y.data() + 7, y.data() + 8, ft);
+  ep.dynamics(y.data(), y.data() + 7, y.data() + 8, fe);
+  const Eigen::VectorXd ref = thesis_rates(y);
+  const double r = gm::kMarsRadius + y[0];
+  const double D = -(ref[3] + gm::kMarsMu / (r * r) * std::sin(y[4]));
+  const double edot = -y[3] * D;  // (2.21)
+  for (int j = 0; j < 7; ++j) EXPECT_NEAR(fe[j], ft[j] / edot, 1e-9 * std::fabs(ft[j] / edot) + 1e-15) << "state " << j;
+  EXPECT_NEAR(ep.lagrange(y.data(), y.data() + 7, y.data() + 8), tp.lagrange(y.data(), y.data() + 7, y.data() + 8) / edot,
+              1e-12);
+}
+
+TEST(EntryEnergyProblem, AdDerivativesMatchCentralDifferences) {
+  const ge::EnergyProblem ep(entry_test::model(), ge::ProblemConfig{});
+  const Eigen::VectorXd y0 = sample_point();
+  auto eval = [&](const auto& y) {
+    using T = std::decay_t<decltype(y[0])>;
+    std::vector<T> out(8);
+    ep.dynamics(y.data(), y.data() + 7, y.data() + 8, out.data());
+    out[7] = ep.lagrange(y.data(), y.data() + 7, y.data() + 8);
+    return out;
+  };
+  std::vector<Dual1> yd(kNy);
+  for (int i = 0; i < kNy; ++i) yd[i] = Dual1::variable(y0[i], i, kNy);
+  const std::vector<Dual1> fd = eval(yd);
+  for (int c = 0; c < kNy; ++c) {
+    const double step = 1e-6 * std::max(1.0, std::fabs(y0[c]));
+    std::vector<double> yp(y0.data(), y0.data() + kNy), ym = yp;
+    yp[c] += step;
+    ym[c] -= step;
+    const std::vector<double> fp = eval(yp), fm = eval(ym);
+    for (size_t r = 0; r < fd.size(); ++r) {
+      const double num = (fp[r] - fm[r]) / (2 * step);
+      const double ad = fd[r].constant() ? 0.0 : fd[r].g[c];
+      EXPECT_NEAR(ad, num, 1e-6 * (std::fabs(num) + std::fabs(fd[r].v) / std::max(1.0, std::fabs(y0[c])) + 1e-12))
+          << "function " << r << " variable " << c;
+    }
+  }
 }
