@@ -2,6 +2,7 @@
 # Builds the LEON2 guidance guest images (pure V8) from one set of objects:
 #   OUTDIR/gnc_guest_bare.elf  bare metal, UART link (gnc launch, guidance.target: leon2-qemu)
 #   OUTDIR/gnc_guest_user.elf  Linux user mode, stdin/stdout link (qemu-sparc: the fast tests)
+#   OUTDIR/rom.bin             the boot ROM of the bare-metal image (scripts/leon2/rt/rom.S)
 # Sources: scripts/leon2/guest/main.cpp and the portable libraries it needs (msg, models,
 # guidance, wire, guidance_guest), compiled directly (independent of other portable folders);
 # host-only sources of those folders (HOST_ONLY below) are left out.
@@ -26,7 +27,7 @@ done
 newest=$(find "${srcs[@]}" "$R"/libs/{msg,models,guidance,wire,guidance_guest}/include "$LEON2_DIR/rt" "$LEON2_DIR"/*.sh \
   -type f -printf '%T@\n' | sort -n | tail -1)
 up_to_date() { [[ -f "$1" ]] && [[ $(stat -c %Y "$1") -ge ${newest%.*} ]]; }
-if up_to_date "$OUT/gnc_guest_bare.elf" && up_to_date "$OUT/gnc_guest_user.elf"; then
+if up_to_date "$OUT/gnc_guest_bare.elf" && up_to_date "$OUT/gnc_guest_user.elf" && [[ -f "$OUT/rom.bin" ]]; then
   echo "build-guest: up to date: $OUT/gnc_guest_bare.elf $OUT/gnc_guest_user.elf"
   exit 0
 fi
@@ -45,3 +46,4 @@ for l in "${LIBS[@]}"; do
 done
 "$LEON2_DIR/build.sh" --bare -o "$OUT/gnc_guest_bare.elf" "${objs[@]}"
 "$LEON2_DIR/build.sh" --user -o "$OUT/gnc_guest_user.elf" "${objs[@]}"
+cp "$LEON2_BUILD/rt-bare/rom.bin" "$OUT/rom.bin"

@@ -71,3 +71,21 @@ add_executable(gnc_bench_leon2_link bench_link.cpp demo_workload.cpp pipe_child.
 target_compile_definitions(gnc_bench_leon2_link PRIVATE EIGEN_DONT_VECTORIZE
   ${LEON2_PATH_DEFS})
 target_link_libraries(gnc_bench_leon2_link PRIVATE Eigen3::Eigen benchmark::benchmark_main)
+
+# The guidance guest (scripts/leon2/build-guest.sh into BUILD/leon2, the folder gnc launch
+# looks in) and the bridge tests: a host build of the guest (no QEMU), then user mode and bare
+# metal against the native drag-tracking node (bridge_test.cpp).
+add_test(NAME leon2_guest COMMAND ${LEON2_SCRIPTS}/build-guest.sh ${CMAKE_BINARY_DIR}/leon2)
+set_tests_properties(leon2_guest PROPERTIES FIXTURES_SETUP leon2_guest FIXTURES_REQUIRED leon2_newlib TIMEOUT 600
+  ENVIRONMENT "${LEON2_ENV}")
+add_executable(gnc_guest_native ${LEON2_SCRIPTS}/guest/main.cpp host_console.c ${LEON2_SCRIPTS}/rt/markers.c)
+target_include_directories(gnc_guest_native PRIVATE ${LEON2_SCRIPTS}/rt)
+target_link_libraries(gnc_guest_native PRIVATE gnc_guidance_guest)
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(gnc_leon2_bridge_tests bridge_test.cpp)
+target_compile_definitions(gnc_leon2_bridge_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+target_link_libraries(gnc_leon2_bridge_tests PRIVATE gnc_launch nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(gnc_leon2_bridge_tests gnc_guest_native gnc-bridge gnc-environment gnc-navigation
+  gnc-trajectory-update)
+gtest_discover_tests(gnc_leon2_bridge_tests PROPERTIES FIXTURES_REQUIRED leon2_guest TIMEOUT 300)

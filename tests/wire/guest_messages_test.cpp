@@ -40,8 +40,18 @@ msg::ReferenceTrajectory sample_reference() {
 }
 }  // namespace
 
+// The set-up carries every field of the tracker configuration: 15 doubles and one bool. A new
+// field changes the size; then add it to setup_fields (libs/wire/src/guest_messages.cpp) and here.
+TEST(GuestMessages, SetupCoversTheWholeTrackerConfig) {
+  EXPECT_EQ(sizeof(guidance::DragTrackerConfig), 16u * sizeof(double))
+      << "DragTrackerConfig changed: update setup_fields in libs/wire/src/guest_messages.cpp";
+  EXPECT_EQ(sizeof(models::Planet), 5u * sizeof(double));
+  EXPECT_EQ(sizeof(models::Vehicle), 4u * sizeof(double));
+}
+
 TEST(GuestMessages, SetupRoundTrip) {
   TrackerSetup s;
+  s.config.blend.start_fraction = 0.25;
   s.config.omega_per_jkg = 3e-6;
   s.config.law_uses_sensed_drag = false;
   s.config.deadband.velocity_low_mps = 1234.5;
@@ -59,6 +69,7 @@ TEST(GuestMessages, SetupRoundTrip) {
   EXPECT_EQ(b.config.omega_per_jkg, 3e-6);
   EXPECT_FALSE(b.config.law_uses_sensed_drag);
   EXPECT_EQ(b.config.deadband.velocity_low_mps, 1234.5);
+  EXPECT_EQ(b.config.blend.start_fraction, 0.25);
   EXPECT_EQ(b.config.target_latitude_rad, s.config.target_latitude_rad);
   EXPECT_FALSE(b.planet.rotation);
   EXPECT_EQ(b.planet.mu, s.planet.mu);

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "gnc/bridge/bridge_factory.hpp"
+#include "gnc/bridge/bridge_node.hpp"
 #include "gnc/bus/in_process_bus.hpp"
 #include "gnc/nodes/environment_node.hpp"
 #include "gnc/nodes/node_factory.hpp"
@@ -18,7 +20,10 @@ InProcessRun run_in_process(const scenario::Scenario& s, recorder::McapSink* rec
   bus::InProcessBus bus;
   if (record) recorder::tap_bus(bus, *record, recorder::select_topics({}, ""));
   std::vector<std::unique_ptr<nodes::Node>> all;
-  for (msg::NodeId id : nodes::launch_nodes(s)) all.push_back(nodes::make_node(id, s, bus));
+  const bool leon2 = s.guidance.target == scenario::GuidanceTarget::Leon2Qemu;
+  for (msg::NodeId id : nodes::launch_nodes(s))
+    all.push_back(leon2 && id == msg::NodeId::DragTracking ? bridge::make_bridge_node(s, bus, "")
+                                                           : nodes::make_node(id, s, bus));
   for (const auto& n : all) n->start();  // in node-id order: environment first
   bus.run();
   const auto& env = static_cast<const nodes::EnvironmentNode&>(*all.front());
@@ -28,6 +33,8 @@ InProcessRun run_in_process(const scenario::Scenario& s, recorder::McapSink* rec
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.trajectory_csv = env.log().csv();
   r.summary_json = nodes::summary_json(r.summary);
+  for (const auto& n : all)
+    if (const auto* b = dynamic_cast<const bridge::BridgeNode*>(n.get())) r.leon2_link_json = bridge::to_json(b->stats());
   return r;
 }
 

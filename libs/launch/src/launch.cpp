@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "gnc/bridge/bridge_factory.hpp"
 #include "gnc/dds/domain_lease.hpp"
 #include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/in_process.hpp"
@@ -34,15 +36,20 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
   if (!f) throw std::runtime_error(p.string() + ": cannot write");
 }
 
-// summary.json = the deterministic summary plus transport and node processes.
-std::string full_summary(const std::string& core_json, const std::string& transport, const nlohmann::ordered_json& nodes) {
+// summary.json = the deterministic summary plus transport and node processes (and, for a
+// LEON2 guest, the bridge's link statistics: frames, drops, guest memory, round trips).
+std::string full_summary(const std::string& core_json, const std::string& transport, const nlohmann::ordered_json& nodes,
+                         const std::string& leon2_link_json = {}) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(core_json);
   nlohmann::ordered_json out;
   out["transport"] = transport;
   out["nodes"] = nodes;
+  if (!leon2_link_json.empty()) out["leon2_link"] = nlohmann::ordered_json::parse(leon2_link_json);
   for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = it.value();
   return out.dump(2) + "\n";
 }
+
+bool leon2_target(const scenario::Scenario& s) { return s.guidance.target == scenario::GuidanceTarget::Leon2Qemu; }
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -87,6 +94,9 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   // Stale outputs must not pass for this run's.
   std::filesystem::remove(dir / "summary.json");
   std::filesystem::remove(dir / "trajectory.csv");
+  std::filesystem::remove(dir / bridge::kLinkStatsFile);
+  std::map<msg::NodeId, std::string> executables;
+  if (leon2_target(s)) executables[msg::NodeId::DragTracking] = "gnc-bridge";
   // The recorder's readers exist before any node starts, and the nodes (--recording) wait for
   // them before they report Ready: every sample of the run reaches the file.
   const std::string record = record_file(o, s, dir);
@@ -107,7 +117,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   }
   // With a recorder alive, the supervisor may not remove the domain's port files: done below.
   const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir, args, domain,
-                                      lease.has_value() && !rec, err);
+                                      lease.has_value() && !rec, err, executables);
   std::string recorded;
   if (rec) {
     recorded = recording_line(record, rec->stop());
@@ -118,12 +128,15 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
   for (const ChildReport& c : run.children)
     nodes.push_back({{"name", msg::node_name(c.node)}, {"pid", c.pid}, {"status", c.status_text()}});
+  const std::string link_json =
+      std::filesystem::exists(dir / bridge::kLinkStatsFile) ? read_text(dir / bridge::kLinkStatsFile) : std::string();
   if (!run.completed || !std::filesystem::exists(dir / "summary.json")) {
     err << "run failed (dds, domain " << domain << "): "
         << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n" << recorded;
+    if (!link_json.empty()) err << "  leon2 link " << (dir / bridge::kLinkStatsFile).string() << ": " << link_json;
     return 1;
   }
-  const std::string summary = full_summary(read_text(dir / "summary.json"), "dds", nodes);
+  const std::string summary = full_summary(read_text(dir / "summary.json"), "dds", nodes, link_json);
   write_text(dir / "summary.json", summary);
   write_text(dir / "scenario.yaml", scenario::dump_scenario(s));
   const nodes::RunSummary r = nodes::parse_summary_json(summary);
@@ -145,6 +158,14 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
   } catch (const std::invalid_argument& e) {
     err << e.what() << "\n";
     return 2;
+  }
+  if (leon2_target(s)) {
+    try {
+      bridge::check_bridge_prerequisites();
+    } catch (const std::exception& e) {
+      err << o.scenario_path << ": guidance.target leon2-qemu: " << e.what() << "\n";
+      return 2;
+    }
   }
   const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path(s.output.dir) : std::filesystem::path(o.out_dir);
   std::error_code ec;
@@ -168,7 +189,7 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
       nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
       for (const char* n : {"environment", "navigation", "trajectory_update", "drag_tracking"})
         nodes.push_back({{"name", n}, {"pid", static_cast<int>(::getpid())}});
-      write_text(dir / "summary.json", full_summary(r.summary_json, "in-process", nodes));
+      write_text(dir / "summary.json", full_summary(r.summary_json, "in-process", nodes, r.leon2_link_json));
       out << result_table(s, r.summary, "in-process");
       out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string()
           << "   wall " << r.summary.wall_s << " s\n";

@@ -54,7 +54,7 @@ dds::DdsConfig dds_config(const scenario::Scenario& s, int domain) {
 
 }  // namespace
 
-int node_process_main(msg::NodeId id, int argc, char** argv) {
+int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
   const std::string name = msg::node_name(id);
   CLI::App app{"gnc " + name + " node (started by gnc launch)"};
   std::string scenario_path, out_dir = ".";
@@ -79,7 +79,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv) {
   const std::string prefix = name + ": ";
   try {
     dds::DdsBus bus(dds_config(s, domain), "gnc-" + name);
-    std::unique_ptr<nodes::Node> node = nodes::make_node(id, s, bus);
+    std::unique_ptr<nodes::Node> node = make ? make(s, bus, out_dir) : nodes::make_node(id, s, bus);
     const std::set<msg::NodeId> launch = nodes::launch_nodes(s);
     for (int i = 0; i < msg::kTopicCount; ++i)
       if (nodes::publishers(static_cast<msg::Topic>(i)).count(id)) bus.advertise(static_cast<msg::Topic>(i));
@@ -106,6 +106,11 @@ int node_process_main(msg::NodeId id, int argc, char** argv) {
     ::sigaction(SIGINT, &sa, nullptr);
     auto last_input = std::chrono::steady_clock::now();
     while (!node->finished()) {
+      if (!node->failure().empty()) {
+        std::cerr << prefix << node->failure() << "\n";
+        bus.publish(msg::NodeStatus{id, msg::NodeState::Failed, 0, 0, node->failure()});
+        return 1;
+      }
       if (g_stop_signal) {
         std::cerr << prefix << "stopped by " << ::strsignal(g_stop_signal) << " while waiting for " << node->waiting_for() << "\n";
         return 1;

@@ -93,7 +93,7 @@ std::string node_executable(msg::NodeId id) {
 
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
                         const std::vector<std::string>& args, int domain_id, bool exclusive_domain,
-                        std::ostream& err) {
+                        std::ostream& err, const std::map<msg::NodeId, std::string>& executables) {
   SupervisedRun run;
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
@@ -105,7 +105,8 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
   for (msg::NodeId id : nodes) {
     ChildReport c;
     c.node = id;
-    c.executable = bin_dir + "/" + node_executable(id);
+    const auto named = executables.find(id);
+    c.executable = bin_dir + "/" + (named != executables.end() ? named->second : node_executable(id));
     if (::access(c.executable.c_str(), X_OK) != 0) {
       run.message = "node executable missing: " + c.executable;
       end_children(run.children, running, 2.0);

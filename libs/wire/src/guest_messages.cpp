@@ -48,7 +48,8 @@ template <class IO, class S>
 void setup_fields(IO& io, S& s) {
   auto& c = s.config;
   for (auto* d : {&c.omega_per_jkg, &c.damping, &c.integral_pole_ratio, &c.altitude_window_m, &c.bank_min_rad,
-                  &c.bank_max_rad, &c.engage_drag_mps2, &c.deadband.width_high_rad, &c.deadband.width_low_rad,
+                  &c.bank_max_rad, &c.engage_drag_mps2, &c.blend.full_fraction, &c.blend.start_fraction,
+                  &c.deadband.width_high_rad, &c.deadband.width_low_rad,
                   &c.deadband.velocity_high_mps, &c.deadband.velocity_low_mps, &c.target_longitude_rad,
                   &c.target_latitude_rad})
     io.f64(*d);

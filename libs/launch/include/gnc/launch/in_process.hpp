@@ -1,5 +1,7 @@
 // `gnc launch --in-process`: the four node classes in one process over an InProcessBus, the
 // same classes and the same lockstep protocol as the distributed run, hence the same results.
+// With guidance.target leon2-qemu the bridge node (libs/bridge) and its guest process take the
+// drag-tracking node's place, as in the distributed run.
 #pragma once
 
 #include <string>
@@ -14,6 +16,7 @@ struct InProcessRun {
   nodes::RunSummary summary;
   std::string trajectory_csv;
   std::string summary_json;  // deterministic part (no transport/nodes)
+  std::string leon2_link_json;  // guidance.target leon2-qemu: the bridge's LinkStats; else empty
 };
 
 // record: an open sink that receives every message of the run (tapped on the bus before the

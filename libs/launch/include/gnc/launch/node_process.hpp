@@ -9,12 +9,23 @@
 // transport.timeout_s (the message names what the node waited for).
 // Fault injection for tests: GNC_FAULT=kill:<node name>@<N> (or stop:...) makes that node
 // SIGKILL (SIGSTOP) itself after dispatching N messages.
+// make: builds the node class instead of nodes::make_node (gnc-bridge: the LEON2 bridge in the
+// drag-tracking node's role); it gets the --out folder. A node that reports failure() ends the
+// process with exit 1 at once.
 #pragma once
 
+#include <memory>
+#include <string>
+
+#include "gnc/bus/bus.hpp"
 #include "gnc/msg/messages.hpp"
+#include "gnc/nodes/node.hpp"
+#include "gnc/scenario/scenario.hpp"
 
 namespace gnc::launch {
 
-int node_process_main(msg::NodeId id, int argc, char** argv);
+using NodeMaker = std::unique_ptr<nodes::Node> (*)(const scenario::Scenario&, bus::Bus&, const std::string& out_dir);
+
+int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make = nullptr);
 
 }  // namespace gnc::launch

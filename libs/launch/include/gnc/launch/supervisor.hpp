@@ -4,6 +4,7 @@
 // Children also get PR_SET_PDEATHSIG, so none outlives a killed launcher.
 #pragma once
 
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -29,10 +30,11 @@ struct SupervisedRun {
 
 // bin_dir holds the node executables; args are appended to each (--scenario, --domain, --out).
 // exclusive_domain: the launch holds the domain alone (a lease), so all its shared-memory port
-// files can be removed at the end.
+// files can be removed at the end. executables: a node's executable name instead of
+// node_executable(id) (e.g. gnc-bridge in the drag-tracking role).
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
                         const std::vector<std::string>& args, int domain_id, bool exclusive_domain,
-                        std::ostream& err);
+                        std::ostream& err, const std::map<msg::NodeId, std::string>& executables = {});
 
 // gnc-environment, gnc-navigation, ...
 std::string node_executable(msg::NodeId id);

@@ -1,0 +1,44 @@
+// One conversation with the guidance guest over a GuestLink: frames out (with optional
+// corrupt-frame injection), frames in through the streaming decoder (damaged frames dropped and
+// counted), the handshake (Ready, TrackerSetup, SetupAck) and one step (StepRequest ->
+// StepReply). Used by the bridge node and by `gnc bench leon2`.
+// Faults throw std::runtime_error naming what was awaited, the guest process state and the link.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gnc/bridge/guest_link.hpp"
+#include "gnc/bridge/link_stats.hpp"
+#include "gnc/wire/frame.hpp"
+#include "gnc/wire/guest_messages.hpp"
+
+namespace gnc::bridge {
+
+class GuestSession {
+ public:
+  // reply_timeout_s: how long receive() waits; corrupt_every: every Nth frame sent is preceded
+  // by a damaged copy, alternately with a bad CRC and a bad length (0: none).
+  GuestSession(std::unique_ptr<GuestLink> link, double reply_timeout_s, std::uint32_t corrupt_every = 0);
+
+  // Waits for Ready, sends the set-up, waits for its SetupAck (refusals throw).
+  void handshake(const wire::TrackerSetup& setup);
+  void send(wire::MsgType t, const std::vector<std::uint8_t>& payload);
+  // The next valid frame that is not a Fault (a Fault throws with its text).
+  wire::Frame receive(const std::string& what);
+  // Sends the request and returns the guest's reply for that tick.
+  wire::StepReply step(const wire::StepRequest& q);
+
+  [[noreturn]] void fail(const std::string& what);
+  GuestLink& link() { return *link_; }
+  const LinkStats& stats() const { return stats_; }
+
+ private:
+  std::unique_ptr<GuestLink> link_;
+  double reply_timeout_s_;
+  std::uint32_t corrupt_every_;
+  wire::FrameDecoder decoder_;
+  LinkStats stats_;
+};
+
+}  // namespace gnc::bridge

@@ -1,0 +1,34 @@
+// `gnc bench leon2 [CATALOG]`: a table like the thesis's Table 6.6 (Section 6.5.2): each guidance
+// computation as host time, instructions executed on the LEON2 guest (QEMU user mode with the
+// icount plugin, scripts/leon2/plugin) and the estimated LEON2 time at 80 MHz (the cycle model
+// scripts/leon2/cycle-model.txt), beside the thesis's LEON2 column.
+// Measured: one drag-tracking step (the guest's whole handling of a StepRequest frame: decode,
+// reference selection, DragTracker::step, reply encode) on the mpl_nominal reference with a 3 %
+// drag offset. The online-update rows are listed with the reason they are not measured yet.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gnc::bridge {
+
+struct Leon2BenchRow {
+  std::string computation;
+  double host_us = -1.0;        // < 0: not measured
+  double instructions = -1.0;   // mean per call on the guest
+  double leon2_ms = -1.0;       // estimated at 80 MHz
+  double thesis_leon2_ms = -1.0;  // Table 6.6 (< 0: no entry)
+  std::string note;
+};
+
+struct Leon2Benchmark {
+  std::vector<Leon2BenchRow> rows;
+  std::string guest;  // how the guest ran
+  int calls = 0;
+};
+
+// scenario: the scenario whose tracker and reference are measured; calls: steps measured.
+Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::string& catalog, int calls);
+std::string to_text(const Leon2Benchmark& b);
+
+}  // namespace gnc::bridge

@@ -1,0 +1,27 @@
+// What the bridge counts on the guest link, for the run's summary (summary.json "leon2_link").
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "gnc/wire/frame.hpp"
+#include "gnc/wire/guest_messages.hpp"
+
+namespace gnc::bridge {
+
+struct LinkStats {
+  std::string link;                // the guest's command line
+  std::uint32_t frames_sent = 0;
+  std::uint64_t bytes_sent = 0;
+  std::uint32_t corrupt_injected = 0;  // damaged copies sent (fault injection)
+  wire::DecoderCounts host;        // frames from the guest as decoded by the bridge
+  std::uint32_t host_malformed = 0;  // valid frames with a payload the bridge refused
+  wire::GuestCounts guest;         // the guest's own counts (last StepReply)
+  std::uint32_t guest_heap_start = 0, guest_heap_setup = 0;  // heap in use at Ready, after set-up
+  std::uint32_t steps = 0;
+  double round_trip_total_s = 0.0, round_trip_max_s = 0.0;  // StepRequest -> StepReply, wall clock
+};
+
+std::string to_json(const LinkStats& s);  // one JSON object
+
+}  // namespace gnc::bridge

@@ -1,0 +1,31 @@
+#include "gnc/bridge/link_stats.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace gnc::bridge {
+
+std::string to_json(const LinkStats& s) {
+  nlohmann::ordered_json j;
+  j["link"] = s.link;
+  j["frames_sent"] = s.frames_sent;
+  j["bytes_sent"] = s.bytes_sent;
+  j["corrupt_injected"] = s.corrupt_injected;
+  j["host_frames_received"] = s.host.frames;
+  j["host_dropped_bad_crc"] = s.host.bad_crc;
+  j["host_dropped_bad_length"] = s.host.bad_length;
+  j["host_skipped_bytes"] = s.host.skipped_bytes;
+  j["host_malformed"] = s.host_malformed;
+  j["guest_frames_received"] = s.guest.frames;
+  j["guest_dropped_bad_crc"] = s.guest.bad_crc;
+  j["guest_dropped_bad_length"] = s.guest.bad_length;
+  j["guest_malformed"] = s.guest.malformed;
+  j["guest_heap_bytes_start"] = s.guest_heap_start;
+  j["guest_heap_bytes_setup"] = s.guest_heap_setup;
+  j["guest_heap_bytes_end"] = s.guest.heap_bytes;
+  j["steps"] = s.steps;
+  j["round_trip_mean_ms"] = s.steps ? 1e3 * s.round_trip_total_s / s.steps : 0.0;
+  j["round_trip_max_ms"] = 1e3 * s.round_trip_max_s;
+  return j.dump();
+}
+
+}  // namespace gnc::bridge

@@ -1,0 +1,180 @@
+// The bridge node and the LEON2 guest end to end, against the native drag-tracking node:
+//  - native guest (host build of the guest program over pipes): bit-identical run, corrupt
+//    frames dropped and counted with the run unchanged, a silent guest ends the run;
+//  - user mode (qemu-sparc -cpu LEON2, pipes): terminal state within 1e-6 relative;
+//  - bare metal through gnc launch (qemu-system-sparc, UART over loopback TCP, DDS processes):
+//    terminal state within 1e-6 relative; missing QEMU and missing image reported (exit 2).
+// QEMU tests skip when QEMU or the images (fixture leon2_guest) are missing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "gnc/launch/in_process.hpp"
+#include "gnc/launch/launch.hpp"
+#include "gnc/nodes/run_log.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+
+using namespace gnc;
+
+namespace {
+
+const std::string kRoot = GNC_SOURCE_DIR;
+const std::string kBin = GNC_BIN_DIR;
+
+scenario::Scenario leon2_scenario() { return nodes::load_run_scenario(kRoot + "/scenarios/mpl_leon2.yaml"); }
+
+const launch::InProcessRun& native_run() {
+  static const launch::InProcessRun r = [] {
+    scenario::Scenario s = leon2_scenario();
+    s.guidance.target = scenario::GuidanceTarget::Native;
+    return launch::run_in_process(s);
+  }();
+  return r;
+}
+
+double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
+
+// Largest relative difference of the terminal state (RunResult) against the native run.
+double terminal_difference(const msg::RunResult& a, const msg::RunResult& b) {
+  double d = 0.0;
+  for (auto [x, y] : {std::pair{a.time_s, b.time_s}, {a.altitude_m, b.altitude_m}, {a.longitude_rad, b.longitude_rad},
+                      {a.latitude_rad, b.latitude_rad}, {a.velocity_mps, b.velocity_mps},
+                      {a.dynamic_pressure_pa, b.dynamic_pressure_pa}})
+    d = std::max(d, rel(x, y));
+  return d;
+}
+
+bool on_path(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
+
+struct Env {
+  Env(const char* k, const std::string& v) : key(k) { ::setenv(k, v.c_str(), 1); }
+  ~Env() { ::unsetenv(key); }
+  const char* key;
+};
+
+std::string native_guest() { return "native:" + kBin + "/gnc_guest_native"; }
+
+nlohmann::json link_json(const launch::InProcessRun& r) { return nlohmann::json::parse(r.leon2_link_json); }
+
+}  // namespace
+
+TEST(NativeGuest, BitIdenticalToTheDragTrackingNode) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  const launch::InProcessRun r = launch::run_in_process(leon2_scenario());
+  EXPECT_EQ(r.trajectory_csv, native_run().trajectory_csv);
+  EXPECT_EQ(r.summary_json, native_run().summary_json);
+  const nlohmann::json j = link_json(r);
+  EXPECT_EQ(j["steps"].get<int>(), static_cast<int>(r.summary.ticks) + 1);  // ticks 0..ticks
+  EXPECT_EQ(j["guest_dropped_bad_crc"].get<int>(), 0);
+  EXPECT_EQ(j["host_dropped_bad_crc"].get<int>(), 0);
+}
+
+TEST(NativeGuest, CorruptFramesAreDroppedCountedAndChangeNothing) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  Env corrupt("GNC_LEON2_CORRUPT", "5");
+  const launch::InProcessRun r = launch::run_in_process(leon2_scenario());
+  EXPECT_EQ(r.trajectory_csv, native_run().trajectory_csv);
+  const nlohmann::json j = link_json(r);
+  const int injected = j["corrupt_injected"].get<int>();
+  EXPECT_GT(injected, 100);
+  // Every damaged copy is dropped; rescanning a bad-CRC frame may also meet a byte pair equal to
+  // the sync inside its payload (a fake header, dropped as bad length): a few more drops.
+  const int dropped = j["guest_dropped_bad_crc"].get<int>() + j["guest_dropped_bad_length"].get<int>();
+  EXPECT_GE(dropped, injected);
+  EXPECT_LE(dropped, injected + injected / 50);
+  EXPECT_EQ(j["guest_dropped_bad_crc"].get<int>(), (injected + 1) / 2);
+  EXPECT_EQ(j["guest_malformed"].get<int>(), 0);
+}
+
+TEST(NativeGuest, SilentGuestEndsTheRunNamingTheTick) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  Env stop("GNC_LEON2_STOP_AT", "30");
+  scenario::Scenario s = leon2_scenario();
+  s.transport.timeout_s = 1.0;  // the bridge waits half of it
+  try {
+    launch::run_in_process(s);
+    FAIL() << "the run went on without the guest";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("no answer within 0.5"), std::string::npos) << m;
+    EXPECT_NE(m.find("StepReply of tick 30"), std::string::npos) << m;
+    EXPECT_NE(m.find("running"), std::string::npos) << m;  // the process state
+  }
+}
+
+TEST(NativeGuest, GuestThatExitsEndsTheRun) {
+  Env link("GNC_LEON2_LINK", "native:/bin/true");
+  try {
+    launch::run_in_process(leon2_scenario());
+    FAIL() << "no guest, but the run went on";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("link closed while waiting for the guest's Ready frame"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(UserMode, AgreesWithTheNativeRun) {
+  if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
+  if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
+  Env link("GNC_LEON2_LINK", "user");
+  const launch::InProcessRun r = launch::run_in_process(leon2_scenario());
+  const double d = terminal_difference(r.summary.result, native_run().summary.result);
+  EXPECT_LT(d, 1e-6);
+  std::cout << "user mode: terminal state max relative difference " << d << ", ticks " << r.summary.ticks
+            << ", wall " << r.summary.wall_s << " s, identical trajectory: " << (r.trajectory_csv == native_run().trajectory_csv)
+            << "\n  link " << r.leon2_link_json << "\n";
+}
+
+TEST(BareMetal, LaunchAgreesWithTheNativeRun) {
+  if (!on_path("qemu-system-sparc")) GTEST_SKIP() << "qemu-system-sparc not found: install the Debian package qemu-system-sparc";
+  if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_bare.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
+  const std::string out = std::filesystem::temp_directory_path() / ("gnc_leon2_launch_" + std::to_string(::getpid()));
+  launch::LaunchOptions o;
+  o.scenario_path = kRoot + "/scenarios/mpl_leon2.yaml";
+  o.out_dir = out;
+  o.bin_dir = kBin;
+  std::ostringstream so, se;
+  const int rc = launch::launch(o, so, se);
+  ASSERT_EQ(rc, 0) << so.str() << se.str();
+  std::ifstream f(out + "/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const nodes::RunSummary& n = native_run().summary;
+  const msg::RunResult got = nodes::parse_summary_json(text).result;
+  const double d = terminal_difference(got, n.result);
+  EXPECT_LT(d, 1e-6);
+  ASSERT_TRUE(j.contains("leon2_link"));
+  EXPECT_EQ(j["leon2_link"]["guest_dropped_bad_crc"].get<int>(), 0);
+  EXPECT_GT(j["leon2_link"]["guest_heap_bytes_setup"].get<int>(), 0);
+  std::cout << so.str() << "bare metal: terminal state max relative difference " << d << "\n  link "
+            << j["leon2_link"].dump() << "\n";
+  std::filesystem::remove_all(out);
+}
+
+TEST(Launch, MissingQemuIsReportedWithItsPackage) {
+  Env path("PATH", "/nonexistent");
+  Env dir("GNC_LEON2_IMAGE_DIR", kRoot);  // any folder: the tool is checked first
+  launch::LaunchOptions o;
+  o.scenario_path = kRoot + "/scenarios/mpl_leon2.yaml";
+  std::ostringstream so, se;
+  EXPECT_EQ(launch::launch(o, so, se), 2);
+  EXPECT_NE(se.str().find("qemu-system-sparc not found: install the Debian package qemu-system-sparc"), std::string::npos)
+      << se.str();
+}
+
+TEST(Launch, MissingImageSaysHowToBuildIt) {
+  Env dir("GNC_LEON2_IMAGE_DIR", "/nonexistent/leon2");
+  launch::LaunchOptions o;
+  o.scenario_path = kRoot + "/scenarios/mpl_leon2.yaml";
+  std::ostringstream so, se;
+  EXPECT_EQ(launch::launch(o, so, se), 2);
+  EXPECT_NE(se.str().find("LEON2 guest image missing: /nonexistent/leon2/gnc_guest_bare.elf"), std::string::npos) << se.str();
+  EXPECT_NE(se.str().find("--target gnc_leon2_guest"), std::string::npos) << se.str();
+}
