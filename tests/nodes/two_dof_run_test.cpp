@@ -1,0 +1,82 @@
+// Two-degree-of-freedom guidance end to end (scenarios/mpl_two_dof.yaml): the trajectory-update
+// node runs Theta every 10 s on the real sensitivity catalog and the drag tracker follows the
+// newest accepted trajectory. The catalog is `auto`: the first run on a machine prepares it
+// (Algorithm 2, about 2 minutes on 2 cores) into the cache (catalog_cache.hpp); later runs read
+// it. Figures and what limits them: docs/two_dof.md.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "gnc/launch/in_process.hpp"
+#include "gnc/scenario/load.hpp"
+
+using namespace gnc;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScenario = std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_two_dof.yaml";
+
+scenario::Scenario two_dof(const std::string& extra = "") {
+  std::ifstream f(kScenario);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return scenario::parse_scenario(text + extra, kScenario, std::string(GNC_SOURCE_DIR) + "/scenarios");
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST(TwoDof, NominalEntryFliesTheUpdatedTrajectories) {
+  const launch::InProcessRun r = launch::run_in_process(two_dof());
+  ASSERT_EQ(r.summary.result.status, msg::RunStatus::Completed) << r.summary.result.message;
+  // One reference per 10 s plus the catalog's nominal at start; several of them accepted and flown.
+  EXPECT_GE(r.summary.references, 20u);
+  EXPECT_GE(r.summary.references_flown, 5u);
+  EXPECT_LT(r.summary.references_flown, r.summary.references);  // some updates are rejected
+  EXPECT_LE(r.summary.result.dynamic_pressure_pa, 550.0);      // chute opening (issue 2)
+  // Not yet the issue-2 1 km: the nominal two-DOF run ends about 19 km short (docs/two_dof.md).
+  EXPECT_LT(r.summary.miss.horizontal_km, 25.0);
+  EXPECT_LT(r.summary.peaks.dynamic_pressure_kpa, 17.0);
+  EXPECT_LT(r.summary.peaks.load_factor_g, 15.0);
+}
+
+TEST(TwoDof, PerturbedEntryBeatsTheFixedReference) {
+  // Entry offsets of Table 6.3 size (altitude +1.2 km, longitude +0.164 deg, velocity +0.8 m/s)
+  // in an atmosphere thinner aloft (halfway to cold-clear). The fixed reference is the same
+  // catalog's nominal, never updated (fixed_reference: catalog).
+  const std::string perturbed =
+      "\nperturbations: {altitude_m: 1200, longitude_deg: 0.164, velocity_mps: 0.8}\natmosphere: {blend: -0.5}\n";
+  scenario::Scenario s2 = two_dof(perturbed);
+  scenario::Scenario s1 = s2;
+  s1.guidance.trajectory_update.mode = scenario::UpdateMode::Fixed;
+  const launch::InProcessRun fixed = launch::run_in_process(s1);
+  const launch::InProcessRun updated = launch::run_in_process(s2);
+  ASSERT_EQ(fixed.summary.result.status, msg::RunStatus::Completed);
+  ASSERT_EQ(updated.summary.result.status, msg::RunStatus::Completed);
+  EXPECT_EQ(fixed.summary.references, 1u);
+  EXPECT_GE(updated.summary.references_flown, 3u);
+  EXPECT_LT(updated.summary.miss.horizontal_km, fixed.summary.miss.horizontal_km);
+  EXPECT_LE(updated.summary.result.dynamic_pressure_pa, 550.0);
+}
+
+TEST(TwoDof, DistributedEqualsInProcess) {
+  const fs::path base = fs::temp_directory_path() / ("gnc_two_dof_test_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const std::string gnc = std::string(GNC_BIN_DIR) + "/gnc launch " + kScenario;
+  ASSERT_EQ(std::system((gnc + " --out " + (base / "dds").string() + " >/dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((gnc + " --in-process --out " + (base / "inproc").string() + " >/dev/null 2>&1").c_str()), 0);
+  const std::string a = slurp(base / "dds" / "trajectory.csv"), b = slurp(base / "inproc" / "trajectory.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);  // bit for bit, Theta updates included
+  fs::remove_all(base);
+}
