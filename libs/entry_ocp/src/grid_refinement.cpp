@@ -88,7 +88,7 @@ std::vector<double> equidistribute(const std::vector<double>& tau, const std::ve
 
 Eigen::VectorXd interpolate_solution(const entry::TimeProblem& pb, const sensitivity::Layout& from,
                                      const Eigen::VectorXd& z, const Eigen::VectorXd& p,
-                                     const sensitivity::Layout& to) {
+                                     const sensitivity::Layout& to, double tau_start) {
   const sensitivity::Transcription<entry::TimeProblem> tr(pb, from);
   const Eigen::MatrixXd Xs = tr.integrated_states(z, p);
   auto at = [&](double t, auto&& value) {
@@ -97,12 +97,13 @@ Eigen::VectorXd interpolate_solution(const entry::TimeProblem& pb, const sensiti
     const double w = (t - from.tau[i]) / (from.tau[i + 1] - from.tau[i]);
     return (1.0 - w) * value(i) + w * value(i + 1);
   };
+  auto map = [&](double t) { return tau_start + (1.0 - tau_start) * t; };  // (5.68)
   Eigen::VectorXd out = Eigen::VectorXd::Zero(to.nz());
-  for (int i = 0; i < to.lu(); ++i) out[to.u(i, 0)] = at(to.tau[i], [&](int k) { return z[from.u(k, 0)]; });
+  for (int i = 0; i < to.lu(); ++i) out[to.u(i, 0)] = at(map(to.tau[i]), [&](int k) { return z[from.u(k, 0)]; });  // (5.69a)
   for (int k = 0; k < to.lx(); ++k)
     for (int j = 0; j < to.nx; ++j)
-      out[to.x(k, j)] = at(to.tau[to.nodes[k]], [&](int m) { return Xs(m, j); });
-  out[to.td()] = z[from.td()];
+      out[to.x(k, j)] = at(map(to.tau[to.nodes[k]]), [&](int m) { return Xs(m, j); });  // (5.69b)
+  out[to.td()] = z[from.td()] * (1.0 - tau_start);  // (5.70)
   return out;
 }
 

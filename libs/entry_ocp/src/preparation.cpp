@@ -87,21 +87,7 @@ std::vector<int> nominal_reference_indices(const std::vector<double>& tau, int r
 
 Eigen::VectorXd restricted_start(const entry::TimeProblem& pb, const sensitivity::Layout& L, const Eigen::VectorXd& z,
                                  const Eigen::VectorXd& p, double tau_i) {
-  const Eigen::MatrixXd X = nominal_states(pb, L, z, p);
-  auto at = [&](double t, auto&& value) {
-    int i = static_cast<int>(std::upper_bound(L.tau.begin(), L.tau.end(), t) - L.tau.begin()) - 1;
-    i = std::clamp(i, 0, L.lu() - 2);
-    const double w = (t - L.tau[i]) / (L.tau[i + 1] - L.tau[i]);
-    return (1.0 - w) * value(i) + w * value(i + 1);
-  };
-  auto map = [&](double ti) { return tau_i + (1.0 - tau_i) * ti; };  // (5.68)
-  Eigen::VectorXd out(L.nz());
-  for (int i = 0; i < L.lu(); ++i) out[L.u(i, 0)] = at(map(L.tau[i]), [&](int k) { return z[L.u(k, 0)]; });  // (5.69a)
-  for (int k = 0; k < L.lx(); ++k)
-    for (int j = 0; j < L.nx; ++j)
-      out[L.x(k, j)] = at(map(L.tau[L.nodes[k]]), [&](int m) { return X(m, j); });  // (5.69b)
-  out[L.td()] = z[L.td()] * (1.0 - tau_i);  // (5.70)
-  return out;
+  return interpolate_solution(pb, L, z, p, L, tau_i);
 }
 
 Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, const PrepareOptions& o,

@@ -23,10 +23,12 @@ std::vector<double> local_errors(const entry::TimeProblem& problem, const sensit
 std::vector<double> equidistribute(const std::vector<double>& tau, const std::vector<double>& errors);
 
 // z of `from` mapped onto another layout of the same problem: controls and states interpolated
-// linearly in tau from the integrated solution, duration copied.
+// linearly in tau from the integrated solution. With tau_start > 0 the solution restricted to
+// [tau_start, 1] is mapped onto [0, 1] (5.67-5.69) and the duration scaled by 1 - tau_start
+// (5.70); tau_start = 0 copies the duration.
 Eigen::VectorXd interpolate_solution(const entry::TimeProblem& problem, const sensitivity::Layout& from,
                                      const Eigen::VectorXd& z, const Eigen::VectorXd& p,
-                                     const sensitivity::Layout& to);
+                                     const sensitivity::Layout& to, double tau_start = 0.0);
 
 struct RefinedNominal {
   Solved solved;                  // the solution on the final grid
