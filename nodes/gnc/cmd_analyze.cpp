@@ -1,5 +1,5 @@
 // gnc analyze example-catalog OUT            (the rocket-car catalog, for trying Theta)
-// gnc analyze correction-space CATALOG [--out DIR] [--resolve]
+// gnc analyze correction-space CATALOG [--out DIR] [--resolve] [--every N] [--scenario YAML]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -47,6 +47,7 @@ gnc::cli::Registrar reg_space{"analyze correction-space", [](CLI::App& app, int&
       "correction-space", "Boundary search (Appendix H, Algorithm 4) along the nominal for the unit directions (6.32): CSV and PNG");
   c->add_option("catalog", o->catalog, "Sensitivity catalog")->required();
   c->add_option("--out", o->out, "Output folder (default correction_space)");
+  c->add_option("--scenario", o->space.context.scenario, "Scenario whose on-board model an entry catalog was prepared on");
   c->add_flag("--resolve", o->space.resolve, "Also the feasible-space boundary from NLP re-solves (slow)");
   c->add_option("--every", o->space.every, "Analyse every n-th reference")->check(CLI::Range(1, 100000));
   c->add_option("--accuracy", o->space.boundary.accuracy, "Relative accuracy of the bisection")->check(CLI::Range(1e-6, 1.0));
@@ -54,7 +55,7 @@ gnc::cli::Registrar reg_space{"analyze correction-space", [](CLI::App& app, int&
   c->callback([o, &rc] {
     try {
       const gnc::feedback_law::Catalog cat = gnc::feedback_law::read_catalog_file(o->catalog);
-      const auto g = gnc::feedback_analysis::constraints_for(cat);
+      const auto g = gnc::feedback_analysis::constraints_for(cat, o->space.context);
       const auto space = gnc::feedback_analysis::correction_space(cat, *g, o->space, [](int done, int total) {
         std::cerr << "\rcorrection space: " << done << "/" << total << std::flush;
       });

@@ -1,4 +1,4 @@
-// gnc bench guidance CATALOG [--json] [--samples N] [--iterations K]
+// gnc bench guidance CATALOG [--json] [--samples N] [--iterations K] [--scenario YAML] [--wall-clock]
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -16,6 +16,7 @@ gnc::cli::Registrar reg{"bench guidance", [](CLI::App& app, int& rc) {
     std::string catalog;
     bool json = false;
     gnc::feedback_analysis::ThetaBenchmarkOptions bench;
+    gnc::feedback_analysis::ProblemContext context;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* g = bench->add_subcommand(
@@ -23,11 +24,13 @@ gnc::cli::Registrar reg{"bench guidance", [](CLI::App& app, int& rc) {
   g->add_option("catalog", o->catalog, "Sensitivity catalog (gnc prepare --out)")->required();
   g->add_flag("--json", o->json, "JSON output (update_median_ms, update_p99_ms, breakdown_ms{...})");
   g->add_option("--samples", o->bench.samples, "Updates timed")->check(CLI::Range(1, 1000000));
+  g->add_option("--scenario", o->context.scenario, "Scenario whose on-board model an entry catalog was prepared on");
+  g->add_flag("--wall-clock", [o](std::int64_t) { o->bench.cpu_time = false; }, "Time with the wall clock instead of the thread CPU time");
   g->add_option("--iterations", o->bench.corrector_iterations, "Corrector iterations per update")->check(CLI::Range(0, 1000));
   g->callback([o, &rc] {
     try {
       const gnc::feedback_law::Catalog c = gnc::feedback_law::read_catalog_file(o->catalog);
-      const auto constraints = gnc::feedback_analysis::constraints_for(c);
+      const auto constraints = gnc::feedback_analysis::constraints_for(c, o->context);
       const auto b = gnc::feedback_analysis::benchmark_theta(
           c, *constraints, static_cast<std::size_t>(std::filesystem::file_size(o->catalog)), o->bench);
       std::cout << (o->json ? gnc::feedback_analysis::to_json(b) : gnc::feedback_analysis::to_text(b));

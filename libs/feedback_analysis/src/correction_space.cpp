@@ -47,7 +47,7 @@ CorrectionSpace correction_space(const feedback_law::Catalog& c, const sensitivi
       pt.theta_min = search(-1.0, by_theta);
       pt.feasible_min = pt.feasible_max = std::nan("");
       if (o.resolve) {
-        auto by_nlp = [&](const Eigen::VectorXd& p) { return support.resolve(c, p, i); };
+        auto by_nlp = [&](const Eigen::VectorXd& p) { return support.resolve(c, o.context, p, i); };
         pt.feasible_max = search(+1.0, by_nlp);
         pt.feasible_min = search(-1.0, by_nlp);
       }

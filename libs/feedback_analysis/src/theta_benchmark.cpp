@@ -36,6 +36,19 @@ std::string metadata_value(const std::string& metadata, const std::string& key) 
   return {};
 }
 
+// The preparation wall time: "timing_s": {"total": ...} of gnc prepare's JSON metadata, or a
+// line "prepare_wall_s: ..." of a text metadata.
+std::string prepare_wall_time(const std::string& metadata) {
+  const nlohmann::json j = nlohmann::json::parse(metadata, nullptr, false);
+  if (!j.is_discarded() && j.contains("timing_s") && j["timing_s"].contains("total") && j["timing_s"]["total"].is_number()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f", j["timing_s"]["total"].get<double>());
+    return buf;
+  }
+  return metadata_value(metadata, "prepare_wall_s");
+}
+
+
 }  // namespace
 
 ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity::ConstraintFunction& g,
@@ -56,7 +69,8 @@ ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity
       const double u = static_cast<double>(rng() >> 11) * (2.0 / 9007199254740992.0) - 1.0;
       p[j] += u * o.relative_perturbation * std::max(std::fabs(p[j]), 1e-2);
     }
-    const feedback_law::ThetaResult& r = theta.update(p, feedback_law::host_clock());
+    const feedback_law::ThetaResult& r =
+        theta.update(p, o.cpu_time ? feedback_law::thread_cpu_clock() : feedback_law::host_clock());
     if (r.iterations == o.corrector_iterations) ++b.full_iteration_samples;
     total.push_back(1e3 * r.timings.total);
     nearest.push_back(1e3 * r.timings.nearest_search);
@@ -81,7 +95,8 @@ ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity
   b.np = c.np;
   b.dense_points = nd;
   b.problem = c.problem;
-  b.prepare_wall_time = metadata_value(c.metadata, "prepare_wall_s");
+  b.cpu_time = o.cpu_time;
+  b.prepare_wall_time = prepare_wall_time(c.metadata);
   return b;
 }
 
@@ -91,14 +106,15 @@ std::string to_text(const ThetaBenchmark& b) {
                 "Theta update (Algorithm 3), %s: %d references, nz %d, na <= %d, np %d, |T_dense| %d\n"
                 "catalog size: %zu bytes (%.2f MB)\n"
                 "gnc prepare wall time: %s\n"
-                "%d samples, %d corrector iterations each (%d ran all of them)\n"
+                "%d samples, %d corrector iterations each (%d ran all of them), %s\n"
                 "update: median %.4f ms, p99 %.4f ms\n"
                 "breakdown (medians, ms): nearest search %.4f, sensitivity interpolation %.4f, p-step %.4f, "
                 "q-step %.4f, constraint evaluation G(z,p) %.4f\n",
                 b.problem.c_str(), b.references, b.nz, b.na_max, b.np, b.dense_points, b.catalog_bytes,
                 static_cast<double>(b.catalog_bytes) / 1e6,
                 b.prepare_wall_time.empty() ? "not recorded in the catalog" : (b.prepare_wall_time + " s").c_str(),
-                b.samples, b.corrector_iterations, b.full_iteration_samples, b.update_median_ms, b.update_p99_ms,
+                b.samples, b.corrector_iterations, b.full_iteration_samples,
+                b.cpu_time ? "thread CPU time" : "wall-clock time", b.update_median_ms, b.update_p99_ms,
                 b.nearest_search_ms, b.interpolation_ms, b.p_step_ms, b.q_step_ms, b.constraints_ms);
   return buf;
 }
@@ -109,6 +125,7 @@ std::string to_json(const ThetaBenchmark& b) {
   j["samples"] = b.samples;
   j["corrector_iterations"] = b.corrector_iterations;
   j["full_iteration_samples"] = b.full_iteration_samples;
+  j["clock"] = b.cpu_time ? "thread_cpu" : "wall";
   j["update_median_ms"] = b.update_median_ms;
   j["update_p99_ms"] = b.update_p99_ms;
   j["breakdown_ms"] = {{"nearest_search", b.nearest_search_ms},
@@ -122,7 +139,7 @@ std::string to_json(const ThetaBenchmark& b) {
   j["na_max"] = b.na_max;
   j["np"] = b.np;
   j["dense_points"] = b.dense_points;
-  if (!b.prepare_wall_time.empty()) j["prepare_wall_s"] = b.prepare_wall_time;
+  if (!b.prepare_wall_time.empty()) j["prepare_wall_s"] = std::stod(b.prepare_wall_time);
   return j.dump(2) + "\n";
 }
 

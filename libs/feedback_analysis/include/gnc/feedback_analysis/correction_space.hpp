@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gnc/feedback_analysis/boundary_search.hpp"
+#include "gnc/feedback_analysis/problem_registry.hpp"
 #include "gnc/feedback_law/theta.hpp"
 
 namespace gnc::feedback_analysis {
@@ -21,6 +22,7 @@ struct CorrectionSpaceOptions {
   double start_fraction = 1e-3;      // first alpha of direction j: start_fraction * max(|p0_j|, 1)
   int every = 1;                     // analyse every n-th reference
   bool resolve = false;              // also the feasible-space boundary (slow)
+  ProblemContext context;            // for the re-solves
 };
 
 struct CorrectionPoint {

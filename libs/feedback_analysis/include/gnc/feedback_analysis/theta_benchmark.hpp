@@ -15,11 +15,13 @@ struct ThetaBenchmarkOptions {
   int corrector_iterations = 15;    // q-steps per update (max_iterations = this + 1 iterates)
   double relative_perturbation = 1e-3;  // of each parameter, times max(|p_j|, 1e-2)
   unsigned long long seed = 1;
+  bool cpu_time = true;  // thread CPU time (robust on a shared machine) instead of wall-clock time
 };
 
 struct ThetaBenchmark {
   int samples = 0, full_iteration_samples = 0;  // samples that ran all corrector iterations
   int corrector_iterations = 0;
+  bool cpu_time = true;
   double update_median_ms = 0, update_p99_ms = 0;
   // medians per part (ms): nearest_search, interpolation, p_step, q_step, constraints
   double nearest_search_ms = 0, interpolation_ms = 0, p_step_ms = 0, q_step_ms = 0, constraints_ms = 0;

@@ -1,0 +1,159 @@
+// Theta on a Mars-entry catalog prepared by Algorithm 2 (entry_ocp::prepare on the scenario's
+// entry problem, gnc::nodes::make_entry_problem). The catalog is prepared once by the CTest
+// fixture `FeedbackLawEntryCatalog` (this executable with --prepare FILE) and read from
+// $GNC_FEEDBACK_ENTRY_CATALOG by the tests.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "gnc/entry/parameters.hpp"
+#include "gnc/entry_ocp/nominal.hpp"
+#include "gnc/entry_ocp/preparation.hpp"
+#include "gnc/feedback_law/catalog_file.hpp"
+#include "gnc/feedback_law/theta.hpp"
+#include "gnc/nodes/entry_problem_factory.hpp"
+#include "gnc/scenario/load.hpp"
+#include "gnc/sensitivity/transcription.hpp"
+
+using namespace gnc;
+using feedback_law::Catalog;
+
+namespace {
+
+const char* kScenario = GNC_SOURCE_DIR "/scenarios/mpl_nominal.yaml";
+
+struct Entry {
+  entry::TimeProblem problem;
+  Catalog catalog;
+  sensitivity::Transcription<entry::TimeProblem> g;
+};
+
+const Entry& entry_catalog() {
+  static const Entry e = [] {
+    const char* path = std::getenv("GNC_FEEDBACK_ENTRY_CATALOG");
+    if (!path) throw std::runtime_error("GNC_FEEDBACK_ENTRY_CATALOG is not set (run through ctest)");
+    entry::TimeProblem pb = nodes::make_entry_problem(scenario::load_scenario(kScenario));
+    Catalog c = feedback_law::read_catalog_file(path);
+    sensitivity::Transcription<entry::TimeProblem> g(pb, c.layout);
+    return Entry{pb, std::move(c), std::move(g)};
+  }();
+  return e;
+}
+
+feedback_law::ThetaOptions options(double tolerance) {
+  feedback_law::ThetaOptions o;
+  o.realtime.tolerance = tolerance;
+  o.realtime.max_iterations = 16;  // the Taylor step and at most 15 corrector iterations
+  return o;
+}
+
+// Table 6.3: expected entry-interface errors of the initial state.
+struct EipError {
+  int parameter;
+  double magnitude;
+};
+const EipError kTable63[] = {{entry::kHs, 1.2e3},     {entry::kLons, 2.87e-3}, {entry::kLats, 8.63e-4},
+                             {entry::kVs, 0.8},       {entry::kGammas, 3.43e-3}, {entry::kChis, 4.32e-3}};
+
+// Further directions for the slope test: aerodynamic and mass perturbations (Table 6.3:
+// dL, dD -0.1 to 0.3) and the target.
+const EipError kOthers[] = {{entry::kDL, 0.1},  {entry::kDD, 0.1},     {entry::kDM, 5.0},
+                            {entry::kHf, 200.0}, {entry::kLonf, 5e-4}, {entry::kLatf, 5e-4}};
+
+double loglog_slope(const std::vector<double>& h, const std::vector<double>& e) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(h.size());
+  for (size_t i = 0; i < h.size(); ++i) {
+    const double x = std::log(h[i]), y = std::log(e[i]);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+TEST(EntryTheta, AtTheUnperturbedNominalReturnsTheNominalSolution) {
+  const Entry& e = entry_catalog();
+  feedback_law::Theta theta(e.catalog, e.g, options(1e-6));
+  const feedback_law::ThetaResult& r = theta.update(e.catalog.references[0].data.p0);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_EQ(r.reference.lower, 0);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.z(), e.catalog.references[0].data.z0);
+}
+
+// Measured (docs/feedback_law.md): the Taylor step leaves defects of 5-60 (metres of altitude
+// mostly); the corrector contracts them by about 0.3 per iteration. Five of the six Table 6.3
+// errors reach max |g_a| <= 1e-8 within 15 corrector iterations; the flight-path angle, the
+// strongest perturbation (Section 6.3), needs 16-17 (2.6e-8 and 1.9e-7 after 15).
+TEST(EntryTheta, Table63EntryInterfaceErrorsAreCorrectedBelow1e8) {
+  const Entry& e = entry_catalog();
+  feedback_law::ThetaOptions o = options(1e-8);
+  o.realtime.max_iterations = 21;
+  feedback_law::Theta theta(e.catalog, e.g, o);
+  for (const EipError& err : kTable63) {
+    for (double sign : {-1.0, 1.0}) {
+      Eigen::VectorXd p = e.catalog.references[0].data.p0;
+      p[err.parameter] += sign * err.magnitude;
+      const feedback_law::ThetaResult& r = theta.update(p);
+      std::printf("%-8s %+.3g: %s after %d corrector iterations, max |g_a| %.2e\n", entry::parameter_name(err.parameter),
+                  sign * err.magnitude, r.reason, r.iterations, r.error);
+      ASSERT_TRUE(r.valid) << entry::parameter_name(err.parameter) << " " << sign * err.magnitude << ": " << r.reason;
+      EXPECT_LE(r.error, 1e-8);
+      EXPECT_LE(r.iterations, err.parameter == entry::kGammas ? 17 : 15) << entry::parameter_name(err.parameter);
+      const size_t after15 = std::min<size_t>(15, r.realtime.history.size() - 1);
+      EXPECT_LE(r.realtime.history[after15].error, 1e-6) << entry::parameter_name(err.parameter);
+    }
+  }
+}
+
+TEST(EntryTheta, ErrorAgainstTheResolvedNlpShrinksQuadraticallyPerParameter) {
+  const Entry& e = entry_catalog();
+  feedback_law::Theta theta(e.catalog, e.g, options(1e-9));
+  const Eigen::VectorXd& p0 = e.catalog.references[0].data.p0;
+  const Eigen::VectorXd& z0 = e.catalog.references[0].data.z0;
+  std::vector<EipError> all(std::begin(kTable63), std::end(kTable63));
+  all.insert(all.end(), std::begin(kOthers), std::end(kOthers));
+  for (const EipError& err : all) {
+    std::vector<double> h, d;
+    for (double f : {0.25, 0.125, 0.0625}) {
+      Eigen::VectorXd p = p0;
+      p[err.parameter] += f * err.magnitude;
+      const feedback_law::ThetaResult& r = theta.update(p);
+      ASSERT_TRUE(r.valid) << entry::parameter_name(err.parameter) << " " << f << ": " << r.reason;
+      const entry_ocp::Solved s = entry_ocp::solve_warm(e.problem, e.catalog.layout, p, z0);
+      ASSERT_TRUE(s.solution.success) << s.solution.status_name;
+      // relative to the variable scale: the entries of z mix metres, radians and seconds
+      const Eigen::ArrayXd scale = z0.cwiseAbs().array().max(1e-3);
+      h.push_back(f);
+      d.push_back(((r.z() - s.solution.z).array().abs() / scale).maxCoeff());
+    }
+    const double slope = loglog_slope(h, d);
+    std::printf("%-8s errors %.2e %.2e %.2e, slope %.2f\n", entry::parameter_name(err.parameter), d[0], d[1], d[2], slope);
+    EXPECT_NEAR(slope, 2.0, 0.3) << entry::parameter_name(err.parameter);
+  }
+}
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--prepare") {
+    try {
+      const scenario::Scenario s = scenario::load_scenario(kScenario);
+      entry_ocp::PrepareOptions o;
+      o.references = 8;
+      const entry_ocp::Preparation prep =
+          entry_ocp::prepare(nodes::make_entry_problem(s), nodes::nominal_entry_parameters(s), o, &std::cerr);
+      feedback_law::write_catalog_file(argv[2], prep.catalog);
+      std::cout << "wrote " << argv[2] << " in " << prep.wall_s << " s\n";
+      return 0;
+    } catch (const std::exception& ex) {
+      std::cerr << "prepare: " << ex.what() << "\n";
+      return 1;
+    }
+  }
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
