@@ -4,6 +4,7 @@
 add_library(gnc_recorder STATIC
   src/bus_tap.cpp
   src/mcap_sink.cpp
+  src/named_topics.cpp
   src/recorder.cpp
   src/topic_selection.cpp)
 target_include_directories(gnc_recorder PUBLIC include)

@@ -10,6 +10,7 @@ add_library(gnc_replay STATIC
   src/in_process_harness.cpp
   src/message_fields.cpp
   src/publish.cpp
+  src/record_load_test.cpp
   src/recording.cpp
   src/scenario_source.cpp
   src/stand_ins.cpp)

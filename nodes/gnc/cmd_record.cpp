@@ -1,6 +1,10 @@
 // gnc record --domain D [--topics T...] [--regex R] --out FILE.mcap [--compression none|lz4|zstd]
+//            [--scenario S.yaml] [--extra-topic NAME=TYPE ...]
 // Records the project topics of DDS domain D to an MCAP file until SIGINT or SIGTERM, then
 // finalises the file (FILE.mcap.tmp renamed to FILE.mcap) and prints the per-topic counts.
+// --scenario stores the resolved scenario of the recorded run (metadata "gnc.scenario"), which
+// `gnc replay --drive` uses. --extra-topic records a topic outside the project's eight that
+// carries a project type, e.g. gnc/load/00=gnc/imu (gnc bench record uses it).
 // Exit codes: 0 file finalised, 1 recording failed (file or DDS error), 2 bad usage.
 #include <CLI/CLI.hpp>
 
@@ -14,8 +18,10 @@
 #include <thread>
 
 #include "gnc/dds/dds_config.hpp"
+#include "gnc/nodes/run_scenario.hpp"
 #include "gnc/recorder/recorder.hpp"
 #include "gnc/recorder/topic_selection.hpp"
+#include "gnc/scenario/dump.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -28,6 +34,8 @@ struct RecordArgs {
   std::vector<std::string> topics;
   std::string regex;
   std::string out;
+  std::string scenario;
+  std::vector<std::string> extra_topics;
   gnc::mcap::Compression compression = gnc::mcap::Compression::Zstd;
 };
 
@@ -37,7 +45,10 @@ int run_record(const RecordArgs& a) {
     o.dds.domain_id = a.domain;
     gnc::dds::validate(o.dds);
     o.topics = gnc::recorder::select_topics(a.topics, a.regex);
-  } catch (const std::invalid_argument& e) {
+    for (const std::string& e : a.extra_topics) o.extra_topics.push_back(gnc::recorder::parse_named_topic(e));
+    if (!a.scenario.empty())
+      o.metadata.push_back(gnc::recorder::scenario_metadata(gnc::scenario::dump_scenario(gnc::nodes::load_run_scenario(a.scenario))));
+  } catch (const std::exception& e) {
     std::cerr << "gnc record: " << e.what() << '\n';
     return 2;
   }
@@ -52,12 +63,16 @@ int run_record(const RecordArgs& a) {
     r.start();
     std::cerr << "gnc record: recording " << o.topics.size() << " topics of domain " << a.domain << " to " << a.out
               << " (SIGINT or SIGTERM ends)\n";
-    while (!g_signal) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // A write error (full disk) ends the recording at once: stop() reports it.
+    while (!g_signal && !r.failed()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const gnc::recorder::TopicCounts c = r.stop();
     std::uint64_t total = 0;
     for (auto n : c) total += n;
+    for (auto n : r.extra_counts()) total += n;
     std::cout << "recorded " << total << " messages to " << a.out << " (stopped by " << ::strsignal(g_signal) << ")\n"
               << "  " << gnc::recorder::counts_text(c, o.topics) << '\n';
+    for (std::size_t i = 0; i < o.extra_topics.size(); ++i)
+      std::cout << "  " << o.extra_topics[i].name << " " << r.extra_counts()[i] << '\n';
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "gnc record: " << e.what() << '\n';
@@ -71,6 +86,8 @@ gnc::cli::Registrar reg{"record", [](CLI::App& app, int& rc) {
   c->add_option("--domain", args->domain, "DDS domain id")->required();
   c->add_option("--topics", args->topics, "Topic names to record, e.g. gnc/tick (default: all)");
   c->add_option("--regex", args->regex, "Also record the topics whose name matches this regex");
+  c->add_option("--scenario", args->scenario, "Store this resolved scenario in the file (for gnc replay --drive)");
+  c->add_option("--extra-topic", args->extra_topics, "Also record topic NAME of project type TYPE: NAME=TYPE");
   c->add_option("--out", args->out, "Output file (written as FILE.tmp until finalised)")->required();
   const std::map<std::string, gnc::mcap::Compression> codecs{
       {"none", gnc::mcap::Compression::None}, {"lz4", gnc::mcap::Compression::Lz4}, {"zstd", gnc::mcap::Compression::Zstd}};

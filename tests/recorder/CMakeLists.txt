@@ -1,19 +1,21 @@
 # gnc_recorder: topic selection, the MCAP sink and in-process tap, the DDS recorder against a
 # DdsBus publisher (loopback, a leased domain); end to end through the gnc binary: `gnc record`
-# ended by SIGINT, and `gnc launch --record` distributed and in process, read back with
+# ended by SIGINT, write errors reported at once, the 20-topic load test (gnc bench record), and
+# `gnc launch --record` distributed and in process, read back with
 # gnc::mcap::Reader and with the independent @mcap/core reader (fixture mcap_js of tests/mcap).
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 include(GoogleTest)
 
-add_executable(gnc_recorder_tests test_topic_selection.cpp test_mcap_sink.cpp test_recorder.cpp
+add_executable(gnc_recorder_tests test_topic_selection.cpp test_mcap_sink.cpp test_named_topics.cpp test_recorder.cpp
   test_topology_recording.cpp)
 target_link_libraries(gnc_recorder_tests PRIVATE gnc_recorder gnc_mcap gnc_nodes_logic GTest::gtest_main)
 gtest_discover_tests(gnc_recorder_tests PROPERTIES TIMEOUT 120)
 
 if(TARGET gnc)
-  add_executable(gnc_recorder_cli_tests cli_util.cpp test_record_cli.cpp test_launch_record.cpp)
-  target_link_libraries(gnc_recorder_cli_tests PRIVATE gnc_recorder gnc_mcap GTest::gtest_main
+  add_executable(gnc_recorder_cli_tests cli_util.cpp test_record_cli.cpp test_record_errors.cpp test_record_load.cpp
+    test_launch_record.cpp)
+  target_link_libraries(gnc_recorder_cli_tests PRIVATE gnc_recorder gnc_mcap gnc_dds GTest::gtest_main
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(gnc_recorder_cli_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" GNC_MCAP_JS_DIR="${CMAKE_BINARY_DIR}/tests/mcap/js")

@@ -1,6 +1,7 @@
 #include "gnc/recorder/mcap_sink.hpp"
 
 #include <chrono>
+#include <filesystem>
 
 #include "gnc/dds/topic_qos.hpp"
 #include "gnc/dds/topic_types.hpp"
@@ -30,14 +31,32 @@ std::uint64_t now_ns() {
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
 
-void McapSink::open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression) {
+void McapSink::open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression,
+                    const std::vector<NamedTopic>& named) {
   mcap::WriterOptions o;
   o.compression = compression;
+  // A device or pipe (e.g. /dev/full) cannot take a temporary name and a rename.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  o.write_in_place = !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+                     !std::filesystem::is_directory(st);
   writer_.open(path, o);
   for (msg::Topic t : topics) {
     const std::uint16_t schema = writer_.add_schema(dds::type_name(t), "omgidl", std::string(dds::idl_text(t)));
     channel_[static_cast<int>(t)] = writer_.add_channel(msg::topic_name(t), "cdr", schema, qos_metadata(t));
   }
+  for (const NamedTopic& n : named) {
+    const std::uint16_t schema = writer_.add_schema(dds::type_name(n.type), "omgidl", std::string(dds::idl_text(n.type)));
+    named_channel_.push_back(writer_.add_channel(n.name, "cdr", schema, qos_metadata(n.type)));
+  }
+  named_counts_.assign(named.size(), 0);
+}
+
+void McapSink::write_named(std::size_t i, const msg::Message& m, std::uint64_t log_time_ns) {
+  const std::vector<std::uint8_t> bytes = dds::serialize(m);
+  writer_.write(named_channel_.at(i), static_cast<std::uint32_t>(named_counts_[i] + 1), log_time_ns, log_time_ns,
+                bytes.data(), bytes.size());
+  ++named_counts_[i];
 }
 
 void McapSink::add_metadata(const mcap::Metadata& m) { writer_.add_metadata(m.name, m.metadata); }
@@ -58,6 +77,7 @@ void McapSink::close() {
 std::uint64_t McapSink::total() const {
   std::uint64_t n = 0;
   for (std::uint64_t c : counts_) n += c;
+  for (std::uint64_t c : named_counts_) n += c;
   return n;
 }
 

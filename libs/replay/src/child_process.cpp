@@ -1,4 +1,4 @@
-#include "child_process.hpp"
+#include "gnc/replay/child_process.hpp"
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace gnc::replay::detail {
+namespace gnc::replay {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path) {
   std::vector<char*> args;
@@ -77,4 +77,4 @@ std::string ChildProcess::status_text() const {
   return "status " + std::to_string(status_);
 }
 
-}  // namespace gnc::replay::detail
+}  // namespace gnc::replay

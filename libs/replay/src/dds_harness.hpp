@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "child_process.hpp"
+#include "gnc/replay/child_process.hpp"
 #include "gnc/dds/domain_lease.hpp"
 #include "gnc/scenario/scenario.hpp"
 #include "node_harness.hpp"

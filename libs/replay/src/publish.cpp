@@ -119,6 +119,11 @@ PublishReport publish_lockstep(const Recording& rec, const PublishOptions& o) {
   std::unique_ptr<detail::StandIns> stand_ins;
   if (live.empty()) {
     plain = std::make_unique<dds::DdsBus>(o.dds, "gnc-replay");
+    std::set<msg::Topic> topics;
+    for (const RecordedMessage& m : rec.messages)
+      if (selected(o, m.topic)) topics.insert(m.topic);
+    for (msg::Topic t : topics) plain->advertise(t);
+    if (o.wait_subscribers > 0) wait_readers(*plain, {topics.begin(), topics.end()}, o.wait_subscribers, o.dds.timeout_s);
   } else {
     stand_ins = std::make_unique<detail::StandIns>(o.dds, kLaunch, live,
                                                    [&received](const msg::Message& m) { received.push_back(m); });
@@ -151,6 +156,7 @@ PublishReport publish_lockstep(const Recording& rec, const PublishOptions& o) {
     if (tick != kStartGroup && tick != kEndGroup) ++r.ticks;
   }
   if (stand_ins) stand_ins->poll(0.0);
+  if (plain) plain->flush(o.dds.timeout_s);
   r.live_outputs = received.size();
   r.stopped = stopping(o);
   r.passes = r.stopped ? 0 : 1;

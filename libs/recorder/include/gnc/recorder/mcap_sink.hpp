@@ -17,6 +17,7 @@
 #include "gnc/mcap/records.hpp"
 #include "gnc/mcap/writer.hpp"
 #include "gnc/msg/messages.hpp"
+#include "gnc/recorder/named_topics.hpp"
 
 namespace gnc::recorder {
 
@@ -36,24 +37,32 @@ std::uint64_t now_ns();
 
 class McapSink {
  public:
-  // Opens path (written as path.tmp until close()) and adds schemas and channels of `topics`.
+  // Opens path (written as path.tmp until close(); a device or pipe such as /dev/full is
+  // written in place) and adds schemas and channels of `topics`.
   // Throws mcap::Error on a file problem.
-  void open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression);
+  // named: further channels (named_topics.hpp), each with the schema and QoS of its type.
+  void open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression,
+            const std::vector<NamedTopic>& named = {});
   // Writes a metadata record now (e.g. scenario_metadata(...)).
   void add_metadata(const mcap::Metadata& m);
   // Records m when its topic was selected (others are ignored); publish time = log time.
   void write(const msg::Message& m, std::uint64_t log_time_ns);
+  // Records m on named channel i (sequence numbers 1, 2, ... per channel).
+  void write_named(std::size_t i, const msg::Message& m, std::uint64_t log_time_ns);
   // Finalises and renames the file. No-op when not open.
   void close();
   bool is_open() const { return writer_.is_open(); }
   const std::string& path() const { return writer_.path(); }
   const TopicCounts& counts() const { return counts_; }
-  std::uint64_t total() const;
+  const std::vector<std::uint64_t>& named_counts() const { return named_counts_; }
+  std::uint64_t total() const;  // project and named channels
 
  private:
   mcap::Writer writer_;
   std::array<std::uint16_t, msg::kTopicCount> channel_{};  // 0: not recorded
   TopicCounts counts_{};
+  std::vector<std::uint16_t> named_channel_;
+  std::vector<std::uint64_t> named_counts_;
 };
 
 // "gnc/tick 313, gnc/truth_state 312, ..." (recorded topics only).

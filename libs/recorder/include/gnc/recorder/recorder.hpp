@@ -35,6 +35,7 @@ struct RecorderOptions {
   std::string out_path;
   mcap::Compression compression = mcap::Compression::Zstd;
   std::vector<mcap::Metadata> metadata;  // written right after the schemas and channels
+  std::vector<NamedTopic> extra_topics;    // named topics of project types (named_topics.hpp)
   double quiet_s = 0.2;        // stop(): drain until nothing arrives for this long ...
   double drain_limit_s = 2.0;  // ... or this long has passed since stop()
 };
@@ -53,21 +54,30 @@ class Recorder {
   // Rethrows an error the writing thread hit (e.g. disk full).
   TopicCounts stop();
   bool running() const { return thread_.joinable(); }
+  // The writing thread hit an error (e.g. disk full) and stopped; stop() rethrows it.
+  bool failed() const { return failed_; }
 
   // Remote writers matched with the reader of t (0 for a topic not recorded).
   int matched_writers(msg::Topic t) const;
+  // Remote writers matched with the reader of extra topic i.
+  int matched_extra_writers(std::size_t i) const;
+  // Samples per extra topic (valid after stop()).
+  const std::vector<std::uint64_t>& extra_counts() const { return sink_.named_counts(); }
   const RecorderOptions& options() const { return o_; }
   const std::string& path() const { return o_.out_path; }
 
  private:
   void loop();
+  bool drain(double timeout_s);
 
   RecorderOptions o_;
   McapSink sink_;
   std::unique_ptr<dds::DdsBus> bus_;
+  std::unique_ptr<NamedTopicEndpoints> extra_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
   std::exception_ptr error_;
+  std::atomic<bool> failed_{false};
 };
 
 }  // namespace gnc::recorder

@@ -28,7 +28,7 @@ struct PublishOptions {
   double start_offset_s = 0.0;        // timed: skip this much of the recording's start
   bool loop = false;                  // timed: repeat until *stop
   bool lockstep = false;
-  int wait_subscribers = 0;           // timed: wait (up to dds.timeout_s) for this many readers per topic
+  int wait_subscribers = 0;           // wait (up to dds.timeout_s) for this many readers per topic (not with live nodes)
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to end early
 };
 

@@ -1,11 +1,11 @@
-// Internal: one child process (a node executable), its stderr and stdout in a log file; it gets
+// One child process (a node executable), its stderr and stdout in a log file; it gets
 // SIGTERM when this process dies (PR_SET_PDEATHSIG).
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace gnc::replay::detail {
+namespace gnc::replay {
 
 class ChildProcess {
  public:
@@ -23,6 +23,7 @@ class ChildProcess {
   // "exit 0", "killed by signal 9 (Killed)"; "running" while it runs.
   std::string status_text() const;
   bool exited_cleanly() const;  // ended with exit 0
+  int pid() const { return pid_; }
 
  private:
   int pid_ = -1;
@@ -30,4 +31,4 @@ class ChildProcess {
   bool done_ = false;
 };
 
-}  // namespace gnc::replay::detail
+}  // namespace gnc::replay

@@ -1,0 +1,68 @@
+// gnc bench record [--topics N] [--rate-hz R] [--duration-s S] [--compression none|lz4|zstd|all] [--keep DIR]
+// The recorder load test over DDS (libs/replay record_load_test.hpp): N topics at R Hz for S s,
+// recorded by `gnc record` in another process; prints per codec the published and recorded
+// counts, the reliability and the recorder throughput (samples/s, MB/s).
+// Exit codes: 0 every published sample recorded, 1 samples lost or the test failed, 2 bad usage.
+#include <CLI/CLI.hpp>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "gnc/replay/record_load_test.hpp"
+#include "registry.hpp"
+
+namespace {
+
+gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
+  CLI::App* bench = gnc::cli::group(app, "bench", "Print performance figures");
+  struct Opts {
+    gnc::replay::LoadTestOptions test;
+    std::string compression = "all";
+    std::string keep;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* c = bench->add_subcommand("record", "Recorder load test and throughput over DDS (none, lz4, zstd)");
+  c->add_option("--topics", o->test.topics, "Topics (default 20)")->check(CLI::Range(1, 200));
+  c->add_option("--rate-hz", o->test.rate_hz, "Samples per second per topic (default 1000; 0: as fast as possible)")
+      ->check(CLI::Range(0.0, 1e6));
+  c->add_option("--duration-s", o->test.duration_s, "Publishing time per codec (default 60)")->check(CLI::Range(0.1, 3600.0));
+  c->add_option("--compression", o->compression, "none, lz4, zstd or all (default)")
+      ->check(CLI::IsMember({"none", "lz4", "zstd", "all"}));
+  c->add_option("--keep", o->keep, "Keep the recordings in this folder");
+  c->callback([o, &rc] {
+    const std::map<std::string, gnc::mcap::Compression> codecs = {
+        {"none", gnc::mcap::Compression::None}, {"lz4", gnc::mcap::Compression::Lz4}, {"zstd", gnc::mcap::Compression::Zstd}};
+    std::error_code ec;
+    o->test.gnc_bin = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    std::string tmp;
+    if (o->keep.empty()) {
+      tmp = (std::filesystem::temp_directory_path() / "gnc_bench_record_XXXXXX").string();
+      if (!::mkdtemp(tmp.data())) {
+        std::cerr << "bench record: cannot create a temporary folder\n";
+        rc = 1;
+        return;
+      }
+    }
+    o->test.out_dir = o->keep.empty() ? tmp : o->keep;
+    o->test.keep = !o->keep.empty();
+    std::vector<gnc::replay::LoadTestResult> results;
+    try {
+      for (const auto& name : {"none", "lz4", "zstd"}) {
+        if (o->compression != "all" && o->compression != name) continue;
+        o->test.compression = codecs.at(name);
+        results.push_back(gnc::replay::run_load_test(o->test));
+      }
+      std::cout << gnc::replay::load_test_text(o->test, results);
+      rc = 0;
+      for (const auto& r : results) rc = r.complete() ? rc : 1;
+    } catch (const std::exception& e) {
+      std::cerr << "bench record: " << e.what() << "\n";
+      rc = 1;
+    }
+    if (!tmp.empty()) std::filesystem::remove_all(tmp, ec);
+  });
+}};
+
+}  // namespace
