@@ -120,6 +120,40 @@ TEST(NativeGuest, GuestThatExitsEndsTheRun) {
   }
 }
 
+// Real-time mode with a slot far shorter than any round trip (factor 1e7: 10 ns per tick):
+// every reply misses its slot, is counted, and the held command (the initial zero bank) is used.
+TEST(NativeGuest, RealTimeSlotMissesAreCountedAndTheHeldCommandUsed) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  scenario::Scenario s = leon2_scenario();
+  s.simulation.realtime_factor = 1e7;
+  s.stop.max_time_s = 20.0;
+  const launch::InProcessRun r = launch::run_in_process(s);
+  const nlohmann::json j = link_json(r);
+  EXPECT_EQ(j["slot_misses"].get<int>(), j["steps"].get<int>());
+  EXPECT_NEAR(j["slot_ms"].get<double>(), 1e-5, 1e-12);
+  std::istringstream csv(r.trajectory_csv);
+  std::string header, row;
+  std::getline(csv, header);
+  const auto col = [&](const std::string& name) {
+    std::istringstream h(header);
+    std::string c;
+    for (int i = 0; std::getline(h, c, ','); ++i)
+      if (c == name) return i;
+    return -1;
+  };
+  const int bank = col("bank_cmd_deg");
+  ASSERT_GE(bank, 0) << header;
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    std::istringstream l(row);
+    std::string v;
+    for (int i = 0; i <= bank; ++i) std::getline(l, v, ',');
+    EXPECT_EQ(std::stod(v), 0.0) << row;
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+}
+
 TEST(UserMode, AgreesWithTheNativeRun) {
   if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
   if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";

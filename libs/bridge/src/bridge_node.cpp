@@ -25,11 +25,13 @@ BridgeOptions bridge_options_from_env(const scenario::Scenario& s) {
   o.reply_timeout_s = 0.5 * s.transport.timeout_s;
   o.corrupt_every = env_u32("GNC_LEON2_CORRUPT");
   o.stop_guest_at_tick = env_u32("GNC_LEON2_STOP_AT");
+  if (s.simulation.realtime_factor > 0.0) o.slot_s = 1.0 / (s.simulation.rate_hz * s.simulation.realtime_factor);
   return o;
 }
 
 BridgeNode::BridgeNode(const scenario::Scenario& s, bus::Bus& bus, std::unique_ptr<GuestLink> link, BridgeOptions o)
     : bus_(bus), options_(std::move(o)), session_(std::move(link), options_.reply_timeout_s, options_.corrupt_every) {
+  session_.set_slot(options_.slot_s);
   if (s.guidance.trajectory_update.mode == scenario::UpdateMode::OpenLoop)
     throw std::runtime_error("guidance.target leon2-qemu runs the drag tracker on the guest: "
                              "guidance.trajectory_update.mode open_loop has no tracker to run");
@@ -71,11 +73,18 @@ void BridgeNode::try_step() {
   if (announced > 0 && (max_ref_seq_ < announced || references_ < announced)) return;
   const std::uint32_t k = tick_->tick;
   if (options_.stop_guest_at_tick && k == options_.stop_guest_at_tick) session_.link().signal(SIGSTOP);
-  const wire::StepReply reply = session_.step(wire::StepRequest{k, tick_->time_s, announced, *nav_});
+  const double time_s = tick_->time_s;
+  const wire::StepReply reply = session_.step(wire::StepRequest{k, time_s, announced, *nav_});
   tick_.reset();
   nav_.reset();
   ++next_tick_;
-  bus_.publish(reply.command);
+  if (!session_.last_step_missed_slot()) {
+    held_ = reply.command;
+  } else {
+    held_.tick = k;  // the late result is not used: the previous command again
+    held_.time_s = time_s;
+  }
+  bus_.publish(held_);
 }
 
 std::string BridgeNode::waiting_for() const {

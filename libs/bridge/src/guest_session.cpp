@@ -92,6 +92,8 @@ wire::StepReply GuestSession::step(const wire::StepRequest& q) {
   const double rt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stats_.round_trip_total_s += rt;
   stats_.round_trip_max_s = std::max(stats_.round_trip_max_s, rt);
+  last_missed_ = stats_.slot_s > 0.0 && rt > stats_.slot_s;
+  stats_.slot_misses += last_missed_ ? 1 : 0;
   ++stats_.steps;
   stats_.guest = reply.counts;
   return reply;

@@ -23,6 +23,8 @@ std::string to_json(const LinkStats& s) {
   j["guest_heap_bytes_setup"] = s.guest_heap_setup;
   j["guest_heap_bytes_end"] = s.guest.heap_bytes;
   j["steps"] = s.steps;
+  j["slot_ms"] = 1e3 * s.slot_s;
+  j["slot_misses"] = s.slot_misses;
   j["round_trip_mean_ms"] = s.steps ? 1e3 * s.round_trip_total_s / s.steps : 0.0;
   j["round_trip_max_ms"] = 1e3 * s.round_trip_max_s;
   return j.dump();

@@ -7,6 +7,11 @@
 // carry NodeId::DragTracking (the role it plays). Because the guest answers exactly one request
 // per tick from the same inputs, the result does not depend on timing.
 //
+// Real-time mode: a StepReply that arrives later than slot_s after its request has missed its
+// slot, as an overrun task on the bench: it is counted (LinkStats::slot_misses) and not used;
+// the previous command is published again for tick k (the guest's tracker has still advanced its
+// own state with the late step). The run is then timing dependent, as on the bench.
+//
 // Faults: a guest that does not answer within reply_timeout_s, closes the link, or sends a
 // Fault ends the run (std::runtime_error naming the tick, the link and the guest process state).
 // Frames from the guest with a bad CRC or length are dropped and counted (LinkStats).
@@ -31,10 +36,13 @@ struct BridgeOptions {
   std::uint32_t corrupt_every = 0;  // 0: no injection
   std::uint32_t stop_guest_at_tick = 0;  // 0: never
   std::string stats_path;  // written when the node is destroyed (JSON, LinkStats); empty: not written
+  double slot_s = 0.0;     // real-time mode: a reply later than this after its request misses its slot
 };
 
 // reply_timeout_s = half the scenario's transport.timeout_s (so the bridge, not the environment
-// waiting for its command, reports a silent guest), the injections from the environment.
+// waiting for its command, reports a silent guest), the injections from the environment, and in
+// real-time mode (simulation.realtime_factor > 0) slot_s = one tick of wall clock,
+// 1 / (simulation.rate_hz * realtime_factor).
 BridgeOptions bridge_options_from_env(const scenario::Scenario& s);
 
 class BridgeNode final : public nodes::Node {
@@ -60,6 +68,7 @@ class BridgeNode final : public nodes::Node {
   std::optional<msg::Tick> tick_;
   std::optional<msg::NavEstimate> nav_;
   std::uint32_t next_tick_ = 0;
+  msg::BankCommand held_;  // last command published
   bool finished_ = false;
 };
 

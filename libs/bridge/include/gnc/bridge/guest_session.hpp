@@ -29,6 +29,10 @@ class GuestSession {
   // Sends the request and returns the guest's reply for that tick.
   wire::StepReply step(const wire::StepRequest& q);
 
+  // Real-time mode: a step whose round trip exceeds slot_s is counted as a slot miss (0: off).
+  void set_slot(double slot_s) { stats_.slot_s = slot_s; }
+  bool last_step_missed_slot() const { return last_missed_; }
+
   [[noreturn]] void fail(const std::string& what);
   GuestLink& link() { return *link_; }
   const LinkStats& stats() const { return stats_; }
@@ -39,6 +43,7 @@ class GuestSession {
   std::uint32_t corrupt_every_;
   wire::FrameDecoder decoder_;
   LinkStats stats_;
+  bool last_missed_ = false;
 };
 
 }  // namespace gnc::bridge

@@ -19,6 +19,8 @@ struct LinkStats {
   wire::GuestCounts guest;         // the guest's own counts (last StepReply)
   std::uint32_t guest_heap_start = 0, guest_heap_setup = 0;  // heap in use at Ready, after set-up
   std::uint32_t steps = 0;
+  double slot_s = 0.0;             // real-time mode: wall-clock slot of a step (0: not real time)
+  std::uint32_t slot_misses = 0;   // replies later than their slot (the held command was used)
   double round_trip_total_s = 0.0, round_trip_max_s = 0.0;  // StepRequest -> StepReply, wall clock
 };
 
