@@ -3,8 +3,9 @@
 # of the performance navigation (Section 6.5.1). Every case replaces `seed` (by its case seed),
 # the entry and mass `perturbations`, the atmosphere blend and density sine, the CD/CL sines
 # and the wind by its Table 6.4 draw; the guidance mode sets guidance.trajectory_update.mode
-# (and the open-loop bank schedule). Keys not written here take their defaults
-# (docs/scenario.md).
+# (two_dof: sensitivity; fixed_reference: fixed with fixed_reference catalog; open_loop: the
+# bank schedule) and, for the two catalog modes, the catalog file resolved once per campaign
+# from `catalog` below. Keys not written here take their defaults (docs/scenario.md).
 name: mpl_montecarlo
 seed: 2026                 # campaign seed: case k flies with seed derive_seed(2026, k)
 
@@ -25,6 +26,7 @@ imu:
 guidance:
   trajectory_update:
     mode: fixed            # replaced per guidance mode by the campaign
+    catalog: auto          # prepared once (gnc prepare's Algorithm 2) and cached, docs/two_dof.md
 
 output:
   dir: out/mc

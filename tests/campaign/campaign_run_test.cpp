@@ -1,6 +1,6 @@
 // Campaign runs end to end: threads do not change the rows, --case K reproduces the row of K,
 // shards merged equal the unsharded run, --transport dds reproduces the in-process rows, and a
-// failing case is reported with its seed while the rest complete.
+// failing case is reported with its seed while the rest complete; histories and figures.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -58,7 +58,7 @@ nlohmann::json stable_summary(const fs::path& p) {
   return j;
 }
 
-// The 4-case campaign of both modes on 2 threads, run once for the tests below.
+// The 4-case campaign of the three default modes on 2 threads, run once for the tests below.
 class Campaign : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -78,10 +78,11 @@ int Campaign::rc_ = -1;
 TEST_F(Campaign, FourCasesBothModesComplete) {
   ASSERT_EQ(rc_, 0);
   const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(full_ / "cases.csv"), "cases.csv");
-  ASSERT_EQ(rows.size(), 8u);
+  ASSERT_EQ(rows.size(), 12u);
+  const char* const modes[] = {"two_dof", "fixed_reference", "open_loop"};  // the default --modes
   for (size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(rows[i].index, i / 2);
-    EXPECT_EQ(rows[i].mode, i % 2 ? "open_loop" : "fixed_reference");
+    EXPECT_EQ(rows[i].index, i / 3);
+    EXPECT_EQ(rows[i].mode, modes[i % 3]);
     EXPECT_TRUE(rows[i].completed) << rows[i].message;
     EXPECT_EQ(rows[i].seed, gc::case_seed(2026, rows[i].index));
   }
@@ -91,7 +92,7 @@ TEST_F(Campaign, FourCasesBothModesComplete) {
   EXPECT_EQ(again, slurp(full_ / "cases.csv"));
   const nlohmann::json s = nlohmann::json::parse(slurp(full_ / "summary.json"));
   EXPECT_EQ(s.at("cases"), 4);
-  for (const char* m : {"fixed_reference", "open_loop"}) {
+  for (const char* m : modes) {
     const auto& mj = s.at("modes").at(m);
     EXPECT_EQ(mj.at("completed"), 4);
     for (const char* q : {"horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_mps"})
@@ -99,10 +100,11 @@ TEST_F(Campaign, FourCasesBothModesComplete) {
     EXPECT_TRUE(mj.contains("constraint_violations"));
     EXPECT_TRUE(mj.contains("chute_q_over_limit"));
   }
-  EXPECT_TRUE(s.at("ratios").contains("open_loop/fixed_reference"));
+  EXPECT_TRUE(s.at("ratios").contains("fixed_reference/two_dof"));
+  EXPECT_TRUE(s.at("ratios").contains("open_loop/two_dof"));
   // The first 20 cases (default --histories) keep their 1 Hz histories; the figures are written.
   const std::vector<gc::History> hs = gc::parse_histories_csv(slurp(full_ / "histories.csv"), "histories.csv");
-  ASSERT_EQ(hs.size(), 8u);
+  ASSERT_EQ(hs.size(), 12u);
   for (size_t i = 0; i < hs.size(); ++i) {
     EXPECT_EQ(hs[i].index, rows[i].index);
     EXPECT_EQ(hs[i].mode, rows[i].mode);
@@ -125,7 +127,7 @@ TEST_F(Campaign, PlotCommandRedrawsFromTheFolder) {
     ++n;
     EXPECT_EQ(slurp(e.path()).substr(0, 4), "\x89PNG") << e.path();
   }
-  EXPECT_EQ(n, 8u);  // 4 campaign figures + 2 history figures per mode
+  EXPECT_EQ(n, 10u);  // 4 campaign figures + 2 history figures per mode
   EXPECT_EQ(run("mc plot " + dir("nonexistent").string()), 2);
   fs::remove_all(d);
 }
@@ -159,9 +161,8 @@ TEST_F(Campaign, CaseKReproducesItsRowBitIdentically) {
   ASSERT_EQ(run("mc " + base_scenario() + " --case 2 --out " + one.string()), 0);
   const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
   const std::vector<std::string> two = lines(slurp(one / "cases.csv"));
-  ASSERT_EQ(two.size(), 3u);
-  EXPECT_EQ(two[1], all[5]);  // header, case 0 (2 rows), case 1 (2 rows), case 2 ...
-  EXPECT_EQ(two[2], all[6]);
+  ASSERT_EQ(two.size(), 4u);
+  for (size_t i = 1; i < 4; ++i) EXPECT_EQ(two[i], all[6 + i]);  // header, case 0 (3 rows), case 1 (3 rows), case 2
   fs::remove_all(one);
 }
 
@@ -171,7 +172,7 @@ TEST_F(Campaign, ShardsMergedEqualTheUnshardedRunOnOneThread) {
   for (const fs::path& d : {a, b, m}) fs::remove_all(d);
   ASSERT_EQ(run("mc " + base_scenario() + " --cases 4 --jobs 1 --shard 0/2 --out " + a.string()), 0);
   ASSERT_EQ(run("mc " + base_scenario() + " --cases 4 --jobs 1 --shard 1/2 --out " + b.string()), 0);
-  EXPECT_EQ(lines(slurp(a / "cases.csv")).size(), 5u);
+  EXPECT_EQ(lines(slurp(a / "cases.csv")).size(), 7u);
   ASSERT_EQ(run("mc merge " + b.string() + " " + a.string() + " --out " + m.string()), 0);
   EXPECT_EQ(slurp(m / "cases.csv"), slurp(full_ / "cases.csv"));
   EXPECT_EQ(stable_summary(m / "summary.json"), stable_summary(full_ / "summary.json"));
@@ -188,7 +189,7 @@ TEST_F(Campaign, DdsTransportReproducesTheInProcessRow) {
   ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --jobs 2 --transport dds --no-plots --out " + d.string()), 0);
   const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
   const std::vector<std::string> dds = lines(slurp(d / "cases.csv"));
-  ASSERT_EQ(dds.size(), 5u);
+  ASSERT_EQ(dds.size(), 7u);
   for (size_t i = 0; i < dds.size(); ++i) EXPECT_EQ(dds[i], all[i]);
   fs::remove_all(d);
 }

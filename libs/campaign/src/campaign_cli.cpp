@@ -179,7 +179,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
     } else {
       c.cases = shard_cases(o.cases, 0, 1);
     }
-    modes = make_modes(split(o.modes, ','), base);
+    modes = make_modes(split(o.modes, ','), base, &err);
   } catch (const scenario::ScenarioError& e) {
     err << e.what() << "\n";
     return 2;
@@ -187,7 +187,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
     err << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    err << "the open-loop bank profile could not be designed: " << e.what() << "\n";
+    err << "the guidance modes could not be prepared (catalog or open-loop profile): " << e.what() << "\n";
     return 2;
   }
   c.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -46,7 +46,7 @@ Series direction_series(const std::vector<const CaseRow*>& rs, double len) {
 
 // Points (x, y), their mean and 1/2/3 sigma ellipses into p (ellipses need 3 points or more).
 void ellipse_series(const std::vector<double>& x, const std::vector<double>& y, Panel& p) {
-  p.series.push_back({"cases", x, y, "dots"});
+  p.series.push_back({"cases", x, y, "points"});
   if (x.size() < 3) return;
   const Ellipse e = sigma_ellipse(x, y);
   for (int k = 1; k <= 3; ++k) {

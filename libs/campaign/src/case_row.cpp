@@ -18,10 +18,11 @@ const char* const kNumberColumns[] = {
     "horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_error_mps", "terminal_course_deg",
     "time_s",
     "chute_q_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g", "ticks",
-    "reversals", "references"};
+    "reversals", "references", "references_flown"};
 constexpr size_t kNumbers = sizeof(kNumberColumns) / sizeof(kNumberColumns[0]);
 
-std::vector<double*> number_fields(CaseRow& r, double& ticks, double& reversals, double& references) {
+std::vector<double*> number_fields(CaseRow& r, double& ticks, double& reversals, double& references,
+                                   double& flown) {
   Dispersion& d = r.dispersion;
   scenario::Perturbations& p = d.perturbations;
   return {&p.altitude_m, &p.longitude_deg, &p.latitude_deg, &p.velocity_mps, &p.flight_path_deg,
@@ -31,7 +32,7 @@ std::vector<double*> number_fields(CaseRow& r, double& ticks, double& reversals,
           &d.cl_sine.wavelength_mach, &d.cl_sine.phase_deg, &d.wind_north_mps, &d.wind_east_mps,
           &r.miss.horizontal_km, &r.miss.downrange_km, &r.miss.crossrange_km, &r.miss.altitude_km,
           &r.velocity_error_mps, &r.terminal_course_deg, &r.time_s, &r.chute_q_pa, &r.peaks.heat_flux_kw_m2,
-          &r.peaks.dynamic_pressure_kpa, &r.peaks.load_factor_g, &ticks, &reversals, &references};
+          &r.peaks.dynamic_pressure_kpa, &r.peaks.load_factor_g, &ticks, &reversals, &references, &flown};
 }
 
 std::string number(double v) {
@@ -68,6 +69,7 @@ void set_outcome(CaseRow& row, const nodes::RunSummary& s, double target_velocit
   row.ticks = s.ticks;
   row.reversals = s.reversals;
   row.references = s.references;
+  row.references_flown = s.references_flown;
   row.message = s.result.message;
 }
 
@@ -79,10 +81,10 @@ std::string csv_header() {
 
 std::string csv_row(const CaseRow& r) {
   CaseRow c = r;
-  double ticks = r.ticks, reversals = r.reversals, references = r.references;
+  double ticks = r.ticks, reversals = r.reversals, references = r.references, flown = r.references_flown;
   std::string line = std::to_string(r.index) + "," + r.mode + "," + std::to_string(r.seed) + "," +
                      (r.completed ? "completed" : "failed");
-  for (double* v : number_fields(c, ticks, reversals, references)) line += "," + number(*v);
+  for (double* v : number_fields(c, ticks, reversals, references, flown)) line += "," + number(*v);
   return line + "," + quote(r.message) + "\n";
 }
 
@@ -111,8 +113,8 @@ std::vector<CaseRow> parse_cases_csv(const std::string& text, const std::string&
     if (f[2].empty() || *end) throw bad("seed: not an integer: " + f[2]);
     if (f[3] != "completed" && f[3] != "failed") throw bad("status: expected completed or failed, got " + f[3]);
     r.completed = f[3] == "completed";
-    double ticks = 0, reversals = 0, references = 0;
-    const std::vector<double*> fields = number_fields(r, ticks, reversals, references);
+    double ticks = 0, reversals = 0, references = 0, flown = 0;
+    const std::vector<double*> fields = number_fields(r, ticks, reversals, references, flown);
     for (size_t i = 0; i < kNumbers; ++i) {
       *fields[i] = std::strtod(f[4 + i].c_str(), &end);
       if (f[4 + i].empty() || *end) throw bad(std::string(kNumberColumns[i]) + ": not a number: " + f[4 + i]);
@@ -120,6 +122,7 @@ std::vector<CaseRow> parse_cases_csv(const std::string& text, const std::string&
     r.ticks = static_cast<uint32_t>(ticks);
     r.reversals = static_cast<int32_t>(reversals);
     r.references = static_cast<uint32_t>(references);
+    r.references_flown = static_cast<uint32_t>(flown);
     const std::string m = line.substr(q + 2, line.size() - q - 3);
     for (size_t i = 0; i < m.size(); ++i) {
       r.message += m[i];

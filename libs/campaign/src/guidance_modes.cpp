@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "gnc/nodes/catalog_cache.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 
@@ -14,7 +15,7 @@ constexpr double kDeg = 57.295779513082320876798;
 }
 
 const std::vector<std::string>& known_mode_names() {
-  static const std::vector<std::string> names = {"fixed_reference", "open_loop"};
+  static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop"};
   return names;
 }
 
@@ -30,24 +31,47 @@ std::vector<scenario::BankPoint> nominal_bank_schedule(const scenario::Scenario&
   return out;
 }
 
-std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, const scenario::Scenario& base) {
+std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, const scenario::Scenario& base,
+                                     std::ostream* progress) {
   std::vector<GuidanceMode> modes;
   std::shared_ptr<const std::vector<scenario::BankPoint>> schedule;
+  std::string catalog;  // resolved on first use
+  auto resolved_catalog = [&] {
+    if (catalog.empty()) {
+      scenario::Scenario s = base;
+      s.guidance.trajectory_update.mode = scenario::UpdateMode::Sensitivity;
+      catalog = nodes::resolve_catalog(s, progress).string();
+    }
+    return catalog;
+  };
+  for (size_t i = 0; i < names.size(); ++i) {  // every name checked before any costly preparation
+    const std::vector<std::string>& known = known_mode_names();
+    if (std::find(known.begin(), known.end(), names[i]) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("unknown guidance mode '" + names[i] + "' (known: " + list + ")");
+    }
+    if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) != names.begin() + static_cast<long>(i))
+      throw std::invalid_argument("guidance mode given twice: " + names[i]);
+  }
   for (const std::string& n : names) {
-    for (const GuidanceMode& m : modes)
-      if (m.name == n) throw std::invalid_argument("guidance mode given twice: " + n);
-    if (n == "fixed_reference") {
-      modes.push_back({n, [](scenario::Scenario& s) { s.guidance.trajectory_update.mode = scenario::UpdateMode::Fixed; }});
+    if (n == "two_dof") {
+      modes.push_back({n, [file = resolved_catalog()](scenario::Scenario& s) {
+                         s.guidance.trajectory_update.mode = scenario::UpdateMode::Sensitivity;
+                         s.guidance.trajectory_update.catalog = file;
+                       }});
+    } else if (n == "fixed_reference") {
+      modes.push_back({n, [file = resolved_catalog()](scenario::Scenario& s) {
+                         s.guidance.trajectory_update.mode = scenario::UpdateMode::Fixed;
+                         s.guidance.trajectory_update.fixed_reference = scenario::FixedReference::Catalog;
+                         s.guidance.trajectory_update.catalog = file;
+                       }});
     } else if (n == "open_loop") {
       if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));
       modes.push_back({n, [schedule](scenario::Scenario& s) {
                          s.guidance.trajectory_update.mode = scenario::UpdateMode::OpenLoop;
                          s.guidance.open_loop.schedule = *schedule;
                        }});
-    } else {
-      std::string known;
-      for (const std::string& k : known_mode_names()) known += (known.empty() ? "" : ", ") + k;
-      throw std::invalid_argument("unknown guidance mode '" + n + "' (known: " + known + ")");
     }
   }
   if (modes.empty()) throw std::invalid_argument("no guidance mode given");

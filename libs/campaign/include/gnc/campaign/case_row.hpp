@@ -34,7 +34,8 @@ struct CaseRow {
   nodes::Peaks peaks;
   uint32_t ticks = 0;
   int32_t reversals = 0;
-  uint32_t references = 0;
+  uint32_t references = 0;        // published by the trajectory-update node (valid or rejected)
+  uint32_t references_flown = 0;  // distinct references the tracker flew
   std::string message;  // run end message, or the failure
 
   bool constraint_violated() const;

@@ -1,11 +1,16 @@
 // The guidance modes a campaign compares, each a way to configure a dispersed case:
-// - fixed_reference: drag tracking of the fixed nominal reference (trajectory_update.mode fixed);
+// - two_dof: the two-degree-of-freedom guidance (Section 6.4): sensitivity-based trajectory
+//   updates at 0.1 Hz and drag tracking with the (6.36) blend (trajectory_update.mode sensitivity);
+// - fixed_reference: drag tracking of the fixed nominal optimal trajectory, the catalog's nominal,
+//   without updates (trajectory_update.mode fixed, fixed_reference catalog);
 // - open_loop: the nominal bank profile flown open loop (trajectory_update.mode open_loop with
 //   the schedule of nominal_bank_schedule, the same for every case).
-// A later mode (two_dof) is one more entry of make_modes.
+// The sensitivity catalog (docs/two_dof.md) is resolved once per campaign, prepared first when
+// the cache has none, and every case of both catalog modes reads that one file.
 #pragma once
 
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -26,7 +31,10 @@ const std::vector<std::string>& known_mode_names();
 std::vector<scenario::BankPoint> nominal_bank_schedule(const scenario::Scenario& base);
 
 // The modes named, in the order given; throws std::invalid_argument for an unknown or repeated
-// name. Computes the open-loop schedule once when open_loop is asked for.
-std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, const scenario::Scenario& base);
+// name. Computes the open-loop schedule once when open_loop is asked for, and resolves the
+// catalog once (nodes::resolve_catalog on the base scenario; preparation progress to `progress`,
+// may be null) when two_dof or fixed_reference is.
+std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, const scenario::Scenario& base,
+                                     std::ostream* progress = nullptr);
 
 }  // namespace gnc::campaign
