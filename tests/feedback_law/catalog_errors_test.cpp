@@ -7,6 +7,7 @@
 
 #include "byte_order_for_tests.hpp"
 #include "gnc/feedback_law/catalog.hpp"
+#include "gnc/wire/crc32.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "small_catalog.hpp"
 
@@ -17,7 +18,7 @@ namespace {
 DecodeResult decode_bytes(const std::vector<std::uint8_t>& b, Catalog& out) { return decode(b.data(), b.size(), out); }
 
 void reseal(std::vector<std::uint8_t>& b) {  // recompute the CRC after a deliberate edit
-  test::put_u32(b.data() + 16, crc32(b.data() + 20, b.size() - 20));
+  test::put_u32(b.data() + 16, gnc::wire::crc32(b.data() + 20, b.size() - 20));
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
-// The catalog format: bit-exact round trip, explicit big-endian layout, CRC-32, streaming.
+// The catalog format: bit-exact round trip, explicit big-endian layout, CRC-32 (gnc::wire::crc32) in
+// the header, streaming.
 #include <gtest/gtest.h>
 
 #include <cstring>
 
 #include "gnc/feedback_law/catalog.hpp"
+#include "gnc/wire/crc32.hpp"
 #include "rocket_car_fixture.hpp"
 #include "small_catalog.hpp"
 
@@ -81,14 +83,6 @@ size_t read_chunks(void* ctx, std::uint8_t* buf, size_t n) {
 
 }  // namespace
 
-TEST(CatalogFormat, Crc32OfTheStandardCheckString) {
-  const char* s = "123456789";
-  EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>(s), 9), 0xCBF43926u);
-  // continued over two pieces
-  EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>(s) + 4, 5, crc32(reinterpret_cast<const std::uint8_t*>(s), 4)),
-            0xCBF43926u);
-}
-
 TEST(CatalogFormat, RoundTripIsBitExactWithAndWithoutMultipliers) {
   for (bool multipliers : {true, false}) {
     const Catalog c = test::small_catalog(multipliers);
@@ -127,7 +121,7 @@ TEST(CatalogFormat, HeaderAndNumbersAreBigEndian) {
   EXPECT_EQ(payload, b.size() - 20);
   std::uint32_t crc = 0;
   for (int i = 16; i < 20; ++i) crc = (crc << 8) | b[i];
-  EXPECT_EQ(crc, crc32(b.data() + 20, b.size() - 20));
+  EXPECT_EQ(crc, gnc::wire::crc32(b.data() + 20, b.size() - 20));
   // payload starts with the problem string: length 10 as u32 big endian, then the text
   EXPECT_EQ(b[20], 0);
   EXPECT_EQ(b[23], 10);

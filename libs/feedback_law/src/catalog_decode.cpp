@@ -1,8 +1,9 @@
 #include <cstdio>
 
-#include "byte_order.hpp"
 #include "catalog_format.hpp"
 #include "gnc/feedback_law/catalog.hpp"
+#include "gnc/wire/bytes.hpp"
+#include "gnc/wire/crc32.hpp"
 
 namespace gnc::feedback_law {
 
@@ -93,13 +94,13 @@ class Reader {
   std::uint32_t u32() {
     std::uint8_t b[4];
     take(b, 4);
-    return detail::get_u32(b);
+    return wire::Reader(b, 4).u32();
   }
   int i32() { return static_cast<int>(u32()); }
   double f64() {
     std::uint8_t b[8];
     take(b, 8);
-    return detail::double_of(detail::get_u64(b));
+    return wire::Reader(b, 8).f64();
   }
   // A count of elements of elem_bytes each that must fit in the remaining payload.
   std::size_t count(std::uint64_t elem_bytes) {
@@ -123,7 +124,7 @@ class Reader {
 
   bool pull(std::uint8_t* out, std::size_t n) {
     const std::size_t got = raw(out, n);
-    crc_ = crc32(out, got, crc_);
+    crc_ = wire::crc32(out, got, crc_);
     remaining_ -= got;
     if (got < n) truncated_ = true;
     return got == n;
@@ -249,14 +250,16 @@ DecodeResult decode_stream(ReadFn read, void* context, Catalog& out) {
   const std::size_t got = r.raw(h, sizeof h);
   if (got < sizeof h)
     return fail(out, DecodeStatus::Truncated, number(got) + " bytes, the header alone needs " + number(sizeof h));
-  if (detail::get_u32(h) != kCatalogMagic) return fail(out, DecodeStatus::BadMagic, "the first 4 bytes are not \"GNCS\"");
-  const std::uint16_t version = detail::get_u16(h + 4);
+  wire::Reader header(h, sizeof h);
+  if (header.u32() != kCatalogMagic) return fail(out, DecodeStatus::BadMagic, "the first 4 bytes are not \"GNCS\"");
+  const std::uint16_t version = header.u16();
   if (version != kCatalogVersion)
     return fail(out, DecodeStatus::BadVersion,
                 "format version " + number(version) + ", this build reads version " + number(kCatalogVersion));
-  const std::uint16_t flags = detail::get_u16(h + 6);
-  const std::uint64_t payload = detail::get_u64(h + 8);
-  const std::uint32_t crc = detail::get_u32(h + 16);
+  const std::uint16_t flags = header.u16();
+  const std::uint64_t payload_hi = header.u32();
+  const std::uint64_t payload = payload_hi << 32 | header.u32();
+  const std::uint32_t crc = header.u32();
   if (flags & ~detail::kFlagMultipliers)
     return fail(out, DecodeStatus::InconsistentSizes, "unknown header flags " + number(flags));
 

@@ -1,27 +1,20 @@
-#include "byte_order.hpp"
 #include "catalog_format.hpp"
 #include "gnc/feedback_law/catalog.hpp"
+#include "gnc/wire/bytes.hpp"
+#include "gnc/wire/crc32.hpp"
 
 namespace gnc::feedback_law {
 
 namespace {
 
+// Composite fields on top of the big-endian primitives of gnc::wire::Writer.
 class Writer {
  public:
-  explicit Writer(std::vector<std::uint8_t>& out) : out_(out) {}
-  void u8(std::uint8_t v) { out_.push_back(v); }
-  void u32(std::uint32_t v) {
-    std::uint8_t b[4];
-    detail::put_u32(b, v);
-    out_.insert(out_.end(), b, b + 4);
-  }
-  void i32(int v) { u32(static_cast<std::uint32_t>(v)); }
-  void f64(double v) {
-    std::uint8_t b[8];
-    detail::put_u64(b, detail::bits_of(v));
-    out_.insert(out_.end(), b, b + 8);
-  }
-  void size(std::size_t n) { u32(static_cast<std::uint32_t>(n)); }
+  explicit Writer(std::vector<std::uint8_t>& out) : w_(out), out_(out) {}
+  void u8(std::uint8_t v) { w_.u8(v); }
+  void i32(int v) { w_.i32(v); }
+  void f64(double v) { w_.f64(v); }
+  void size(std::size_t n) { w_.u32(static_cast<std::uint32_t>(n)); }
   void str(const std::string& s) {
     size(s.size());
     out_.insert(out_.end(), s.begin(), s.end());
@@ -42,6 +35,7 @@ class Writer {
   }
 
  private:
+  wire::Writer w_;
   std::vector<std::uint8_t>& out_;
 };
 
@@ -88,8 +82,8 @@ void write_data(Writer& w, const sensitivity::SensitivityData& d, bool multiplie
 
 std::vector<std::uint8_t> encode(const Catalog& c) {
   const bool multipliers = c.with_multipliers();
-  std::vector<std::uint8_t> out(detail::kHeaderSize, 0);
-  Writer w(out);
+  std::vector<std::uint8_t> payload;
+  Writer w(payload);
   w.str(c.problem);
   w.str(c.metadata);
   write_layout(w, c.layout);
@@ -107,12 +101,18 @@ std::vector<std::uint8_t> encode(const Catalog& c) {
   w.doubles(c.nominal_tau);
   w.mat(c.nominal_u);
   w.mat(c.nominal_x);
-  const std::size_t payload = out.size() - detail::kHeaderSize;
-  detail::put_u32(out.data(), kCatalogMagic);
-  detail::put_u16(out.data() + 4, kCatalogVersion);
-  detail::put_u16(out.data() + 6, multipliers ? detail::kFlagMultipliers : 0);
-  detail::put_u64(out.data() + 8, payload);
-  detail::put_u32(out.data() + 16, crc32(out.data() + detail::kHeaderSize, payload));
+
+  std::vector<std::uint8_t> out;
+  out.reserve(detail::kHeaderSize + payload.size());
+  wire::Writer h(out);
+  h.u32(kCatalogMagic);
+  h.u16(kCatalogVersion);
+  h.u16(multipliers ? detail::kFlagMultipliers : 0);
+  const std::uint64_t n = payload.size();
+  h.u32(static_cast<std::uint32_t>(n >> 32));
+  h.u32(static_cast<std::uint32_t>(n));
+  h.u32(wire::crc32(payload.data(), payload.size()));
+  out.insert(out.end(), payload.begin(), payload.end());
   return out;
 }
 

@@ -58,8 +58,8 @@ struct Catalog {
 // naming the offending field (and reference index).
 std::string validate(const Catalog& catalog);
 
-// Big-endian bytes: header (magic, version, flags, payload size, CRC-32 of the payload) and
-// payload. The catalog should be valid (validate); decode refuses an inconsistent one.
+// Big-endian bytes: header (magic, version, flags, payload size, CRC-32 of the payload,
+// gnc::wire::crc32) and payload. The catalog should be valid (validate); decode refuses an inconsistent one.
 std::vector<std::uint8_t> encode(const Catalog& catalog);
 
 enum class DecodeStatus {
@@ -88,9 +88,5 @@ DecodeResult decode(const std::uint8_t* data, std::size_t size, Catalog& out);
 // reading; the checksum is verified at the end (on failure `out` is left empty).
 using ReadFn = std::size_t (*)(void* context, std::uint8_t* buffer, std::size_t n);
 DecodeResult decode_stream(ReadFn read, void* context, Catalog& out);
-
-// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, initial and final xor 0xFFFFFFFF);
-// `crc` continues a previous call (start with 0).
-std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0);
 
 }  // namespace gnc::feedback_law
