@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gnc/bridge/leon2_benchmark.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
 #include "gnc/nodes/run_log.hpp"
@@ -211,4 +212,20 @@ TEST(Launch, MissingImageSaysHowToBuildIt) {
   EXPECT_EQ(launch::launch(o, so, se), 2);
   EXPECT_NE(se.str().find("LEON2 guest image missing: /nonexistent/leon2/gnc_guest_bare.elf"), std::string::npos) << se.str();
   EXPECT_NE(se.str().find("--target gnc_leon2_guest"), std::string::npos) << se.str();
+}
+
+// gnc bench leon2: the drag-tracking step is counted on the guest; the cycle model gives at least
+// one cycle per instruction (loads, FP operations cost more) at 80 MHz.
+TEST(UserMode, BenchCountsTheDragTrackingStep) {
+  if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
+  if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
+  const bridge::Leon2Benchmark b = bridge::benchmark_leon2(kRoot + "/scenarios/mpl_nominal.yaml", "", 5);
+  const bridge::Leon2BenchRow& step = b.rows.back();
+  EXPECT_GT(step.instructions, 1000.0);
+  EXPECT_LT(step.instructions, 1e6);
+  EXPECT_GT(step.leon2_ms, step.instructions / 80e3);
+  EXPECT_LT(step.leon2_ms, 10.0 * step.instructions / 80e3);
+  EXPECT_GT(step.host_us, 0.0);
+  EXPECT_EQ(b.rows.size(), 7u);
+  EXPECT_EQ(b.rows[5].thesis_leon2_ms, 989.0);
 }

@@ -167,10 +167,10 @@ std::string to_text(const Leon2Benchmark& b) {
   };
   o << "LEON2 timing (Table 6.6 layout); estimated time = instruction classes x cycles of "
        "scripts/leon2/cycle-model.txt at 80 MHz (docs/leon2.md)\n";
-  o << std::left << std::setw(40) << "computation" << std::right << std::setw(12) << "host us" << std::setw(14)
+  o << std::left << std::setw(54) << "computation" << std::right << std::setw(12) << "host us" << std::setw(14)
     << "instructions" << std::setw(14) << "LEON2 ms est" << std::setw(16) << "thesis LEON2 ms" << "  note\n";
   for (const Leon2BenchRow& r : b.rows)
-    o << std::left << std::setw(40) << r.computation << std::right << std::setw(12) << num(r.host_us, 2) << std::setw(14)
+    o << std::left << std::setw(54) << r.computation << std::right << std::setw(12) << num(r.host_us, 2) << std::setw(14)
       << num(r.instructions, 0) << std::setw(14) << num(r.leon2_ms, 3) << std::setw(16) << num(r.thesis_leon2_ms, 0)
       << "  " << r.note << "\n";
   o << "guest: " << b.guest << "\n";
