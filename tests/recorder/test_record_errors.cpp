@@ -4,6 +4,7 @@
 // limit, SIGXFSZ ignored, as in tests/mcap): the recorder ends without waiting for a signal.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -68,6 +69,7 @@ TEST(GncRecordErrors, DiskFillingDuringTheRunEndsTheRecorder) {
   dds::DdsConfig cfg;
   cfg.domain_id = lease.domain_id();
   cfg.timeout_s = 2.0;
+  int code = -3;
   {
     dds::DdsBus pub(cfg, "test-publisher");
     pub.advertise(msg::Topic::NavEstimate);
@@ -75,17 +77,22 @@ TEST(GncRecordErrors, DiskFillingDuringTheRunEndsTheRecorder) {
     while (pub.matched_readers(msg::Topic::NavEstimate) < 1 && std::chrono::steady_clock::now() < end)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     ASSERT_EQ(pub.matched_readers(msg::Topic::NavEstimate), 1) << slurp(dir + "/err.txt");
+    // Batches, each acknowledged, until the recorder has gone (about 7000 samples fill a chunk).
+    int st = 0;
+    bool exited = false;
     try {
-      for (uint32_t k = 0; k < 12000 && pub.matched_readers(msg::Topic::NavEstimate) > 0; ++k) {
+      for (uint32_t k = 0; k < 30000 && !(exited = ::waitpid(pid, &st, WNOHANG) == pid); ++k) {
         msg::NavEstimate n;
         n.tick = k;
         pub.publish(n);
+        if (k % 500 == 499) pub.flush(5.0);
       }
     } catch (const std::exception&) {  // the recorder may be gone with samples unacknowledged
     }
+    code = exited ? (WIFEXITED(st) ? WEXITSTATUS(st) : -1) : wait_exit(pid, 30.0);
   }
-  // No signal is sent: the recorder ends by itself.
-  EXPECT_EQ(wait_exit(pid, 30.0), 1) << slurp(dir + "/err.txt");
+  // No signal was sent: the recorder ended by itself.
+  EXPECT_EQ(code, 1) << slurp(dir + "/err.txt");
   const std::string err = slurp(dir + "/err.txt");
   EXPECT_NE(err.find(file + ".tmp: write failed: File too large"), std::string::npos) << err;
   fs::remove_all(dir);

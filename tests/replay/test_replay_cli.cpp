@@ -3,6 +3,7 @@
 // rate respected), lockstep replay into a live gnc-navigation process, and truncated or corrupt
 // files rejected with a clear message before anything is published.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <filesystem>
@@ -95,10 +96,8 @@ TEST_F(ReplayCli, TimedReplayDeliversEverySampleAtTheRate) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (std::chrono::steady_clock::now() < end) {
       bus.poll(0.01);
-      if (code == -3) {
-        const int c = gnc_test::wait_exit(pid, 0.0);
-        if (c != -2) code = c;
-      }
+      int st = 0;
+      if (code == -3 && ::waitpid(pid, &st, WNOHANG) == pid) code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
       if (code != -3 && got[gnc::msg::Topic::Tick] == counts_->at(gnc::msg::Topic::Tick) &&
           got[gnc::msg::Topic::BankCommand] == counts_->at(gnc::msg::Topic::BankCommand))
         break;
