@@ -62,7 +62,7 @@ add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp pipe_child.c
 target_compile_definitions(gnc_leon2_qemu_tests PRIVATE EIGEN_DONT_VECTORIZE
   ${LEON2_PATH_DEFS})
 target_include_directories(gnc_leon2_qemu_tests PRIVATE ${LEON2_SCRIPTS}/plugin)
-target_link_libraries(gnc_leon2_qemu_tests PRIVATE Eigen3::Eigen GTest::gtest_main)
+target_link_libraries(gnc_leon2_qemu_tests PRIVATE gnc_wire Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images)
 
 # Performance of the two guest-host links (run by hand after the leon2_images test).
@@ -70,7 +70,7 @@ find_package(benchmark REQUIRED)
 add_executable(gnc_bench_leon2_link bench_link.cpp demo_workload.cpp pipe_child.cpp link_env.cpp)
 target_compile_definitions(gnc_bench_leon2_link PRIVATE EIGEN_DONT_VECTORIZE
   ${LEON2_PATH_DEFS})
-target_link_libraries(gnc_bench_leon2_link PRIVATE Eigen3::Eigen benchmark::benchmark_main)
+target_link_libraries(gnc_bench_leon2_link PRIVATE gnc_wire Eigen3::Eigen benchmark::benchmark_main)
 
 # The guidance guest (scripts/leon2/build-guest.sh into BUILD/leon2, the folder gnc launch
 # looks in) and the bridge tests: a host build of the guest (no QEMU), then user mode and bare

@@ -10,11 +10,12 @@ B=$here/../../scripts/leon2/build.sh
 OUT=${1:?usage: build-images.sh OUTDIR}
 O=$OUT/obj
 mkdir -p "$OUT"
-"$B" --objects "$O" -isystem /usr/include/eigen3 -I"$here" \
+W=$here/../../libs/wire
+"$B" --objects "$O" -isystem /usr/include/eigen3 -I"$here" -I"$W/include" \
   "$here/demo_main.cpp" "$here/demo_workload.cpp" "$here/pipe_server.cpp" \
-  "$here/count_probe_main.cpp" "$here/count_probe.S"
+  "$here/count_probe_main.cpp" "$here/count_probe.S" "$W/src/frame.cpp" "$W/src/crc32.cpp"
 "$B" --user -o "$OUT/demo_user.elf" "$O/demo_main.o" "$O/demo_workload.o"
 "$B" --bare -o "$OUT/demo_bare.elf" "$O/demo_main.o" "$O/demo_workload.o"
-"$B" --user -o "$OUT/pipe_server.elf" "$O/pipe_server.o" "$O/demo_workload.o"
-"$B" --bare -o "$OUT/pipe_server_bare.elf" "$O/pipe_server.o" "$O/demo_workload.o"
+"$B" --user -o "$OUT/pipe_server.elf" "$O/pipe_server.o" "$O/demo_workload.o" "$O/frame.o" "$O/crc32.o"
+"$B" --bare -o "$OUT/pipe_server_bare.elf" "$O/pipe_server.o" "$O/demo_workload.o" "$O/frame.o" "$O/crc32.o"
 "$B" --user -o "$OUT/count_probe.elf" "$O/count_probe_main.o" "$O/count_probe.o"

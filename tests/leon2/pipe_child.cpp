@@ -102,23 +102,20 @@ bool read_exact(int fd, std::uint8_t *p, std::size_t n) {
 }
 
 bool send_request(int fd, std::uint32_t seq, const leon2demo::Osc &s0, std::uint32_t steps) {
-  std::uint8_t req[leon2frame::kHeader + leon2frame::kRequestLen];
-  leon2frame::put_header(req, leon2frame::kRequestLen);
-  leon2frame::put_u32(req + 4, seq);
-  leon2frame::put_f64(req + 8, s0.x);
-  leon2frame::put_f64(req + 16, s0.v);
-  leon2frame::put_u32(req + 24, steps);
-  return write(fd, req, sizeof req) == static_cast<ssize_t>(sizeof req);
+  const std::vector<std::uint8_t> f = leon2frame::request_frame({seq, s0.x, s0.v, steps});
+  return write(fd, f.data(), f.size()) == static_cast<ssize_t>(f.size());
 }
 
 bool read_reply(int fd, Reply *r) {
-  std::uint8_t f[leon2frame::kHeader + leon2frame::kReplyLen];
+  // One whole frame: header, payload and CRC, then the wire decoder checks it.
+  std::uint8_t f[gnc::wire::kOverheadBytes + leon2frame::kReplyLen];
   if (!read_exact(fd, f, sizeof f)) return false;
-  if (f[0] != leon2frame::kMagic0 || f[1] != leon2frame::kMagic1 || leon2frame::get_u16(f + 2) != leon2frame::kReplyLen)
-    return false;
-  r->seq = leon2frame::get_u32(f + 4);
-  r->x = leon2frame::get_f64(f + 8);
-  r->v = leon2frame::get_f64(f + 16);
+  gnc::wire::FrameDecoder d;
+  d.push(f, sizeof f);
+  gnc::wire::Frame frame;
+  leon2frame::Reply rep;
+  if (!d.next(frame) || !leon2frame::decode(frame, &rep)) return false;
+  *r = {rep.seq, rep.x, rep.v};
   return true;
 }
 
