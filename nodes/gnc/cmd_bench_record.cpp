@@ -45,6 +45,7 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
         return;
       }
     }
+    if (!o->keep.empty()) std::filesystem::create_directories(o->keep, ec);
     o->test.out_dir = o->keep.empty() ? tmp : o->keep;
     o->test.keep = !o->keep.empty();
     std::vector<gnc::replay::LoadTestResult> results;

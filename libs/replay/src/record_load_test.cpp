@@ -99,6 +99,7 @@ LoadTestResult run_load_test(const LoadTestOptions& o) {
         r.payload_bytes += sample_bytes;
       }
     }
+    r.write_s = std::chrono::duration<double>(Clock::now() - start).count();
     if (!writers.flush(o.timeout_s)) throw std::runtime_error("load test: samples not acknowledged within the timeout");
     r.publish_s = std::chrono::duration<double>(Clock::now() - start).count();
     ::kill(recorder.pid(), SIGINT);
@@ -128,17 +129,18 @@ std::string load_test_text(const LoadTestOptions& o, const std::vector<LoadTestR
   std::ostringstream s;
   s << "recorder load test: " << o.topics << " topics x " << (o.rate_hz > 0 ? std::to_string(o.rate_hz) + " Hz" : "max rate")
     << " x " << o.duration_s << " s over DDS (loopback), recorded by `gnc record` in another process\n";
-  s << "codec  published  recorded   reliability  samples/s    MB/s     file MB\n";
+  s << "codec  published  recorded   reliability  samples/s    MB/s     file MB  writes/s (offered)\n";
   for (const LoadTestResult& r : results) {
     char line[200];
-    std::snprintf(line, sizeof line, "%-6s %-10llu %-10llu %-12.6f %-12.0f %-8.3f %.3f%s\n", codec(r.compression),
+    std::snprintf(line, sizeof line, "%-6s %-10llu %-10llu %-12.6f %-12.0f %-8.3f %-8.3f %.0f%s\n", codec(r.compression),
                   static_cast<unsigned long long>(r.total_published()), static_cast<unsigned long long>(r.total_recorded()),
                   100.0 * r.reliability(), r.samples_per_s(), r.mb_per_s(), r.file_bytes / 1e6,
+                  r.write_s > 0 ? r.total_published() / r.write_s : 0.0,
                   r.complete() ? "" : "   INCOMPLETE");
     s << line;
   }
   s << "(reliability in %: recorded / published, every topic compared; samples/s and MB/s: recorded samples and their "
-       "CDR bytes per second of publishing, first write to last acknowledgement)\n";
+       "CDR bytes per second of publishing, first write to last acknowledgement; writes/s: what the publisher achieved against the offered rate)\n";
   return s.str();
 }
 

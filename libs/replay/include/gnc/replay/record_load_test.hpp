@@ -27,6 +27,7 @@ struct LoadTestResult {
   mcap::Compression compression = mcap::Compression::Zstd;
   std::vector<std::uint64_t> published, recorded;  // per topic
   std::uint64_t payload_bytes = 0;  // serialised bytes of every published sample
+  double write_s = 0.0;             // first write to last write
   double publish_s = 0.0;           // first write to last acknowledgement
   std::uint64_t file_bytes = 0;
   std::string file;
