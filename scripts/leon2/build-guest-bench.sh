@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Builds the LEON2 bench guest of the online feedback law (user mode, pure V8):
+#   OUTDIR/gnc_bench_guest_user.elf  (scripts/leon2/guest_bench/main.cpp; gnc bench leon2 CATALOG)
+# Sources: the guest and the portable libraries it needs (msg, models, guidance, wire,
+# sensitivity, entry, feedback_law; the header-only rocket car), compiled directly; host-only
+# sources of those folders (HOST_ONLY) are left out.
+# Usage: scripts/leon2/build-guest-bench.sh OUTDIR. Skipped when the image is newer than every source.
+set -euo pipefail
+source "$(dirname "$0")/common.sh"
+OUT=${1:?usage: build-guest-bench.sh OUTDIR}
+R=$LEON2_ROOT
+LIBS=(msg models guidance wire sensitivity entry feedback_law)
+HOST_ONLY='/(csv_loaders|catalog_file)\.cpp$'  # file I/O with exceptions (gnc_models_io, gnc_catalog_file)
+lib_sources() { find "$R/libs/$1/src" -name '*.cpp' | grep -Ev "$HOST_ONLY" | sort; }
+mkdir -p "$OUT"
+exec 9>"$OUT/.build-bench.lock"
+flock 9
+srcs=("$LEON2_DIR/guest_bench/main.cpp")
+incs=(-isystem /usr/include/eigen3 -I"$R/libs/rocket_car/include")
+dirs=("$R/libs/rocket_car/include")
+for l in "${LIBS[@]}"; do
+  incs+=(-I"$R/libs/$l/include")
+  dirs+=("$R/libs/$l")
+  while IFS= read -r f; do srcs+=("$f"); done < <(lib_sources "$l")
+done
+IMG=$OUT/gnc_bench_guest_user.elf
+newest=$(find "${srcs[@]}" "${dirs[@]}" "$LEON2_DIR/rt" "$LEON2_DIR"/*.sh -type f -printf '%T@\n' | sort -n | tail -1)
+if [[ -f "$IMG" ]] && [[ $(stat -c %Y "$IMG") -ge ${newest%.*} ]]; then
+  echo "build-guest-bench: up to date: $IMG"
+  exit 0
+fi
+OBJ=$OUT/obj-bench
+rm -rf "$OBJ"
+objs=()
+compile() { # dir sources...
+  local d=$1; shift
+  "$LEON2_DIR/build.sh" --objects "$OBJ/$d" "${incs[@]}" "$@" >/dev/null
+  for f in "$@"; do objs+=("$OBJ/$d/$(basename "${f%.*}").o"); done
+}
+compile guest "$LEON2_DIR/guest_bench/main.cpp"
+for l in "${LIBS[@]}"; do
+  mapfile -t ls < <(lib_sources "$l")
+  compile "$l" "${ls[@]}"
+done
+"$LEON2_DIR/build.sh" --user -o "$IMG" "${objs[@]}"
