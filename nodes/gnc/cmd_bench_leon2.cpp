@@ -1,4 +1,4 @@
-// gnc bench leon2 [CATALOG] [--scenario FILE] [--calls N]: Table 6.6-style LEON2 figures
+// gnc bench leon2 [CATALOG] [--scenario FILE] [--calls N] [--samples N]: Table 6.6-style LEON2 figures
 // (gnc/bridge/leon2_benchmark.hpp). Needs qemu-sparc and the guest images (gnc_leon2_guest).
 #include <CLI/CLI.hpp>
 
@@ -14,15 +14,17 @@ gnc::cli::Registrar reg{"bench leon2", [](CLI::App& app, int& rc) {
     std::string catalog;
     std::string scenario = "scenarios/mpl_nominal.yaml";
     int calls = 50;
+    int samples = 5;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* l = bench->add_subcommand("leon2", "Guidance computations on the LEON2 guest: instructions and estimated 80 MHz time");
   l->add_option("catalog", o->catalog, "Sensitivity catalog (gnc prepare) for the online-update rows");
   l->add_option("--scenario", o->scenario, "Scenario whose tracker and reference are measured");
   l->add_option("--calls", o->calls, "Drag-tracking steps measured")->check(CLI::Range(1, 10000));
+  l->add_option("--samples", o->samples, "Theta updates measured (with a catalog)")->check(CLI::Range(1, 1000));
   l->callback([o, &rc] {
     try {
-      std::cout << gnc::bridge::to_text(gnc::bridge::benchmark_leon2(o->scenario, o->catalog, o->calls));
+      std::cout << gnc::bridge::to_text(gnc::bridge::benchmark_leon2(o->scenario, o->catalog, o->calls, o->samples));
       rc = 0;
     } catch (const std::exception& e) {
       std::cerr << "bench leon2: " << e.what() << "\n";

@@ -18,31 +18,14 @@
 #include "gnc/nodes/guidance_model_factory.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "leon2_theta_rows.hpp"
+#include "leon2_tools.hpp"
 
 namespace gnc::bridge {
 
 namespace {
 
-const std::string kScripts = GNC_LEON2_SCRIPTS;
-
-std::string run_capture(const std::string& cmd) {
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run: " + cmd);
-  std::string out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  if (::pclose(p) != 0) throw std::runtime_error("failed: " + cmd + "\n" + out);
-  return out;
-}
-
-std::string symbol(const std::string& image, const std::string& name) {
-  std::istringstream in(run_capture("sparc64-linux-gnu-nm " + image));
-  std::string addr, type, sym;
-  while (in >> addr >> type >> sym)
-    if (sym == name) return addr;
-  throw std::runtime_error(image + " has no symbol " + name);
-}
+using detail::run_capture;
 
 // Navigation states along the reference (3 % more drag than the reference: the law acts).
 std::vector<msg::NavEstimate> states_along(const msg::ReferenceTrajectory& r, int n, double engage_drag) {
@@ -75,15 +58,7 @@ struct GuestCounts {
 
 // Mean of the last n intervals of the plugin's file, through the cycle model (cycles.sh).
 GuestCounts last_intervals(const std::string& counts_file, int n) {
-  std::istringstream in(run_capture(kScripts + "/cycles.sh " + counts_file));
-  std::vector<std::pair<double, double>> calls;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream l(line);
-    std::string w, idx, k1, k2, k3;
-    double ins = 0, cyc = 0, us = 0;
-    if (l >> w >> idx >> k1 >> ins >> k2 >> cyc >> k3 >> us && w == "call") calls.emplace_back(ins, us);
-  }
+  const std::vector<std::pair<double, double>> calls = detail::counted_intervals(counts_file);
   if (static_cast<int>(calls.size()) < n)
     throw std::runtime_error(counts_file + ": " + std::to_string(calls.size()) + " intervals, expected at least " +
                              std::to_string(n));
@@ -97,7 +72,7 @@ GuestCounts last_intervals(const std::string& counts_file, int n) {
 
 }  // namespace
 
-Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::string& catalog, int calls) {
+Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::string& catalog, int calls, int theta_samples) {
   const scenario::Scenario s = nodes::load_run_scenario(scenario_path);
   const wire::TrackerSetup setup = make_tracker_setup(s);
   msg::ReferenceTrajectory ref = nodes::design_fixed_reference(s, setup.config).reference;
@@ -124,11 +99,8 @@ Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::stri
   // Guest: user mode with the instruction-counting plugin; one interval per StepRequest.
   GuestCommand c = guest_command(GuestMode::User);
   check_guest(c);
-  const std::string so = run_capture(kScripts + "/build-plugin.sh");
-  const std::string plugin = so.substr(0, so.find_last_not_of("\n") + 1);
   const std::string counts = (std::filesystem::temp_directory_path() / ("gnc_bench_leon2_" + std::to_string(::getpid()) + ".txt")).string();
-  c.extra = {"-plugin", plugin + ",begin=" + symbol(c.image, "leon2_mark_begin") + ",end=" + symbol(c.image, "leon2_mark_end") +
-                            ",out=" + counts};
+  c.extra = {"-plugin", detail::icount_plugin_arg(c.image, counts)};
   {
     GuestSession g(start_guest(c), 30.0);
     g.handshake(setup);
@@ -145,15 +117,20 @@ Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::stri
   step.instructions = gc.instructions;
   step.leon2_ms = gc.time_us / 1000.0;
   step.note = "mpl reference, drag +3 %, " + std::to_string(calls) + " calls";
-  const std::string why = catalog.empty() ? "no catalog given" : "catalog " + catalog + " given";
-  const std::string missing = "not measured: the guest does not run the online update yet (" + why + ")";
-  b.rows = {{"Nearest parameter search", -1, -1, -1, 6.0, missing},
-            {"Sensitivity interpolation", -1, -1, -1, 350.0, missing},
-            {"p-step (5.13b)", -1, -1, -1, 3.0, missing},
-            {"q-step (5.15)", -1, -1, -1, 9.0, missing},
-            {"G(z,p)", -1, -1, -1, 33.0, missing},
-            {"Whole update, 15 corrector iterations", -1, -1, -1, 989.0, missing},
-            step};
+  if (catalog.empty()) {
+    const std::string missing = "not measured: no catalog given (gnc bench leon2 CATALOG)";
+    b.rows = {{"Nearest parameter search", -1, -1, -1, 6.0, missing},
+              {"Sensitivity interpolation", -1, -1, -1, 350.0, missing},
+              {"p-step (5.13b)", -1, -1, -1, 3.0, missing},
+              {"q-step (5.15), 15 iterations", -1, -1, -1, 9.0, missing},
+              {"G(z,p), 16 evaluations", -1, -1, -1, 33.0, missing},
+              {"Whole update, 15 corrector iterations", -1, -1, -1, 989.0, missing}};
+  } else {
+    const detail::ThetaRows t = detail::theta_rows(scenario_path, catalog, theta_samples);
+    b.rows = t.rows;
+    b.guest += "\n" + t.summary;
+  }
+  b.rows.push_back(step);
   return b;
 }
 

@@ -4,7 +4,8 @@
 // scripts/leon2/cycle-model.txt), beside the thesis's LEON2 column.
 // Measured: one drag-tracking step (the guest's whole handling of a StepRequest frame: decode,
 // reference selection, DragTracker::step, reply encode) on the mpl_nominal reference with a 3 %
-// drag offset. The online-update rows are listed with the reason they are not measured yet.
+// drag offset; with a catalog, one Theta update with 15 corrector iterations (tolerance 0,
+// contraction/defect criteria off) and its parts, on the guest (theta_on_guest.hpp).
 #pragma once
 
 #include <string>
@@ -27,8 +28,10 @@ struct Leon2Benchmark {
   int calls = 0;
 };
 
-// scenario: the scenario whose tracker and reference are measured; calls: steps measured.
-Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::string& catalog, int calls);
+// scenario: the scenario whose tracker, reference (and entry problem) are measured; calls: steps
+// measured; theta_samples: Theta updates measured (catalog given).
+Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::string& catalog, int calls,
+                               int theta_samples = 5);
 std::string to_text(const Leon2Benchmark& b);
 
 }  // namespace gnc::bridge

@@ -1,0 +1,86 @@
+#include "leon2_theta_rows.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "gnc/bridge/theta_on_guest.hpp"
+#include "gnc/bridge/tracker_setup.hpp"
+#include "gnc/feedback_analysis/problem_registry.hpp"
+#include "gnc/feedback_law/catalog_file.hpp"
+#include "gnc/feedback_law/host_clock.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+
+namespace gnc::bridge::detail {
+
+namespace {
+
+feedback_law::ThetaOptions fixed_work(int iterations) {  // as gnc bench guidance
+  feedback_law::ThetaOptions o;
+  o.realtime.tolerance = 0.0;
+  o.realtime.check_contraction = false;
+  o.realtime.check_defects = false;
+  o.realtime.max_iterations = iterations + 1;
+  return o;
+}
+
+void add(feedback_law::ThetaTimings& a, const feedback_law::ThetaTimings& b, double w) {
+  a.nearest_search += w * b.nearest_search;
+  a.interpolation += w * b.interpolation;
+  a.p_step += w * b.p_step;
+  a.q_step += w * b.q_step;
+  a.constraints += w * b.constraints;
+  a.total += w * b.total;
+}
+
+}  // namespace
+
+ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalog_path, int samples) {
+  const int iterations = 15;
+  const feedback_law::Catalog c = feedback_law::read_catalog_file(catalog_path);
+  ThetaGuestInput in;
+  in.catalog_path = catalog_path;
+  in.corrector_iterations = iterations;
+  in.samples = theta_samples(c, samples);
+  if (c.problem.rfind("mars_entry/time/", 0) == 0) {
+    const scenario::Scenario s = nodes::load_run_scenario(scenario_path);
+    in.setup = wire::encode(make_tracker_setup(s));
+    in.target_velocity = s.target.velocity_mps;  // nodes::make_entry_problem
+  }
+  const std::unique_ptr<sensitivity::ConstraintFunction> g = feedback_analysis::constraints_for(c, {scenario_path});
+  feedback_law::Theta theta(c, *g, fixed_work(iterations));
+
+  const ThetaGuestRun run = run_theta_on_guest(in, true);
+  // Host: thread CPU time, mean over the samples (3 passes).
+  feedback_law::ThetaTimings host, ins, us;
+  const int passes = 3;
+  for (int k = 0; k < passes; ++k)
+    for (const Eigen::VectorXd& p : in.samples) add(host, theta.update(p, feedback_law::thread_cpu_clock()).timings, 1e6 / (passes * samples));
+  double max_rel = 0.0, whole_ins = 0.0, whole_us = 0.0;
+  for (std::size_t k = 0; k < in.samples.size(); ++k) {
+    const Eigen::VectorXd& z = theta.update(in.samples[k]).z();
+    max_rel = std::max(max_rel, (run.z[k] - z).cwiseAbs().maxCoeff() / std::max(1.0, z.cwiseAbs().maxCoeff()));
+    add(ins, replay_parts(theta, in.samples[k], run.instructions[k]), 1.0 / samples);
+    add(us, replay_parts(theta, in.samples[k], run.time_us[k]), 1.0 / samples);
+    for (std::size_t i = 0; i < run.instructions[k].size(); ++i) {  // the whole call, marker to marker
+      whole_ins += run.instructions[k][i] / samples;
+      whole_us += run.time_us[k][i] / samples;
+    }
+  }
+  const std::string note = "mean of " + std::to_string(samples) + " samples";
+  ThetaRows t;
+  t.rows = {{"Nearest parameter search", host.nearest_search, ins.nearest_search, us.nearest_search / 1e3, 6.0, note},
+            {"Sensitivity interpolation", host.interpolation, ins.interpolation, us.interpolation / 1e3, 350.0, note},
+            {"p-step (5.13b)", host.p_step, ins.p_step, us.p_step / 1e3, 3.0, note},
+            {"q-step (5.15), 15 iterations", host.q_step, ins.q_step, us.q_step / 1e3, 9.0, note},
+            {"G(z,p), 16 evaluations", host.constraints, ins.constraints, us.constraints / 1e3, 33.0, note},
+            {"Whole update, 15 corrector iterations", host.total, whole_ins, whole_us / 1e3, 989.0, note}};
+  std::ostringstream s;
+  s << "catalog " << catalog_path << ": " << run.catalog_bytes << " bytes, " << c.references.size() << " references, "
+    << (c.references.front().data.mu0.size() ? "with" : "without") << " multipliers; guest heap " << run.heap_decoded
+    << " bytes after decoding, " << run.heap_end << " at the end; guest z vs host: max relative difference " << max_rel;
+  t.summary = s.str();
+  return t;
+}
+
+}  // namespace gnc::bridge::detail
