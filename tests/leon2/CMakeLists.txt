@@ -89,3 +89,12 @@ target_link_libraries(gnc_leon2_bridge_tests PRIVATE gnc_launch nlohmann_json::n
 add_dependencies(gnc_leon2_bridge_tests gnc_guest_native gnc-bridge gnc-environment gnc-navigation
   gnc-trajectory-update)
 gtest_discover_tests(gnc_leon2_bridge_tests PROPERTIES FIXTURES_REQUIRED leon2_guest TIMEOUT 300)
+
+# The online feedback law on the guest (bench guest image, scripts/leon2/build-guest-bench.sh)
+# against the host, on the rocket-car catalog.
+add_test(NAME leon2_bench_guest COMMAND ${LEON2_SCRIPTS}/build-guest-bench.sh ${CMAKE_BINARY_DIR}/leon2)
+set_tests_properties(leon2_bench_guest PROPERTIES FIXTURES_SETUP leon2_bench_guest FIXTURES_REQUIRED leon2_newlib
+  TIMEOUT 900 ENVIRONMENT "${LEON2_ENV}")
+add_executable(gnc_leon2_theta_tests theta_guest_test.cpp)
+target_link_libraries(gnc_leon2_theta_tests PRIVATE gnc_bridge gnc_feedback_analysis gnc_catalog_file GTest::gtest_main)
+gtest_discover_tests(gnc_leon2_theta_tests PROPERTIES FIXTURES_REQUIRED leon2_bench_guest TIMEOUT 120)
