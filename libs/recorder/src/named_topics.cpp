@@ -169,6 +169,11 @@ bool NamedTopicEndpoints::take(std::pair<std::size_t, msg::Message>& out, double
   return true;
 }
 
+std::size_t NamedTopicEndpoints::pending() const {
+  std::lock_guard<std::mutex> lk(mutex_);
+  return queue_.size();
+}
+
 int NamedTopicEndpoints::matched(std::size_t i) const { return endpoints_.at(i)->matched; }
 
 bool NamedTopicEndpoints::flush(double timeout_s) {

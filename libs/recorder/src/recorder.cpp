@@ -50,6 +50,12 @@ void Recorder::loop() {
            std::chrono::steady_clock::now() - last < std::chrono::duration<double>(o_.quiet_s)) {
       if (drain(0.01)) last = std::chrono::steady_clock::now();
     }
+    // What had arrived by then is written too (a backlog of a slow disk); later arrivals are not.
+    for (std::size_t n = bus_->pending(); n > 0 && bus_->poll(0.0); --n) {
+    }
+    std::pair<std::size_t, msg::Message> s;
+    for (std::size_t n = extra_ ? extra_->pending() : 0; n > 0 && extra_->take(s, 0.0); --n)
+      sink_.write_named(s.first, s.second, now_ns());
   } catch (...) {
     error_ = std::current_exception();
     failed_ = true;

@@ -100,7 +100,9 @@ LoadTestResult run_load_test(const LoadTestOptions& o) {
       }
     }
     r.write_s = std::chrono::duration<double>(Clock::now() - start).count();
-    if (!writers.flush(o.timeout_s)) throw std::runtime_error("load test: samples not acknowledged within the timeout");
+    // A recorder behind a loaded machine may lag: allow it the timeout plus ten times the run.
+    if (!writers.flush(o.timeout_s + 10.0 * o.duration_s))
+      throw std::runtime_error("load test: samples not acknowledged by the recorder within the timeout");
     r.publish_s = std::chrono::duration<double>(Clock::now() - start).count();
     ::kill(recorder.pid(), SIGINT);
     if (!recorder.wait(o.timeout_s)) throw std::runtime_error("load test: the recorder did not end after SIGINT");

@@ -48,6 +48,7 @@ class NamedTopicEndpoints {
   // Readers: the oldest received sample (topic index, value); false when none arrives within
   // timeout_s.
   bool take(std::pair<std::size_t, msg::Message>& out, double timeout_s);
+  std::size_t pending() const;       // readers: samples received, not yet taken
   int matched(std::size_t i) const;  // remote readers (writers) or writers (readers) matched
   bool flush(double timeout_s);      // writers: every sample acknowledged
   const std::vector<NamedTopic>& topics() const { return topics_; }

@@ -10,7 +10,8 @@
 //
 // stop() ends once no sample arrived for `quiet_s` (at most `drain_limit_s` after the call, so
 // that a publisher that never pauses cannot hold it), so samples still in flight when it is
-// called (acknowledged, not yet taken by the listener) are written too.
+// called (acknowledged, not yet taken by the listener) are written too; so is every sample
+// already queued when that wait ends (a backlog behind a slow disk is not dropped).
 #pragma once
 
 #include <atomic>
