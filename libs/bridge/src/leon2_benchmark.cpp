@@ -122,8 +122,8 @@ Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::stri
     b.rows = {{"Nearest parameter search", -1, -1, -1, 6.0, missing},
               {"Sensitivity interpolation", -1, -1, -1, 350.0, missing},
               {"p-step (5.13b)", -1, -1, -1, 3.0, missing},
-              {"q-step (5.15), 15 iterations", -1, -1, -1, 9.0, missing},
-              {"G(z,p), 16 evaluations", -1, -1, -1, 33.0, missing},
+              {"q-step (5.15), one iteration", -1, -1, -1, 9.0, missing},
+              {"G(z,p), one evaluation", -1, -1, -1, 33.0, missing},
               {"Whole update, 15 corrector iterations", -1, -1, -1, 989.0, missing}};
   } else {
     const detail::ThetaRows t = detail::theta_rows(scenario_path, catalog, theta_samples);

@@ -67,13 +67,23 @@ ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalo
       whole_us += run.time_us[k][i] / samples;
     }
   }
+  // The thesis's rows are per call: 6 + 350 + 3 + 15 x (9 + 33) = 989 ms. Per q-step and per G
+  // evaluation here too (Algorithm 1 evaluates G once per iterate: iterations + 1 times).
+  const double nq = iterations, ng = iterations + 1;
   const std::string note = "mean of " + std::to_string(samples) + " samples";
+  auto per = [&](double total, double n, const char* what) {
+    std::ostringstream o;
+    o << note << "; per " << what << " (x" << n << ": " << total << " ms)";
+    return o.str();
+  };
   ThetaRows t;
   t.rows = {{"Nearest parameter search", host.nearest_search, ins.nearest_search, us.nearest_search / 1e3, 6.0, note},
             {"Sensitivity interpolation", host.interpolation, ins.interpolation, us.interpolation / 1e3, 350.0, note},
             {"p-step (5.13b)", host.p_step, ins.p_step, us.p_step / 1e3, 3.0, note},
-            {"q-step (5.15), 15 iterations", host.q_step, ins.q_step, us.q_step / 1e3, 9.0, note},
-            {"G(z,p), 16 evaluations", host.constraints, ins.constraints, us.constraints / 1e3, 33.0, note},
+            {"q-step (5.15), one iteration", host.q_step / nq, ins.q_step / nq, us.q_step / 1e3 / nq, 9.0,
+             per(us.q_step / 1e3, nq, "iteration")},
+            {"G(z,p), one evaluation", host.constraints / ng, ins.constraints / ng, us.constraints / 1e3 / ng, 33.0,
+             per(us.constraints / 1e3, ng, "evaluation")},
             {"Whole update, 15 corrector iterations", host.total, whole_ins, whole_us / 1e3, 989.0, note}};
   std::ostringstream s;
   s << "catalog " << catalog_path << ": " << run.catalog_bytes << " bytes, " << c.references.size() << " references, "
