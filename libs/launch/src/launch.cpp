@@ -111,6 +111,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     ro.dds.timeout_s = s.transport.timeout_s;
     ro.topics = recorder::select_topics({}, "");
     ro.out_path = record;
+    ro.metadata = {recorder::scenario_metadata(scenario::dump_scenario(s))};  // for gnc replay --drive
     rec.emplace(ro);
     rec->start();
     args.push_back("--recording");
@@ -181,6 +182,7 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
       if (!record.empty()) {
         sink.emplace();
         sink->open(record, recorder::select_topics({}, ""), mcap::Compression::Zstd);
+        sink->add_metadata(recorder::scenario_metadata(scenario::dump_scenario(s)));  // for gnc replay --drive
       }
       const InProcessRun r = run_in_process(s, sink ? &*sink : nullptr);
       if (sink) sink->close();
