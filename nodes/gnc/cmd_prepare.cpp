@@ -14,26 +14,11 @@
 #include "gnc/entry/parameters.hpp"
 #include "gnc/entry_ocp/preparation_report.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
-#include "gnc/models/atmosphere_model.hpp"
-#include "gnc/models/csv_loaders.hpp"
+#include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/scenario/load.hpp"
 #include "registry.hpp"
 
 namespace {
-
-// The on-board model of the scenario, as gnc::nodes::make_guidance_model builds it (nominal
-// atmosphere or the scenario's table, its aero table, the nominal vehicle, non-rotating planet).
-gnc::entry::Model guidance_model(const gnc::scenario::Scenario& s) {
-  using namespace gnc::models;
-  Vehicle v;
-  v.mass = s.vehicle.mass_kg;
-  v.area = s.vehicle.reference_area_m2;
-  v.nose_radius = s.vehicle.nose_radius_m;
-  return make_entry_model(Planet::guidance(), v,
-                          s.atmosphere.table == "builtin" ? make_atmosphere(AtmosphereVariant::Nominal)
-                                                          : load_atmosphere_csv(s.atmosphere.table),
-                          s.aerodynamics.table == "builtin" ? AeroTable::representative() : load_aero_csv(s.aerodynamics.table));
-}
 
 struct PrepareCli {
   std::string scenario, out;
@@ -55,19 +40,9 @@ int run(const PrepareCli& c) {
     return 2;
   }
   try {
-    entry::ProblemConfig cfg;
-    cfg.target_velocity = s.target.velocity_mps;
-    const entry::TimeProblem pb(guidance_model(s), cfg);
-    models::EntryState e;
-    e.h = s.entry.altitude_m;
-    e.lon = s.entry.longitude_deg * models::kDegToRad;
-    e.lat = s.entry.latitude_deg * models::kDegToRad;
-    e.v = s.entry.velocity_mps;
-    e.gamma = s.entry.flight_path_deg * models::kDegToRad;
-    e.chi = s.entry.heading_deg * models::kDegToRad;
-    const entry::TerminalTarget t{s.target.altitude_m, s.target.longitude_deg * models::kDegToRad,
-                                  s.target.latitude_deg * models::kDegToRad};
-    const Eigen::VectorXd p0 = entry::nominal_parameters(e, t);
+    // The problem the trajectory-update node flies (one definition: the catalog always matches).
+    const entry::TimeProblem pb = nodes::make_entry_problem(s);
+    const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
     entry_ocp::Preparation prep = entry_ocp::prepare(pb, p0, o, &std::cerr);
     prep.catalog.metadata = entry_ocp::metadata_json(pb, p0, prep, o);
     const fs::path out(c.out);
