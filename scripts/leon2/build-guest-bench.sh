@@ -32,14 +32,5 @@ fi
 OBJ=$OUT/obj-bench
 rm -rf "$OBJ"
 objs=()
-compile() { # dir sources...
-  local d=$1; shift
-  "$LEON2_DIR/build.sh" --objects "$OBJ/$d" "${incs[@]}" "$@" >/dev/null
-  for f in "$@"; do objs+=("$OBJ/$d/$(basename "${f%.*}").o"); done
-}
-compile guest "$LEON2_DIR/guest_bench/main.cpp"
-for l in "${LIBS[@]}"; do
-  mapfile -t ls < <(lib_sources "$l")
-  compile "$l" "${ls[@]}"
-done
+compile_guest "$OBJ" "$LEON2_DIR/guest_bench/main.cpp" "${LIBS[@]}"
 "$LEON2_DIR/build.sh" --user -o "$IMG" "${objs[@]}"

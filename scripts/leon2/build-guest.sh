@@ -34,16 +34,7 @@ fi
 OBJ=$OUT/obj
 rm -rf "$OBJ"
 objs=()
-compile() { # dir sources...
-  local d=$1; shift
-  "$LEON2_DIR/build.sh" --objects "$OBJ/$d" "${incs[@]}" "$@" >/dev/null
-  for f in "$@"; do objs+=("$OBJ/$d/$(basename "${f%.*}").o"); done
-}
-compile guest "$LEON2_DIR/guest/main.cpp"
-for l in "${LIBS[@]}"; do
-  mapfile -t ls < <(lib_sources "$l")
-  compile "$l" "${ls[@]}"
-done
+compile_guest "$OBJ" "$LEON2_DIR/guest/main.cpp" "${LIBS[@]}"
 "$LEON2_DIR/build.sh" --bare -o "$OUT/gnc_guest_bare.elf" "${objs[@]}"
 "$LEON2_DIR/build.sh" --user -o "$OUT/gnc_guest_user.elf" "${objs[@]}"
 cp "$LEON2_BUILD/rt-bare/rom.bin" "$OUT/rom.bin"

@@ -26,3 +26,22 @@ LEON2_INCS="-nostdinc -isystem $LEON2_DIR/shim -isystem $LEON2_CXXINC -isystem $
 LEON2_CFLAGS="$LEON2_ARCH $LEON2_UNDEF $LEON2_INCS -O2 -fno-asynchronous-unwind-tables -DEIGEN_NO_IO -DEIGEN_DONT_VECTORIZE"
 LEON2_CXXFLAGS="$LEON2_CFLAGS -nostdinc++ -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics"
 LEON2_LIBGCC=$($LEON2_CC -m32 -print-libgcc-file-name 2>/dev/null || true)
+
+# Compiles the guest program MAIN and the sources of the portable folders LIBS into OBJ (one
+# subfolder each) with the caller's include flags `incs` and source lister `lib_sources`;
+# appends the objects to the caller's array `objs` (build-guest.sh, build-guest-bench.sh).
+compile_guest() { # OBJ MAIN LIBS...
+  local obj=$1 main=$2 l
+  shift 2
+  compile_into() { # subfolder sources...
+    local d=$1 f
+    shift
+    "$LEON2_DIR/build.sh" --objects "$obj/$d" "${incs[@]}" "$@" >/dev/null
+    for f in "$@"; do objs+=("$obj/$d/$(basename "${f%.*}").o"); done
+  }
+  compile_into guest "$main"
+  for l in "$@"; do
+    mapfile -t ls < <(lib_sources "$l")
+    compile_into "$l" "${ls[@]}"
+  done
+}
