@@ -4,7 +4,8 @@
 #   OUTDIR/gnc_guest_user.elf  Linux user mode, stdin/stdout link (qemu-sparc: the fast tests)
 #   OUTDIR/rom.bin             the boot ROM of the bare-metal image (scripts/leon2/rt/rom.S)
 # Sources: scripts/leon2/guest/main.cpp and the portable libraries it needs (msg, models,
-# guidance, wire, guidance_guest), compiled directly (independent of other portable folders);
+# guidance, wire, sensitivity, entry, feedback_law, guidance_guest), compiled directly
+# (independent of other portable folders);
 # host-only sources of those folders (HOST_ONLY below) are left out.
 # Usage: scripts/leon2/build-guest.sh OUTDIR   (the CMake target gnc_leon2_guest runs it into
 # BUILD/leon2). Skipped (exit 0) when the images are newer than every source.
@@ -12,8 +13,8 @@ set -euo pipefail
 source "$(dirname "$0")/common.sh"
 OUT=${1:?usage: build-guest.sh OUTDIR}
 R=$LEON2_ROOT
-LIBS=(msg models guidance wire guidance_guest)
-HOST_ONLY='/csv_loaders\.cpp$'  # libs/models: file I/O with exceptions (gnc_models_io)
+LIBS=(msg models guidance wire sensitivity entry feedback_law guidance_guest)
+HOST_ONLY='/(csv_loaders|catalog_file)\.cpp$'  # file I/O with exceptions (gnc_models_io, gnc_catalog_file)
 lib_sources() { find "$R/libs/$1/src" -name '*.cpp' | grep -Ev "$HOST_ONLY" | sort; }
 mkdir -p "$OUT"
 exec 9>"$OUT/.build.lock"
@@ -24,7 +25,7 @@ for l in "${LIBS[@]}"; do
   incs+=(-I"$R/libs/$l/include")
   while IFS= read -r f; do srcs+=("$f"); done < <(lib_sources "$l")
 done
-newest=$(find "${srcs[@]}" "$R"/libs/{msg,models,guidance,wire,guidance_guest}/include "$LEON2_DIR/rt" "$LEON2_DIR"/*.sh \
+newest=$(find "${srcs[@]}" "${LIBS[@]/#/$R/libs/}" "$LEON2_DIR/rt" "$LEON2_DIR"/*.sh \
   -type f -printf '%T@\n' | sort -n | tail -1)
 up_to_date() { [[ -f "$1" ]] && [[ $(stat -c %Y "$1") -ge ${newest%.*} ]]; }
 if up_to_date "$OUT/gnc_guest_bare.elf" && up_to_date "$OUT/gnc_guest_user.elf" && [[ -f "$OUT/rom.bin" ]]; then

@@ -16,6 +16,11 @@ struct Put {
   void f64(double v) { w.f64(v); }
   void b(bool v) { w.u8(v ? 1 : 0); }
   void f64s(const std::vector<double>& v) { w.f64s(v); }
+  void text(const std::string& t) {
+    const std::size_t n = t.size() < 1024 ? t.size() : 1024;  // a verdict, not a log
+    w.u16(static_cast<std::uint16_t>(n));
+    for (std::size_t i = 0; i < n; ++i) w.u8(static_cast<std::uint8_t>(t[i]));
+  }
 };
 struct Get {
   Reader& r;
@@ -25,6 +30,11 @@ struct Get {
   void f64(double& v) { v = r.f64(); }
   void b(bool& v) { v = r.u8() != 0; }
   void f64s(std::vector<double>& v) { r.f64s(v); }
+  void text(std::string& t) {
+    const std::uint16_t n = r.u16();
+    t.clear();
+    for (std::uint16_t i = 0; i < n && r.ok(); ++i) t.push_back(static_cast<char>(r.u8()));
+  }
 };
 
 template <class IO, class N>
@@ -75,6 +85,33 @@ void reference_fields(IO& io, R& r) {
     io.f64s(*a);
 }
 
+// Every field of a ReferenceTrajectory (the UpdateReply: the host publishes it as the
+// trajectory-update node would). The reason is written as u16 length + bytes.
+template <class IO, class R>
+void full_reference_fields(IO& io, R& r) {
+  reference_fields(io, r);
+  std::uint8_t source = static_cast<std::uint8_t>(r.source);
+  io.u8(source);
+  r.source = static_cast<msg::ReferenceSource>(source);
+  for (auto* a : {&r.time_s, &r.longitude_rad, &r.latitude_rad, &r.heading_rad, &r.bank_rad}) io.f64s(*a);
+  io.text(r.reason);
+}
+
+template <class IO, class S>
+void update_setup_fields(IO& io, S& s) {
+  for (auto* d : {&s.target_velocity_mps, &s.target_altitude_m, &s.target_longitude_rad, &s.target_latitude_rad,
+                  &s.nominal_mass_kg})
+    io.f64(*d);
+  io.u32(s.period_ticks);
+  io.u32(s.latency_ticks);
+  std::uint8_t src = static_cast<std::uint8_t>(s.catalog_source);
+  io.u8(src);
+  s.catalog_source = static_cast<CatalogSource>(src);
+  io.u32(s.catalog_address);
+  io.u32(s.catalog_bytes);
+  io.f64s(s.p0);
+}
+
 template <class IO, class G>
 void counts_fields(IO& io, G& g) {
   for (auto* u : {&g.frames, &g.bad_crc, &g.bad_length, &g.malformed, &g.heap_bytes}) io.u32(*u);
@@ -98,6 +135,18 @@ bool get(const std::vector<std::uint8_t>& p, F fields) {
 }
 
 }  // namespace
+
+const char* update_status_text(UpdateStatus s) {
+  switch (s) {
+    case UpdateStatus::Ok: return "ok";
+    case UpdateStatus::Malformed: return "malformed update set-up";
+    case UpdateStatus::NoTracker: return "update set-up before the tracker set-up";
+    case UpdateStatus::BadCatalog: return "catalog rejected";
+    case UpdateStatus::WrongProblem: return "catalog not of the entry problem";
+    case UpdateStatus::BadSetup: return "update set-up rejected";
+  }
+  return "unknown update status";
+}
 
 const char* setup_status_text(SetupStatus s) {
   switch (s) {
@@ -185,6 +234,67 @@ bool decode(const std::vector<std::uint8_t>& p, Fault& m) {
   return true;
 }
 
+std::vector<std::uint8_t> encode(const UpdateSetup& m) {
+  UpdateSetup c = m;
+  return put([&](Put& io) { update_setup_fields(io, c); });
+}
+std::vector<std::uint8_t> encode(const UpdateAck& m) {
+  return put([&](Put& io) {
+    io.u8(static_cast<std::uint8_t>(m.status));
+    io.u32(m.heap_bytes);
+    io.u32(m.references);
+    io.text(m.text);
+  });
+}
+std::vector<std::uint8_t> encode(const UpdateRequest& m) {
+  return put([&](Put& io) {
+    io.u32(m.tick);
+    nav_fields(io, m.nav);
+  });
+}
+std::vector<std::uint8_t> encode(const UpdateReply& m) {
+  msg::ReferenceTrajectory r = m.reference;
+  return put([&](Put& io) {
+    full_reference_fields(io, r);
+    counts_fields(io, m.counts);
+  });
+}
+std::vector<std::uint8_t> encode(const DropReference& m) {
+  return put([&](Put& io) { io.u32(m.seq); });
+}
+
+bool decode(const std::vector<std::uint8_t>& p, UpdateSetup& m) {
+  const bool ok = get(p, [&](Get& io) { update_setup_fields(io, m); });
+  return ok && static_cast<std::uint8_t>(m.catalog_source) <= static_cast<std::uint8_t>(CatalogSource::Memory);
+}
+bool decode(const std::vector<std::uint8_t>& p, UpdateAck& m) {
+  std::uint8_t s = 0;
+  const bool ok = get(p, [&](Get& io) {
+    io.u8(s);
+    io.u32(m.heap_bytes);
+    io.u32(m.references);
+    io.text(m.text);
+  });
+  m.status = static_cast<UpdateStatus>(s);
+  return ok && s <= static_cast<std::uint8_t>(UpdateStatus::BadSetup);
+}
+bool decode(const std::vector<std::uint8_t>& p, UpdateRequest& m) {
+  return get(p, [&](Get& io) {
+    io.u32(m.tick);
+    nav_fields(io, m.nav);
+  });
+}
+bool decode(const std::vector<std::uint8_t>& p, UpdateReply& m) {
+  const bool ok = get(p, [&](Get& io) {
+    full_reference_fields(io, m.reference);
+    counts_fields(io, m.counts);
+  });
+  return ok && static_cast<std::uint8_t>(m.reference.source) <= static_cast<std::uint8_t>(msg::ReferenceSource::Sensitivity);
+}
+bool decode(const std::vector<std::uint8_t>& p, DropReference& m) {
+  return get(p, [&](Get& io) { io.u32(m.seq); });
+}
+
 template <class M>
 std::vector<std::uint8_t> frame_of(MsgType t, const M& m) {
   return encode_frame(static_cast<std::uint8_t>(t), encode(m));
@@ -196,5 +306,10 @@ template std::vector<std::uint8_t> frame_of(MsgType, const msg::ReferenceTraject
 template std::vector<std::uint8_t> frame_of(MsgType, const StepRequest&);
 template std::vector<std::uint8_t> frame_of(MsgType, const StepReply&);
 template std::vector<std::uint8_t> frame_of(MsgType, const Fault&);
+template std::vector<std::uint8_t> frame_of(MsgType, const UpdateSetup&);
+template std::vector<std::uint8_t> frame_of(MsgType, const UpdateAck&);
+template std::vector<std::uint8_t> frame_of(MsgType, const UpdateRequest&);
+template std::vector<std::uint8_t> frame_of(MsgType, const UpdateReply&);
+template std::vector<std::uint8_t> frame_of(MsgType, const DropReference&);
 
 }  // namespace gnc::wire

@@ -8,7 +8,7 @@
 #define NR_WRITE 4
 #define NR_EXIT_GROUP 188
 #ifndef LEON2_USER_HEAP
-#define LEON2_USER_HEAP (32 << 20)
+#define LEON2_USER_HEAP (64 << 20) /* as the bare-metal RAM: the decoded entry catalog with multipliers (29.8 MB) fits */
 #endif
 
 static char heap[LEON2_USER_HEAP] __attribute__((aligned(16)));

@@ -1,0 +1,49 @@
+// The trajectory update of mode `sensitivity` (Section 6.4) as the LEON2 guest computes it:
+// the same steps as the native trajectory-update node's nodes::SensitivityReference, from the
+// same inputs, on portable code only (no scenario: the host sends the problem's parameters,
+// wire::UpdateSetup):
+//  - nominal(): the catalog's nominal optimal trajectory (its reference at tau = 0, solved at
+//    p0), valid, reason "catalog nominal";
+//  - update(nav): p = entry::parameters_from_estimate(nav, target, m0), Theta(p) with the
+//    default options (Algorithm 3), and for a valid result the adapted trajectory
+//    (entry::reference_from_solution, times from nav.time_s on); an invalid result carries
+//    Theta's reason and no samples.
+// source is Sensitivity; seq, computed_tick and valid_from_tick are left to the caller.
+#pragma once
+
+#include "gnc/entry/parameters.hpp"
+#include "gnc/entry/time_problem.hpp"
+#include "gnc/feedback_law/catalog.hpp"
+#include "gnc/feedback_law/theta.hpp"
+#include "gnc/msg/messages.hpp"
+#include "gnc/sensitivity/transcription.hpp"
+
+namespace gnc::guidance_guest {
+
+class OnlineUpdate {
+ public:
+  // catalog must outlive the OnlineUpdate and be one of the entry problem (compatible()).
+  OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
+               const entry::TerminalTarget& target, double nominal_mass_kg);
+  OnlineUpdate(const OnlineUpdate&) = delete;
+  OnlineUpdate& operator=(const OnlineUpdate&) = delete;
+
+  // Empty when the catalog fits the problem (parameter count, layout, at least one
+  // reference); else what does not fit.
+  static const char* compatible(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem);
+
+  msg::ReferenceTrajectory nominal() const;
+  msg::ReferenceTrajectory update(const msg::NavEstimate& nav);
+  const feedback_law::ThetaResult* last() const { return last_; }
+
+ private:
+  const feedback_law::Catalog& catalog_;
+  entry::TimeProblem problem_;
+  entry::TerminalTarget target_;
+  double nominal_mass_kg_;
+  sensitivity::Transcription<entry::TimeProblem> g_;
+  feedback_law::Theta theta_;  // refers to catalog_ and g_
+  const feedback_law::ThetaResult* last_ = nullptr;
+};
+
+}  // namespace gnc::guidance_guest

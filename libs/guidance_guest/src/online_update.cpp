@@ -1,0 +1,47 @@
+#include "gnc/guidance_guest/online_update.hpp"
+
+#include "gnc/entry/reference_output.hpp"
+
+namespace gnc::guidance_guest {
+
+OnlineUpdate::OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
+                           const entry::TerminalTarget& target, double nominal_mass_kg)
+    : catalog_(catalog),
+      problem_(problem),
+      target_(target),
+      nominal_mass_kg_(nominal_mass_kg),
+      g_(problem_, catalog_.layout),
+      theta_(catalog_, g_) {}
+
+const char* OnlineUpdate::compatible(const feedback_law::Catalog& c, const entry::TimeProblem& pb) {
+  if (c.np != entry::kNumParams) return "the catalog does not have the entry problem's 12 parameters";
+  if (c.references.empty()) return "the catalog has no reference";
+  if (c.layout.nx != pb.nx || c.layout.nu != pb.nu || c.layout.nc != pb.nc || c.layout.n_initial != pb.n_initial ||
+      c.layout.n_final != pb.n_final || c.layout.free_duration != pb.free_duration)
+    return "the catalog's layout is not the entry problem's";
+  return "";
+}
+
+msg::ReferenceTrajectory OnlineUpdate::nominal() const {
+  const sensitivity::SensitivityData& d = catalog_.references.front().data;
+  msg::ReferenceTrajectory r = entry::reference_from_solution(problem_, catalog_.layout, d.z0, d.p0, 0.0);
+  r.valid = true;
+  r.source = msg::ReferenceSource::Sensitivity;
+  r.reason = "catalog nominal";
+  return r;
+}
+
+msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
+  const Eigen::VectorXd p = entry::parameters_from_estimate(nav, target_, nominal_mass_kg_);
+  const feedback_law::ThetaResult& t = theta_.update(p);
+  last_ = &t;
+  msg::ReferenceTrajectory r;
+  if (t.valid) r = entry::reference_from_solution(problem_, catalog_.layout, t.z(), p, nav.time_s);
+  r.valid = t.valid;
+  r.source = msg::ReferenceSource::Sensitivity;
+  r.reason = t.reason;
+  r.iterations = t.iterations;
+  return r;
+}
+
+}  // namespace gnc::guidance_guest
