@@ -21,6 +21,7 @@ bool fail(std::string* error, const std::string& what) {
 bool CubicSpline::fit(const std::vector<double>& x, const std::vector<double>& y,
                       Extrapolation extrapolation, std::string* error) {
   x_.clear();
+  inv_step_ = 0.0;
   a_.clear();
   b_.clear();
   c_.clear();
@@ -74,11 +75,24 @@ bool CubicSpline::fit(const std::vector<double>& x, const std::vector<double>& y
     d_[i] = (s[i] + s[i + 1] - 2.0 * del[i]) / (h[i] * h[i]);
   }
   extrapolation_ = extrapolation;
+  const double step = (x[n - 1] - x[0]) / static_cast<double>(n - 1);
+  bool uniform = true;
+  for (std::size_t i = 1; i + 1 < n && uniform; ++i)
+    uniform = std::fabs(x[i] - (x[0] + static_cast<double>(i) * step)) <= 0.25 * step;
+  if (uniform) inv_step_ = 1.0 / step;
   return true;
 }
 
 std::size_t CubicSpline::interval(double x) const {
   const std::size_t n = x_.size();
+  if (inv_step_ > 0.0) {
+    const double t = (x - x_[0]) * inv_step_;
+    std::size_t i = t > 0.0 ? (t < static_cast<double>(n - 2) ? static_cast<std::size_t>(t) : n - 2) : 0;
+    // The guess may be one off by rounding: settle it so that x_i <= x < x_{i+1} (clamped).
+    while (i > 0 && x < x_[i]) --i;
+    while (i + 2 < n && x >= x_[i + 1]) ++i;
+    return i;
+  }
   const auto it = std::upper_bound(x_.begin(), x_.end(), x);
   std::size_t i = it == x_.begin() ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
   return i > n - 2 ? n - 2 : i;

@@ -40,7 +40,10 @@ class CubicSpline {
   Extrapolation extrapolation() const { return extrapolation_; }
 
   // Index i of the interval [x_i, x_{i+1}] holding x (clamped to the first/last interval).
+  // On (nearly) uniform knots the index is computed from x and settled against the knots (the
+  // same result as the binary search of other tables, in O(1)).
   std::size_t interval(double x) const;
+  bool uniform_knots() const { return inv_step_ > 0.0; }
 
   template <class S>
   SplineValue<S> eval(const S& x) const;
@@ -55,6 +58,7 @@ class CubicSpline {
   // On interval i, with t = x - x_i: y = a_i + b_i t + c_i t^2 + d_i t^3.
   std::vector<double> x_, a_, b_, c_, d_;
   Extrapolation extrapolation_ = Extrapolation::Linear;
+  double inv_step_ = 0.0;  // (n - 1) / (x_{n-1} - x_0) when every knot is within h/4 of uniform, else 0
 };
 
 template <class S>
