@@ -12,5 +12,5 @@ gtest_discover_tests(gnc_nodes_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
 # Unit tests of the two-degree-of-freedom guidance parts that need no launcher (*_unit.cpp).
 file(GLOB nodes_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_unit.cpp)
 add_executable(gnc_nodes_unit_tests ${nodes_unit_sources})
-target_link_libraries(gnc_nodes_unit_tests PRIVATE gnc_nodes_logic gnc_entry_ocp GTest::gtest_main)
+target_link_libraries(gnc_nodes_unit_tests PRIVATE gnc_nodes_logic gnc_entry_ocp gnc_feedback_analysis GTest::gtest_main)
 gtest_discover_tests(gnc_nodes_unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 // Catalog cache (catalog_cache.hpp): the key depends on what the catalog depends on and on
 // nothing else; the cache folder; a named catalog is used as it is; an `auto` catalog already in
-// the cache is not prepared again; a corrupt catalog file is refused naming the key and file.
+// the cache is not prepared again; a corrupt catalog file is refused naming the key and file; the
+// runs of a process share one decoded catalog until the file changes.
 #include "gnc/nodes/catalog_cache.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "gnc/feedback_analysis/rocket_car_catalog.hpp"
+#include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/scenario/load.hpp"
 
 namespace gnc::nodes {
@@ -77,6 +80,27 @@ TEST(CatalogCache, AutoCatalogInTheCacheIsNotPreparedAgain) {
     EXPECT_NE(m.find("guidance.trajectory_update.catalog"), std::string::npos) << m;
     EXPECT_NE(m.find(file.string()), std::string::npos) << m;
   }
+}
+
+TEST(CatalogCache, RunsShareOneDecodedCatalogUntilTheFileChanges) {
+  TempCache cache;
+  fs::create_directories(cache.dir);
+  const fs::path file = cache.dir / "shared.gnccat";
+  scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  s.guidance.trajectory_update.catalog = file.string();
+  feedback_analysis::RocketCarCatalogOptions six;
+  feedback_law::write_catalog_file(file, feedback_analysis::rocket_car_catalog(six));
+  const auto a = load_catalog(s);
+  const auto b = load_catalog(s);
+  EXPECT_EQ(a.get(), b.get());  // decoded once
+  EXPECT_EQ(a->references.size(), 6u);
+  feedback_analysis::RocketCarCatalogOptions four = six;
+  four.references = 4;
+  feedback_law::write_catalog_file(file, feedback_analysis::rocket_car_catalog(four));  // another size
+  const auto c = load_catalog(s);
+  EXPECT_NE(c.get(), a.get());
+  EXPECT_EQ(c->references.size(), 4u);
+  EXPECT_EQ(a->references.size(), 6u);  // a run holding the old catalog keeps it intact
 }
 
 }  // namespace

@@ -32,11 +32,11 @@ class SensitivityReferenceTest : public ::testing::Test {
     o.grid.points = 41;
     o.grid.arcs = 10;
     o.refine_passes = 0;
-    catalog_ = new feedback_law::Catalog(
+    catalog_ = std::make_shared<const feedback_law::Catalog>(
         entry_ocp::prepare(make_entry_problem(*scenario_), nominal_entry_parameters(*scenario_), o, nullptr).catalog);
   }
   static void TearDownTestSuite() {
-    delete catalog_;
+    catalog_.reset();
     delete scenario_;
   }
   static msg::NavEstimate entry_nav() {  // the unperturbed entry interface, factors at 1
@@ -51,13 +51,13 @@ class SensitivityReferenceTest : public ::testing::Test {
     return n;
   }
   static scenario::Scenario* scenario_;
-  static feedback_law::Catalog* catalog_;
+  static std::shared_ptr<const feedback_law::Catalog> catalog_;
 };
 scenario::Scenario* SensitivityReferenceTest::scenario_ = nullptr;
-feedback_law::Catalog* SensitivityReferenceTest::catalog_ = nullptr;
+std::shared_ptr<const feedback_law::Catalog> SensitivityReferenceTest::catalog_;
 
 TEST_F(SensitivityReferenceTest, NominalIsATrackerReferenceEndingAtTheTarget) {
-  const SensitivityReference g(*scenario_, *catalog_);
+  const SensitivityReference g(*scenario_, catalog_);
   const msg::ReferenceTrajectory r = g.nominal();
   EXPECT_TRUE(r.valid);
   EXPECT_EQ(r.source, msg::ReferenceSource::Sensitivity);
@@ -71,7 +71,7 @@ TEST_F(SensitivityReferenceTest, NominalIsATrackerReferenceEndingAtTheTarget) {
 }
 
 TEST_F(SensitivityReferenceTest, ThetaAtTheNominalEntryGivesTheNominal) {
-  SensitivityReference g(*scenario_, *catalog_);
+  SensitivityReference g(*scenario_, catalog_);
   const msg::ReferenceTrajectory nom = g.nominal();
   const msg::ReferenceTrajectory r = g.update(entry_nav());
   ASSERT_TRUE(r.valid) << r.reason;
@@ -86,7 +86,7 @@ TEST_F(SensitivityReferenceTest, ThetaAtTheNominalEntryGivesTheNominal) {
 }
 
 TEST_F(SensitivityReferenceTest, SmallEntryErrorIsCorrectedToTheSameTarget) {
-  SensitivityReference g(*scenario_, *catalog_);
+  SensitivityReference g(*scenario_, catalog_);
   msg::NavEstimate n = entry_nav();
   n.time_s = 3.0;
   n.flight_path_rad += 0.02 * kDeg;
@@ -104,7 +104,7 @@ TEST_F(SensitivityReferenceTest, SmallEntryErrorIsCorrectedToTheSameTarget) {
 }
 
 TEST_F(SensitivityReferenceTest, StateOutsideTheCorrectionSpaceIsRejected) {
-  SensitivityReference g(*scenario_, *catalog_);
+  SensitivityReference g(*scenario_, catalog_);
   msg::NavEstimate n = entry_nav();
   n.velocity_mps -= 1500.0;
   n.flight_path_rad -= 5.0 * kDeg;
@@ -120,7 +120,7 @@ TEST_F(SensitivityReferenceTest, CatalogOfAnotherScenarioIsRefused) {
   scenario::Scenario other = *scenario_;
   other.target.longitude_deg = 11.0;
   try {
-    SensitivityReference g(other, *catalog_);
+    SensitivityReference g(other, catalog_);
     FAIL() << "accepted a catalog prepared for another target";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("prepared for another scenario"), std::string::npos) << e.what();

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <stdexcept>
 
 #include "gnc/entry_ocp/preparation.hpp"
@@ -23,6 +24,28 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kKey = "guidance.trajectory_update.catalog";
+
+// A catalog file as last read: a rewritten file (new size or time) is read again.
+struct CatalogIdentity {
+  fs::path path;
+  std::uintmax_t size = 0;
+  fs::file_time_type time{};
+  bool operator==(const CatalogIdentity& o) const { return path == o.path && size == o.size && time == o.time; }
+};
+
+struct SharedCatalog {
+  CatalogIdentity id;
+  std::shared_ptr<const feedback_law::Catalog> catalog;
+};
+
+CatalogIdentity identity(const fs::path& file) {
+  std::error_code ec;
+  CatalogIdentity id{fs::absolute(file, ec).lexically_normal(), fs::file_size(file, ec), {}};
+  if (ec) throw std::runtime_error(file.string() + ": " + ec.message());
+  id.time = fs::last_write_time(file, ec);
+  if (ec) throw std::runtime_error(file.string() + ": " + ec.message());
+  return id;
+}
 
 struct Fnv1a {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -120,10 +143,16 @@ fs::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress) {
   return file;
 }
 
-feedback_law::Catalog load_catalog(const scenario::Scenario& s, std::ostream* progress) {
+std::shared_ptr<const feedback_law::Catalog> load_catalog(const scenario::Scenario& s, std::ostream* progress) {
   const fs::path file = resolve_catalog(s, progress);
+  static std::mutex mutex;
+  static SharedCatalog last;
   try {
-    return feedback_law::read_catalog_file(file);
+    const CatalogIdentity id = identity(file);
+    std::lock_guard<std::mutex> guard(mutex);  // one decode at a time; later runs share it
+    if (!last.catalog || !(last.id == id))
+      last = SharedCatalog{id, std::make_shared<const feedback_law::Catalog>(feedback_law::read_catalog_file(file))};
+    return last.catalog;
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string(kKey) + ": " + e.what());
   }

@@ -13,7 +13,10 @@ namespace gnc::nodes {
 namespace {
 
 // The catalog must have been prepared for this scenario's problem.
-feedback_law::Catalog checked(feedback_law::Catalog c, const scenario::Scenario& s) {
+std::shared_ptr<const feedback_law::Catalog> checked(std::shared_ptr<const feedback_law::Catalog> shared,
+                                                     const scenario::Scenario& s) {
+  if (!shared) throw std::invalid_argument("no sensitivity catalog");
+  const feedback_law::Catalog& c = *shared;
   const std::string bad = feedback_law::validate(c);
   if (!bad.empty()) throw std::invalid_argument("inconsistent sensitivity catalog: " + bad);
   if (c.np != entry::kNumParams || c.references.empty())
@@ -31,22 +34,23 @@ feedback_law::Catalog checked(feedback_law::Catalog c, const scenario::Scenario&
                                   entry::parameter_name(j) + " is " + std::to_string(q[j]) + ", the scenario's " +
                                   std::to_string(p0[j]) + " (entry and target keys)");
   }
-  return c;
+  return shared;
 }
 
 }  // namespace
 
-SensitivityReference::SensitivityReference(const scenario::Scenario& s, feedback_law::Catalog catalog)
+SensitivityReference::SensitivityReference(const scenario::Scenario& s,
+                                           std::shared_ptr<const feedback_law::Catalog> catalog)
     : catalog_(checked(std::move(catalog), s)),
       problem_(make_entry_problem(s)),
       target_(entry_target(s)),
       nominal_mass_kg_(s.vehicle.mass_kg),
-      g_(problem_, catalog_.layout),
-      theta_(catalog_, g_) {}
+      g_(problem_, catalog_->layout),
+      theta_(*catalog_, g_) {}
 
 msg::ReferenceTrajectory SensitivityReference::nominal() const {
-  const sensitivity::SensitivityData& d = catalog_.references.front().data;
-  msg::ReferenceTrajectory r = entry::reference_from_solution(problem_, catalog_.layout, d.z0, d.p0, 0.0);
+  const sensitivity::SensitivityData& d = catalog_->references.front().data;
+  msg::ReferenceTrajectory r = entry::reference_from_solution(problem_, catalog_->layout, d.z0, d.p0, 0.0);
   r.valid = true;
   r.source = msg::ReferenceSource::Sensitivity;
   r.reason = "catalog nominal";
@@ -58,7 +62,7 @@ msg::ReferenceTrajectory SensitivityReference::update(const msg::NavEstimate& na
   const feedback_law::ThetaResult& t = theta_.update(p);
   last_ = &t;
   msg::ReferenceTrajectory r;
-  if (t.valid) r = entry::reference_from_solution(problem_, catalog_.layout, t.z(), p, nav.time_s);
+  if (t.valid) r = entry::reference_from_solution(problem_, catalog_->layout, t.z(), p, nav.time_s);
   r.valid = t.valid;
   r.source = msg::ReferenceSource::Sensitivity;
   r.reason = t.reason;

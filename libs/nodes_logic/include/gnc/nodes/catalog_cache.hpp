@@ -14,6 +14,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <string>
 
@@ -31,7 +32,10 @@ std::string catalog_cache_key(const scenario::Scenario& s);
 std::filesystem::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress = nullptr);
 
 // resolve_catalog and read the file (feedback_law::read_catalog_file; a corrupt or truncated
-// file is an error naming it).
-feedback_law::Catalog load_catalog(const scenario::Scenario& s, std::ostream* progress = nullptr);
+// file is an error naming it). The decoded catalog is shared, read only, by every run of the
+// process that uses the same file (same path, size and modification time): the runs of an
+// in-process Monte Carlo campaign decode it once instead of once per run. The process keeps the
+// last file read.
+std::shared_ptr<const feedback_law::Catalog> load_catalog(const scenario::Scenario& s, std::ostream* progress = nullptr);
 
 }  // namespace gnc::nodes

@@ -12,6 +12,8 @@
 // seq, computed_tick and valid_from_tick are left to the node.
 #pragma once
 
+#include <memory>
+
 #include "gnc/entry/time_problem.hpp"
 #include "gnc/feedback_law/catalog.hpp"
 #include "gnc/feedback_law/theta.hpp"
@@ -25,24 +27,24 @@ class SensitivityReference {
  public:
   // Throws std::invalid_argument when the catalog does not fit the scenario's problem (number of
   // parameters, layout, or a nominal parameter p0 other than the scenario's entry and target).
-  SensitivityReference(const scenario::Scenario& s, feedback_law::Catalog catalog);
+  SensitivityReference(const scenario::Scenario& s, std::shared_ptr<const feedback_law::Catalog> catalog);
   SensitivityReference(const SensitivityReference&) = delete;
   SensitivityReference& operator=(const SensitivityReference&) = delete;
 
   msg::ReferenceTrajectory nominal() const;
   msg::ReferenceTrajectory update(const msg::NavEstimate& nav);
 
-  const feedback_law::Catalog& catalog() const { return catalog_; }
+  const feedback_law::Catalog& catalog() const { return *catalog_; }
   // The Theta result of the last update() (nullptr before the first).
   const feedback_law::ThetaResult* last() const { return last_; }
 
  private:
-  feedback_law::Catalog catalog_;
+  std::shared_ptr<const feedback_law::Catalog> catalog_;  // shared read only (catalog_cache.hpp)
   entry::TimeProblem problem_;
   entry::TerminalTarget target_;
   double nominal_mass_kg_;
   sensitivity::Transcription<entry::TimeProblem> g_;
-  feedback_law::Theta theta_;  // refers to catalog_ and g_
+  feedback_law::Theta theta_;  // refers to *catalog_ and g_
   const feedback_law::ThetaResult* last_ = nullptr;
 };
 
