@@ -12,8 +12,6 @@
 // Output: u32 magic "GBR1"; u32 status (0 ok, else a message follows: u32 length + text);
 //   u32 heap after decoding; u32 samples, then per sample u32 clock readings, i32 iterations,
 //   u8 valid, u32 nz, nz f64 z; then u32 heap at the end.
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -27,17 +25,12 @@
 #include "gnc/sensitivity/transcription.hpp"
 #include "gnc/wire/bytes.hpp"
 #include "gnc/wire/guest_messages.hpp"
-#include "leon2_rt.h"
-
-extern "C" void leon2_heap_bounds(char** lo, char** hi);
+#include "guest_io.hpp"
 
 namespace {
 
-std::uint32_t heap_in_use() {
-  char *lo = nullptr, *hi = nullptr;
-  leon2_heap_bounds(&lo, &hi);
-  return static_cast<std::uint32_t>(static_cast<char*>(sbrk(0)) - lo);
-}
+using leon2::heap_in_use;
+using leon2::write_all;
 
 bool read_exact(void* buf, std::size_t n) {
   auto* p = static_cast<std::uint8_t*>(buf);
@@ -60,15 +53,6 @@ double read_f64() {
   std::uint8_t b[8] = {0};
   read_exact(b, 8);
   return gnc::wire::Reader(b, 8).f64();
-}
-
-void write_all(const std::vector<std::uint8_t>& b) {
-  std::size_t done = 0;
-  while (done < b.size()) {
-    const int n = leon2_write(b.data() + done, static_cast<int>(b.size() - done));
-    if (n <= 0) return;
-    done += static_cast<std::size_t>(n);
-  }
 }
 
 int fail(std::uint32_t code, const std::string& what) {
