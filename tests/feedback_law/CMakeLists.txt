@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 add_executable(gnc_feedback_law_tests catalog_format_test.cpp catalog_errors_test.cpp nearest_reference_test.cpp
-  theta_rocket_car_test.cpp analysis_test.cpp)
+  theta_rocket_car_test.cpp analysis_test.cpp theta_scan_test.cpp)
 target_link_libraries(gnc_feedback_law_tests PRIVATE gnc_feedback_analysis gnc_wire nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(gnc_feedback_law_tests DISCOVERY_TIMEOUT 60)
 

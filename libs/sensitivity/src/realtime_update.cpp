@@ -75,6 +75,7 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
   t = RealtimeTimings{};
   r.status = RealtimeStatus::BadInput;
   r.culprit = -1;
+  r.culprit_is_variable = false;
   r.clamped.clear();
   int n_history = 0;
   auto finish = [&](RealtimeStatus s) {
@@ -119,6 +120,7 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
         w.fixed[i] = 1;
       } else {
         r.culprit = static_cast<int>(i);
+        r.culprit_is_variable = true;
         t.constraints += clock() - t0;
         return finish(RealtimeStatus::ActiveSetChanged);
       }
@@ -157,6 +159,7 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
         if (inequality && r.mu[a] < 0.0) {
           r.culprit = a < n_active_eq_or_ineq ? d.active_constraints[a]
                                               : d.active_bounds[a - n_active_eq_or_ineq].variable;
+          r.culprit_is_variable = a >= n_active_eq_or_ineq;
           return finish(RealtimeStatus::Deactivated);
         }
       }

@@ -47,6 +47,7 @@ struct RealtimeResult {
   std::vector<RealtimeIterate> history;
   int culprit = -1;              // constraint index m (ActiveSetChanged on g, Deactivated) or
                                  // variable index (ActiveSetChanged on a bound), else -1
+  bool culprit_is_variable = false;  // culprit is a variable index (a bound), not a constraint
   std::vector<int> clamped;      // controls fixed on their bound (Remark 5.30)
 };
 
