@@ -43,6 +43,16 @@ TEST(TwoDof, NominalEntryFliesTheUpdatedTrajectories) {
   EXPECT_GE(r.summary.references, 20u);
   EXPECT_GE(r.summary.references_flown, 5u);
   EXPECT_LT(r.summary.references_flown, r.summary.references);  // some updates are rejected
+  // Every update is counted once by its Theta outcome (guidance.update_outcomes).
+  const nodes::UpdateStats& u = r.summary.updates;
+  unsigned counted = 0;
+  for (const auto& [reason, n] : u.outcomes) counted += n;
+  EXPECT_EQ(counted, r.summary.references - 1u);  // all but the catalog nominal at start
+  EXPECT_EQ(u.accepted + u.rejected, counted);
+  EXPECT_EQ(u.outcomes.count("converged") ? u.outcomes.at("converged") : 0u, u.accepted);
+  EXPECT_GT(u.rejected, 0u);
+  EXPECT_GE(u.accepted + 1u, r.summary.references_flown);  // flown: the accepted and the nominal
+  EXPECT_GT(u.tau_last_accepted, 0.0);
   EXPECT_LE(r.summary.result.dynamic_pressure_pa, 550.0);      // chute opening (issue 2)
   // Not yet the issue-2 1 km: the nominal two-DOF run ends about 19 km short (docs/two_dof.md).
   EXPECT_LT(r.summary.miss.horizontal_km, 25.0);

@@ -19,6 +19,8 @@ EnvironmentNode::EnvironmentNode(const scenario::Scenario& s, bus::Bus& bus, std
   bus_.subscribe(msg::Topic::NodeStatus, [this](const msg::Message& m) { on_status(std::get<msg::NodeStatus>(m)); });
   bus_.subscribe(msg::Topic::NavEstimate, [this](const msg::Message& m) { on_nav(std::get<msg::NavEstimate>(m)); });
   bus_.subscribe(msg::Topic::BankCommand, [this](const msg::Message& m) { on_command(std::get<msg::BankCommand>(m)); });
+  bus_.subscribe(msg::Topic::ReferenceTrajectory,
+                 [this](const msg::Message& m) { on_reference(std::get<msg::ReferenceTrajectory>(m)); });
 }
 
 void EnvironmentNode::start() {
@@ -59,6 +61,12 @@ void EnvironmentNode::on_command(const msg::BankCommand& c) {
   if (finished_ || !started_ || c.tick != sim_.tick()) return;
   command_ = c;
   try_advance();
+}
+
+void EnvironmentNode::on_reference(const msg::ReferenceTrajectory& r) {
+  // The references published at start (computed_tick 0) are not updates.
+  if (finished_ || r.source != msg::ReferenceSource::Sensitivity || r.computed_tick == 0) return;
+  updates_.add(parse_verdict(r.reason), r.valid, r.computed_tick);
 }
 
 void EnvironmentNode::publish_tick() {
@@ -155,6 +163,7 @@ RunSummary EnvironmentNode::summary() const {
   for (const LogRow& r : log_.rows())
     if (r.command.ref_seq != 0) flown.insert(r.command.ref_seq);
   s.references_flown = static_cast<uint32_t>(flown.size());
+  s.updates = updates_;
   return s;
 }
 

@@ -81,6 +81,16 @@ std::string summary_json(const RunSummary& s) {
                 {"load_factor_g", s.peaks.load_factor_g}};
   j["guidance"] = {{"ticks", s.ticks}, {"reversals", s.reversals}, {"references", s.references},
                    {"references_flown", s.references_flown}};
+  // Sensitivity updates (docs/two_dof.md "Update outcomes"): counts by Theta outcome; their sum
+  // is updates_accepted + updates_rejected.
+  nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
+  for (const auto& [reason, n] : s.updates.outcomes) outcomes[reason] = n;
+  j["guidance"]["updates_accepted"] = s.updates.accepted;
+  j["guidance"]["updates_rejected"] = s.updates.rejected;
+  j["guidance"]["update_outcomes"] = outcomes;
+  j["guidance"]["tau_last"] = s.updates.tau_last;
+  j["guidance"]["tau_last_accepted"] = s.updates.tau_last_accepted;
+  j["guidance"]["tick_last_accepted"] = s.updates.tick_last_accepted;
   return j.dump(2) + "\n";
 }
 
@@ -107,6 +117,13 @@ RunSummary parse_summary_json(const std::string& text) {
   s.reversals = g.at("reversals");
   s.references = g.at("references");
   s.references_flown = g.value("references_flown", 0u);  // absent in summaries of older runs
+  s.updates.accepted = g.value("updates_accepted", 0u);  // the update keys: absent before session 3
+  s.updates.rejected = g.value("updates_rejected", 0u);
+  if (g.contains("update_outcomes"))
+    for (const auto& [reason, n] : g.at("update_outcomes").items()) s.updates.outcomes[reason] = n.get<unsigned>();
+  s.updates.tau_last = g.value("tau_last", -1.0);
+  s.updates.tau_last_accepted = g.value("tau_last_accepted", -1.0);
+  s.updates.tick_last_accepted = g.value("tick_last_accepted", 0u);
   return s;
 }
 

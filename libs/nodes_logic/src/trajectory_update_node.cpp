@@ -2,6 +2,7 @@
 
 #include "gnc/nodes/catalog_cache.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
+#include "gnc/nodes/update_verdict.hpp"
 #include "gnc/scenario/derived.hpp"
 
 namespace gnc::nodes {
@@ -46,9 +47,15 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
   if (n.tick != next_update_tick_) return;
   next_update_tick_ += period_ticks_;
   if (updating && (!u.asynchronous.enabled || trigger_.needs_update()))
-    publish(generator_->update(n), n.tick, n.tick + latency_ticks_);
+    publish(sensitivity_update(n), n.tick, n.tick + latency_ticks_);
   // Acknowledge the update slot (with the count including a reference just published).
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Running, n.tick, refs_published_, ""});
+}
+
+msg::ReferenceTrajectory TrajectoryUpdateNode::sensitivity_update(const msg::NavEstimate& n) {
+  msg::ReferenceTrajectory r = generator_->update(n);
+  r.reason = verdict_text(r.reason, generator_->last()->reference.tau);
+  return r;
 }
 
 std::string TrajectoryUpdateNode::waiting_for() const {

@@ -2,6 +2,7 @@
 // Waits for every other node's Ready, then per tick k publishes TruthState(k), ImuSample(k),
 // Tick(k); once NavEstimate(k), BankCommand(k) and, on trajectory-update ticks, the
 // trajectory-update status for k are in, it checks the stop condition and integrates to k+1.
+// It counts the outcomes of the sensitivity updates (ReferenceTrajectory.reason, update_verdict.hpp).
 // It keeps the run log and writes DIR/trajectory.csv and DIR/summary.json at the end.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include "gnc/bus/bus.hpp"
 #include "gnc/nodes/node.hpp"
 #include "gnc/nodes/run_log.hpp"
+#include "gnc/nodes/update_verdict.hpp"
 #include "gnc/scenario/scenario.hpp"
 #include "gnc/sim/environment_simulation.hpp"
 
@@ -38,6 +40,7 @@ class EnvironmentNode final : public Node {
   void on_status(const msg::NodeStatus& s);
   void on_nav(const msg::NavEstimate& n);
   void on_command(const msg::BankCommand& c);
+  void on_reference(const msg::ReferenceTrajectory& r);
   void try_advance();
   void publish_tick();
   void finish(msg::RunStatus status, const std::string& message);
@@ -58,6 +61,7 @@ class EnvironmentNode final : public Node {
   std::optional<msg::BankCommand> command_;
   std::map<uint32_t, msg::NodeStatus> trajectory_status_;
   RunLog log_;
+  UpdateStats updates_;  // sensitivity updates (computed_tick > 0) by Theta outcome
   msg::RunResult result_;
   std::chrono::steady_clock::time_point wall_start_;
 };

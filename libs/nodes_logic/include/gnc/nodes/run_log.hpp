@@ -9,6 +9,7 @@
 
 #include "gnc/msg/messages.hpp"
 #include "gnc/nodes/miss_distance.hpp"
+#include "gnc/nodes/update_verdict.hpp"
 
 namespace gnc::nodes {
 
@@ -33,6 +34,7 @@ struct RunSummary {
   int32_t reversals = 0;
   uint32_t references = 0;         // published by the trajectory-update node (valid or not)
   uint32_t references_flown = 0;   // distinct references the tracker used (BankCommand.ref_seq)
+  UpdateStats updates;             // sensitivity updates by Theta outcome, tau of the nearest reference
   double wall_s = 0.0;  // not part of the deterministic output
 };
 

@@ -7,7 +7,8 @@
 //  - sensitivity (two-degree-of-freedom guidance, Section 6.4, docs/two_dof.md): publishes the
 //    catalog's nominal at start, then on every update tick k runs Theta on NavEstimate(k)
 //    (sensitivity_reference.hpp) and publishes the result with valid_from_tick = k + latency,
-//    valid or rejected with its reason. Asynchronous (asynchronous.enabled): on an update tick
+//    valid or rejected, its reason Theta's outcome and the tau of the nearest reference
+//    (update_verdict.hpp). Asynchronous (asynchronous.enabled): on an update tick
 //    it recomputes only when the tracked trajectory's errors cross a threshold
 //    (update_trigger.hpp), else it only acknowledges.
 #pragma once
@@ -36,6 +37,7 @@ class TrajectoryUpdateNode final : public Node {
  private:
   void on_nav(const msg::NavEstimate& n);
   void publish(msg::ReferenceTrajectory ref, uint32_t computed_tick, uint32_t valid_from_tick);
+  msg::ReferenceTrajectory sensitivity_update(const msg::NavEstimate& n);
 
   scenario::Scenario scenario_;
   bus::Bus& bus_;
