@@ -1,4 +1,4 @@
-// The guidance modes: two_dof, fixed_reference and open_loop configure the scenario as
+// The guidance modes: two_dof, fixed_reference, open_loop and fixed_design configure the scenario as
 // documented (one catalog file for both catalog modes), and the nominal bank profile flown open
 // loop on the undispersed entry reaches the target about as well as the drag tracker does.
 #include <gtest/gtest.h>
@@ -39,6 +39,19 @@ TEST(CampaignModes, NominalBankProfileFlownOpenLoopReachesTheTarget) {
   // Tracking the catalog's nominal optimal trajectory (measured 4.98 km short at 16:59; the design
   // reference of docs/reference_design.md gave 0.34 km).
   EXPECT_LT(f.miss.horizontal_km, 6.0);
+}
+
+TEST(CampaignModes, FixedDesignTracksTheClassicalReference) {
+  const gnc::scenario::Scenario nominal = gnc::nodes::load_run_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_nominal.yaml");
+  gnc::scenario::Scenario s = nominal;
+  s.guidance.trajectory_update.fixed_reference = gnc::scenario::FixedReference::Catalog;  // undone by the mode
+  s.guidance.trajectory_update.mode = gnc::scenario::UpdateMode::OpenLoop;
+  gc::make_modes({"fixed_design"}, nominal).at(0).configure(s);
+  EXPECT_EQ(s.guidance.trajectory_update.mode, gnc::scenario::UpdateMode::Fixed);
+  EXPECT_EQ(s.guidance.trajectory_update.fixed_reference, gnc::scenario::FixedReference::Design);
+  const gnc::nodes::RunSummary r = gnc::launch::run_in_process(s).summary;
+  ASSERT_EQ(r.result.status, gnc::msg::RunStatus::Completed);
+  EXPECT_LT(r.miss.horizontal_km, 0.5);  // the README's nominal run: 0.28 km
 }
 
 TEST(CampaignModes, UnknownOrRepeatedModesAreRefused) {

@@ -15,7 +15,7 @@ constexpr double kDeg = 57.295779513082320876798;
 }
 
 const std::vector<std::string>& known_mode_names() {
-  static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop"};
+  static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop", "fixed_design"};
   return names;
 }
 
@@ -65,6 +65,11 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
                          s.guidance.trajectory_update.mode = scenario::UpdateMode::Fixed;
                          s.guidance.trajectory_update.fixed_reference = scenario::FixedReference::Catalog;
                          s.guidance.trajectory_update.catalog = file;
+                       }});
+    } else if (n == "fixed_design") {
+      modes.push_back({n, [](scenario::Scenario& s) {
+                         s.guidance.trajectory_update.mode = scenario::UpdateMode::Fixed;
+                         s.guidance.trajectory_update.fixed_reference = scenario::FixedReference::Design;
                        }});
     } else if (n == "open_loop") {
       if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));

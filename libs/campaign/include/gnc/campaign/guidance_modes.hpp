@@ -4,7 +4,10 @@
 // - fixed_reference: drag tracking of the fixed nominal optimal trajectory, the catalog's nominal,
 //   without updates (trajectory_update.mode fixed, fixed_reference catalog);
 // - open_loop: the nominal bank profile flown open loop (trajectory_update.mode open_loop with
-//   the schedule of nominal_bank_schedule, the same for every case).
+//   the schedule of nominal_bank_schedule, the same for every case);
+// - fixed_design (opt-in, not in the default --modes): drag tracking of the classical reference
+//   designed on the truth model (rotation and J2, docs/reference_design.md) without updates, the
+//   guidance of scenarios/mpl_nominal.yaml (trajectory_update.mode fixed, fixed_reference design).
 // The sensitivity catalog (docs/two_dof.md) is resolved once per campaign, prepared first when
 // the cache has none, and every case of both catalog modes reads that one file.
 #pragma once
