@@ -16,8 +16,8 @@ namespace gnc::entry {
 
 class EnergyProblem {
  public:
-  int nx = kNumStates, nu = 1, np = kNumParams, nc = kNumPath, n_initial = 6, n_final = 3;
-  bool free_duration = true;
+  static constexpr int nx = kNumStates, nu = 1, np = kNumParams, nc = kNumPath, n_initial = 6, n_final = 3;
+  static constexpr bool free_duration = true;
 
   EnergyProblem(const Model& model, const ProblemConfig& config) : time_(model, config) {}
 
@@ -55,10 +55,7 @@ class EnergyProblem {
   template <class T>
   T time_per_energy(const T* x, const T* p) const {
     const PerturbedModel<T> m = perturbed_model(model(), p[kDL], p[kDD], p[kDM]);
-    models::StateVector<T> s;
-    s << x[kXH], x[kXLon], x[kXLat], x[kXV], x[kXGamma], x[kXChi];
-    const models::AeroState<T> a = models::aero_state(m, s, models::Vector3<T>(models::Vector3<T>::Zero()));
-    return -1.0 / (x[kXV] * a.drag);
+    return -1.0 / (x[kXV] * models::guidance_aero(m, x[kXH], x[kXV]).drag);  // air speed v: no wind
   }
 
  private:

@@ -3,8 +3,8 @@
 //   x = (h, lambda, phi, v, gamma, chi, sigma) (6.13), u = sigma_dot (6.14), free duration t_d.
 //   min  w_V (v_f - v_target)^2 + t_d int_0^1 w_H J_H' + w_L J_L' + w_R J_R' dtau          (6.16a)
 //        (normalised integrands, problem_config.hpp)
-//   x' = t_d f(x, u, p): translational rates from the libs/models time-domain EOM with the
-//        guidance planet (non-rotating, central gravity: exactly (6.16b)), sigma' = u     (6.16b)
+//   x' = t_d f(x, u, p): translational rates from the libs/models guidance EOM
+//        (eom_guidance.hpp: non-rotating, central gravity, no wind: exactly (6.16b)), sigma' = u
 //   psi_s = p(h_s..chi_s) - x(0)[0..5] = 0 (sigma(0) is free, as in the thesis)           (6.16c)
 //   psi_f = p(h_f, lambda_f, phi_f) - x(1)[0..2] = 0                                      (6.16d)
 //        v_f <= 450 m/s is a bound on the terminal state node (set by gnc_entry_ocp)       (6.16d)
@@ -18,6 +18,7 @@
 #include "gnc/entry/model_adapters.hpp"
 #include "gnc/entry/parameters.hpp"
 #include "gnc/entry/problem_config.hpp"
+#include "gnc/models/eom_guidance.hpp"
 #include "gnc/models/eom_time.hpp"
 #include "gnc/models/path_constraints.hpp"
 
@@ -28,8 +29,8 @@ enum PathConstraint : int { kHeatFlux = 0, kDynamicPressure, kLoadFactor, kNumPa
 
 class TimeProblem {
  public:
-  int nx = kNumStates, nu = 1, np = kNumParams, nc = kNumPath, n_initial = 6, n_final = 3;
-  bool free_duration = true;
+  static constexpr int nx = kNumStates, nu = 1, np = kNumParams, nc = kNumPath, n_initial = 6, n_final = 3;
+  static constexpr bool free_duration = true;
 
   // The model's planet should be Planet::guidance() (the problem is defined non-rotating).
   TimeProblem(const Model& model, const ProblemConfig& config) : model_(model), cfg_(config) {}
@@ -39,24 +40,25 @@ class TimeProblem {
 
   template <class T>
   void dynamics(const T* x, const T* u, const T* p, T* f) const {
-    const PerturbedModel<T> m = perturbed_model(model_, p[kDL], p[kDD], p[kDM]);
-    models::StateVector<T> s;
-    s << x[kXH], x[kXLon], x[kXLat], x[kXV], x[kXGamma], x[kXChi];
-    const models::StateVector<T> r = models::time_rates(m, s, x[kXSigma]);  // (6.16b)
-    for (int j = 0; j < 6; ++j) f[j] = r[j];
-    f[kXSigma] = u[0];
+    using std::cos;
+    using std::sin;
+    rates(x, u, p, T(sin(x[kXSigma])), T(cos(x[kXSigma])), f);
   }
 
   template <class T>
   T lagrange(const T* x, const T* u, const T*) const {
     using std::cos;
-    const Weights& w = cfg_.weights;
-    const Normalisation& n = cfg_.normalisation;
-    const T q = heat_flux(x) / n.heat_flux_ref;
-    const T c = cos(x[kXSigma]);
-    const T r = u[0] / models::kDegToRad;  // [deg/s]
-    return q * q * (w.heat / n.heat) + c * c * (w.vertical_lift / n.vertical_lift) +
-           r * r * (w.bank_rate / n.bank_rate);  // (6.16a)
+    return lagrange_at(model_.atmosphere.eval(x[kXH]).rho, T(cos(x[kXSigma])), x, u);
+  }
+
+  // dynamics() and lagrange() at one point, sharing the density and cos(sigma) (the optional
+  // member of the problem concept that rk4_step uses): the same values as the two calls.
+  template <class T>
+  T dynamics_lagrange(const T* x, const T* u, const T* p, T* f) const {
+    using std::cos;
+    using std::sin;
+    const T cs = cos(x[kXSigma]);
+    return lagrange_at(rates(x, u, p, T(sin(x[kXSigma])), cs, f), cs, x, u);
   }
 
   template <class T>
@@ -78,9 +80,7 @@ class TimeProblem {
   template <class T>
   void path(const T* x, const T*, const T* p, T* c) const {
     const PerturbedModel<T> m = perturbed_model(model_, p[kDL], p[kDD], p[kDM]);
-    models::StateVector<T> s;
-    s << x[kXH], x[kXLon], x[kXLat], x[kXV], x[kXGamma], x[kXChi];
-    const models::AeroState<T> a = models::aero_state(m, s, models::Vector3<T>(models::Vector3<T>::Zero()));
+    const models::GuidanceAero<T> a = models::guidance_aero(m, x[kXH], x[kXV]);  // air speed v: no wind
     const PathLimits& lim = cfg_.limits;
     c[kHeatFlux] = models::heat_flux(a.rho, x[kXV], model_.vehicle.nose_radius) / lim.heat_flux - 1.0;  // (6.16e)
     c[kDynamicPressure] = models::dynamic_pressure(a.rho, x[kXV]) / lim.dynamic_pressure - 1.0;      // (6.16e)
@@ -97,6 +97,30 @@ class TimeProblem {
   }
 
  private:
+  // f = t_d-free rates (6.16b) through the guidance EOM (non-rotating, central gravity, no
+  // wind); returns the density at x for the Lagrange term.
+  template <class T>
+  T rates(const T* x, const T* u, const T* p, const T& sin_sigma, const T& cos_sigma, T* f) const {
+    const PerturbedModel<T> m = perturbed_model(model_, p[kDL], p[kDD], p[kDM]);
+    models::StateVector<T> s;
+    s << x[kXH], x[kXLon], x[kXLat], x[kXV], x[kXGamma], x[kXChi];
+    const models::GuidanceRates<T> r = models::guidance_rates(m, s, sin_sigma, cos_sigma);  // (6.16b)
+    for (int j = 0; j < 6; ++j) f[j] = r.dx[j];
+    f[kXSigma] = u[0];
+    return r.rho;
+  }
+
+  // The integrand of (6.16a) at x with the nominal density rho there and c = cos(sigma).
+  template <class T>
+  T lagrange_at(const T& rho, const T& c, const T* x, const T* u) const {
+    const Weights& w = cfg_.weights;
+    const Normalisation& n = cfg_.normalisation;
+    const T q = models::heat_flux(rho, x[kXV], model_.vehicle.nose_radius) / n.heat_flux_ref;
+    const T r = u[0] / models::kDegToRad;  // [deg/s]
+    return q * q * (w.heat / n.heat) + c * c * (w.vertical_lift / n.vertical_lift) +
+           r * r * (w.bank_rate / n.bank_rate);  // (6.16a)
+  }
+
   Model model_;
   ProblemConfig cfg_;
 };

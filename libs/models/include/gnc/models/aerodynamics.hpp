@@ -37,8 +37,9 @@ class AeroTable {
 
   template <class S>
   AeroValue<S> eval(const S& mach) const {
-    const SplineValue<S> d = cd_.eval(mach);
-    const SplineValue<S> l = cl_.eval(mach);
+    const CubicSpline::Location w = cd_.locate(value_of(mach));  // both splines share the knots
+    const SplineValue<S> d = cd_.eval_at(w, mach);
+    const SplineValue<S> l = cl_.eval_at(w, mach);
     return {d.f, l.f, d.df, l.df};
   }
 

@@ -45,8 +45,9 @@ class AtmosphereTable {
   template <class S>
   AtmosphereValue<S> eval(const S& h) const {
     using std::exp;
-    const SplineValue<S> l = ln_rho_.eval(h);
-    const SplineValue<S> a = sound_.eval(h);
+    const CubicSpline::Location w = ln_rho_.locate(value_of(h));  // both splines share the knots
+    const SplineValue<S> l = ln_rho_.eval_at(w, h);
+    const SplineValue<S> a = sound_.eval_at(w, h);
     const S rho = exp(l.f);
     return {rho, rho * l.df, rho * (l.d2f + l.df * l.df), a.f, a.df, a.d2f};
   }

@@ -45,8 +45,23 @@ class CubicSpline {
   std::size_t interval(double x) const;
   bool uniform_knots() const { return inv_step_ > 0.0; }
 
+  // Where x lies: inside interval i (side 0), or below (-1) / above (+1) the table. One location
+  // serves every spline fitted on the same knots (the atmosphere's ln rho and c, the CD and CL).
+  struct Location {
+    std::size_t i;
+    int side;
+  };
+  Location locate(double x) const {
+    if (x < x_.front()) return {0, -1};
+    if (x > x_.back()) return {x_.size() - 1, 1};
+    return {interval(x), 0};
+  }
+
   template <class S>
-  SplineValue<S> eval(const S& x) const;
+  SplineValue<S> eval(const S& x) const { return eval_at(locate(value_of(x)), x); }
+  // At x located by locate(value_of(x)) on this spline or one with the same knots.
+  template <class S>
+  SplineValue<S> eval_at(const Location& w, const S& x) const;
   template <class S>
   S value(const S& x) const { return eval(x).f; }
   template <class S>
@@ -62,12 +77,11 @@ class CubicSpline {
 };
 
 template <class S>
-SplineValue<S> CubicSpline::eval(const S& x) const {
-  const double xv = value_of(x);
+SplineValue<S> CubicSpline::eval_at(const Location& w, const S& x) const {
   const std::size_t n = x_.size();
-  if (xv < x_.front() || xv > x_.back()) {
-    const bool low = xv < x_.front();
-    const std::size_t k = low ? 0 : n - 1;
+  if (w.side != 0) {
+    const bool low = w.side < 0;
+    const std::size_t k = w.i;
     double yk, dyk;
     if (low) {
       yk = a_[0];
@@ -82,7 +96,7 @@ SplineValue<S> CubicSpline::eval(const S& x) const {
     if (extrapolation_ == Extrapolation::Clamp) return {S(zero + yk), zero, zero};
     return {S(yk + dyk * (x - x_[k])), S(zero + dyk), zero};
   }
-  const std::size_t i = interval(xv);
+  const std::size_t i = w.i;
   const S t = x - x_[i];
   const S f = a_[i] + t * (b_[i] + t * (c_[i] + t * d_[i]));
   const S df = b_[i] + t * (2.0 * c_[i] + t * (3.0 * d_[i]));

@@ -44,8 +44,10 @@ struct GuidanceRates {
   S rho;
 };
 
+// With the bank angle given by its sine and cosine (a caller that needs them too computes them once).
 template <class S, class Atmo, class Aero>
-GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x, const S& sigma) {
+GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x, const S& ss,
+                                const S& cs) {
   using std::cos;
   using std::sin;
   const S v = x[kV];
@@ -55,7 +57,6 @@ GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVect
   const S sg = sin(x[kGamma]), cg = cos(x[kGamma]);
   const S sc = sin(x[kChi]), cc = cos(x[kChi]);
   const S sp = sin(x[kLat]), cp = cos(x[kLat]);
-  const S ss = sin(sigma), cs = cos(sigma);
   const S v2r = v * v / r;
   GuidanceRates<S> out;
   out.dx[kH] = v * sg;                                          // (2.15a)
@@ -66,6 +67,13 @@ GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVect
   out.dx[kChi] = (a.lift * ss + v2r * cg * cg * sc * sp / cp) / (v * cg);  // (2.17c)
   out.rho = a.rho;
   return out;
+}
+
+template <class S, class Atmo, class Aero>
+GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x, const S& sigma) {
+  using std::cos;
+  using std::sin;
+  return guidance_rates(m, x, S(sin(sigma)), S(cos(sigma)));
 }
 
 }  // namespace gnc::models

@@ -14,6 +14,9 @@
 //   template <class T> void final(const T* xf, const T* p, T* psi) const;
 //   template <class T> void path(const T* x, const T* u, const T* p, T* c) const;
 //   template <class T> T duration(const T* p) const;  // t_d when free_duration is false
+// Optional, when the two share work (rk4_step then calls it instead of dynamics + lagrange):
+//   template <class T> T dynamics_lagrange(const T* x, const T* u, const T* p, T* f) const;
+//   // fills f as dynamics() and returns lagrange()
 // Math functions must be called unqualified after `using std::sin;` etc. so that AD types
 // are found by argument-dependent lookup.
 #pragma once

@@ -5,10 +5,32 @@
 #pragma once
 
 #include <array>
+#include <type_traits>
+#include <utility>
 
 #include "gnc/sensitivity/problem.hpp"
 
 namespace gnc::sensitivity {
+
+template <class Problem, class T, class = void>
+struct HasDynamicsLagrange : std::false_type {};
+template <class Problem, class T>
+struct HasDynamicsLagrange<Problem, T,
+                           std::void_t<decltype(std::declval<const Problem&>().dynamics_lagrange(
+                               std::declval<const T*>(), std::declval<const T*>(),
+                               std::declval<const T*>(), std::declval<T*>()))>> : std::true_type {};
+
+// f = f(x, u, p) and the returned l(x, u, p): one call of the problem's dynamics_lagrange if it
+// has one (problem.hpp), else dynamics and lagrange.
+template <class Problem, class T>
+T rates_and_lagrange(const Problem& pb, const T* x, const T* u, const T* p, T* f) {
+  if constexpr (HasDynamicsLagrange<Problem, T>::value) {
+    return pb.dynamics_lagrange(x, u, p, f);
+  } else {
+    pb.dynamics(x, u, p, f);
+    return pb.lagrange(x, u, p);
+  }
+}
 
 template <class Problem, class T>
 void rk4_step(const Problem& pb, const T* x, const T* u0, const T* u1, const T* p, const T& td,
@@ -19,17 +41,13 @@ void rk4_step(const Problem& pb, const T* x, const T* u0, const T* u1, const T* 
   for (int j = 0; j < nu; ++j) um[j] = (u0[j] + u1[j]) * 0.5;
   const T a = td * (0.5 * h);
   const T b = td * h;
-  pb.dynamics(x, u0, p, f1.data());
-  const T l1 = pb.lagrange(x, u0, p);
+  const T l1 = rates_and_lagrange(pb, x, u0, p, f1.data());
   for (int j = 0; j < nx; ++j) xs[j] = x[j] + a * f1[j];
-  pb.dynamics(xs.data(), um.data(), p, f2.data());
-  const T l2 = pb.lagrange(xs.data(), um.data(), p);
+  const T l2 = rates_and_lagrange(pb, xs.data(), um.data(), p, f2.data());
   for (int j = 0; j < nx; ++j) xs[j] = x[j] + a * f2[j];
-  pb.dynamics(xs.data(), um.data(), p, f3.data());
-  const T l3 = pb.lagrange(xs.data(), um.data(), p);
+  const T l3 = rates_and_lagrange(pb, xs.data(), um.data(), p, f3.data());
   for (int j = 0; j < nx; ++j) xs[j] = x[j] + b * f3[j];
-  pb.dynamics(xs.data(), u1, p, f4.data());
-  const T l4 = pb.lagrange(xs.data(), u1, p);
+  const T l4 = rates_and_lagrange(pb, xs.data(), u1, p, f4.data());
   const T c = td * (h / 6.0);
   for (int j = 0; j < nx; ++j) x_next[j] = x[j] + c * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j]);
   q_inc = c * (l1 + 2.0 * l2 + 2.0 * l3 + l4);

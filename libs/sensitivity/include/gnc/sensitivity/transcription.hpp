@@ -62,7 +62,7 @@ class Transcription : public ConstraintFunction {
         if (L_.nc == 0) return;
         for (int j = 0; j < L_.nu; ++j) u[j] = z[L_.u(i, j)];
         pb_.path(xt, u.data(), p.data(), c.data());  // (E.5)
-        for (int j = 0; j < L_.nc; ++j) g[L_.path(i, j)] = c[j];
+        for (int j = 0; j < pb_.nc; ++j) g[L_.path(i, j)] = c[j];  // pb_.nc == L_.nc
       });
     }
     std::array<double, kMaxDim> psi;
