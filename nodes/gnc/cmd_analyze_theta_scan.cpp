@@ -1,4 +1,5 @@
-// gnc analyze theta-scan CATALOG [--scenario YAML] [--out DIR] [--step S]... [--no-offsets]
+// gnc analyze theta-scan CATALOG [--scenario YAML] [--out DIR] [--step S]... [--no-offsets] [--iterations K]
+//   [--tolerance T] [--contraction R] [--no-contraction] [--no-defect-check] [--fixed-matrix]
 //   Theta at every T_dense point p0(tau), at each reference's p0(i) and at small steps off them:
 //   outcome, iterations, error history, the constraint or bound that ended the corrector, the
 //   active sets of the neighbouring references (docs/feedback_law.md, "Diagnosis").
@@ -34,6 +35,12 @@ gnc::cli::Registrar reg_scan{"analyze theta-scan", [](CLI::App& app, int& rc) {
   c->add_option("--tolerance", o->scan.theta.realtime.tolerance, "Corrector tolerance on max |g_a|")->check(CLI::Range(0.0, 1.0));
   c->add_option("--iterations", o->scan.theta.realtime.max_iterations, "Iterates (Taylor step + corrector steps)")
       ->check(CLI::Range(1, 1000));
+  c->add_option("--contraction", o->scan.theta.realtime.contraction_factor, "Relaxed contraction factor r of (5.28)")
+      ->check(CLI::Range(1e-6, 1.0));
+  auto flag_off = [](bool& b) { return [&b](std::int64_t) { b = false; }; };
+  c->add_flag_function("--no-contraction", flag_off(o->scan.theta.realtime.check_contraction), "Without criterion (5.28)");
+  c->add_flag_function("--no-defect-check", flag_off(o->scan.theta.realtime.check_defects), "Without criterion (5.29)");
+  c->add_flag_function("--fixed-matrix", flag_off(o->scan.theta.realtime.broyden), "Corrector (5.17) with dz/dq only (no Broyden updates)");
   c->callback([o, &rc] {
     try {
       const gnc::feedback_law::Catalog cat = gnc::feedback_law::read_catalog_file(o->catalog);

@@ -41,6 +41,11 @@ TEST(CorrectionSpace, RocketCarBoundariesSeparateValidFromInvalidUpdates) {
   CorrectionSpaceOptions o;
   o.every = 5;  // references 0 and 5
   o.boundary.max_alpha = 50.0;
+  // The fixed-matrix iteration (5.17): its valid set is an interval on each ray here, so 10 %
+  // beyond the bisected boundary is invalid. With the Broyden corrector the valid set along a ray
+  // can have gaps (t_d: valid again at 1.1 times the first boundary), which the bisection of
+  // Algorithm 4 does not see (docs/feedback_law.md).
+  o.theta.realtime.broyden = false;
   const CorrectionSpace s = correction_space(c, *g, o);
   ASSERT_EQ(static_cast<int>(s.points.size()), 2 * c.np);
   EXPECT_EQ(s.names[gnc::rocket_car::kRs], "r_s");

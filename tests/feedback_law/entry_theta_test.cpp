@@ -87,14 +87,12 @@ TEST(EntryTheta, AtTheUnperturbedNominalReturnsTheNominalSolution) {
 }
 
 // Measured (docs/feedback_law.md): the Taylor step leaves defects of 5-60 (metres of altitude
-// mostly); the corrector contracts them by about 0.3 per iteration. Five of the six Table 6.3
-// errors reach max |g_a| <= 1e-8 within 15 corrector iterations; the flight-path angle, the
-// strongest perturbation (Section 6.3), needs 16-17 (2.6e-8 and 1.9e-7 after 15).
+// mostly). The fixed-matrix corrector (5.17) contracts them by about 0.3 per iteration and needed
+// 16-17 iterations for gamma_s; the Broyden corrector (RealtimeOptions::broyden, the default)
+// brings all six Table 6.3 errors, both signs, below 1e-8 within 15 corrector iterations.
 TEST(EntryTheta, Table63EntryInterfaceErrorsAreCorrectedBelow1e8) {
   const Entry& e = entry_catalog();
-  feedback_law::ThetaOptions o = options(1e-8);
-  o.realtime.max_iterations = 21;
-  feedback_law::Theta theta(e.catalog, e.g, o);
+  feedback_law::Theta theta(e.catalog, e.g, options(1e-8));
   for (const EipError& err : kTable63) {
     for (double sign : {-1.0, 1.0}) {
       Eigen::VectorXd p = e.catalog.references[0].data.p0;
@@ -104,11 +102,33 @@ TEST(EntryTheta, Table63EntryInterfaceErrorsAreCorrectedBelow1e8) {
                   sign * err.magnitude, r.reason, r.iterations, r.error);
       ASSERT_TRUE(r.valid) << entry::parameter_name(err.parameter) << " " << sign * err.magnitude << ": " << r.reason;
       EXPECT_LE(r.error, 1e-8);
-      EXPECT_LE(r.iterations, err.parameter == entry::kGammas ? 17 : 15) << entry::parameter_name(err.parameter);
-      const size_t after15 = std::min<size_t>(15, r.realtime.history.size() - 1);
-      EXPECT_LE(r.realtime.history[after15].error, 1e-6) << entry::parameter_name(err.parameter);
+      EXPECT_LE(r.iterations, 15) << entry::parameter_name(err.parameter);
     }
   }
+}
+
+// Along the catalog's own nominal (p = p0(tau) at every T_dense point up to the last reference)
+// Theta is valid (tolerance 1e-6, the node's options) except in at most one reference interval:
+// on this 8-reference catalog [tau(3), tau(4)] = [0.28, 0.35], where the bank sweeps through zero
+// and the start at tau(r) (5.67-5.70) leaves max |g_a| of 190-270 m (docs/feedback_law.md).
+TEST(EntryTheta, ValidAlongTheNominalOutsideOneReferenceInterval) {
+  const Entry& e = entry_catalog();
+  feedback_law::Theta theta(e.catalog, e.g, options(1e-6));
+  std::vector<int> failed_intervals;
+  int valid = 0, points = 0;
+  for (size_t k = 0; k < e.catalog.dense_tau.size() && e.catalog.dense_tau[k] <= e.catalog.references.back().tau; ++k) {
+    const feedback_law::ThetaResult& r = theta.update(e.catalog.dense_p.col(static_cast<Eigen::Index>(k)));
+    ++points;
+    if (r.valid) {
+      ++valid;
+      EXPECT_LE(r.error, 1e-6);
+    } else if (std::find(failed_intervals.begin(), failed_intervals.end(), r.reference.lower) == failed_intervals.end()) {
+      failed_intervals.push_back(r.reference.lower);
+    }
+  }
+  std::printf("valid at %d of %d T_dense points up to the last reference\n", valid, points);
+  EXPECT_LE(failed_intervals.size(), 1u);
+  EXPECT_GE(valid, points - 6);
 }
 
 TEST(EntryTheta, ErrorAgainstTheResolvedNlpShrinksQuadraticallyPerParameter) {

@@ -141,3 +141,37 @@ TEST(RealtimeUpdate, BadInput) {
   EXPECT_EQ(realtime_update(sqrt_data(), Sqrt{}, Eigen::VectorXd::Zero(2), RealtimeOptions{}).status,
             RealtimeStatus::BadInput);
 }
+
+// The Broyden corrector (RealtimeOptions::broyden) on g(z, p) = z0^2 + z0^3 - p with a second,
+// free variable z1: fewer iterations than the fixed-matrix iteration (5.17) to the same root,
+// and the corrections stay in the range of dz/dq (z1 keeps its Taylor-step value).
+TEST(RealtimeUpdate, BroydenCorrectorConvergesFasterWithinTheRangeOfDzdq) {
+  struct Cubic : ConstraintFunction {
+    void evaluate(const Eigen::VectorXd& z, const Eigen::VectorXd& p, Eigen::VectorXd& g) const override {
+      g.resize(1);
+      g[0] = z[0] * z[0] + z[0] * z[0] * z[0] - p[0];
+    }
+  };
+  SensitivityData d = sqrt_data();
+  d.z0 = Eigen::Vector2d(1.0, 0.3);
+  d.p0 = p1(2.0);
+  d.dzdp = Eigen::Matrix<double, 2, 1>(0.2, 0.1);  // g_z0 = 5 at z0 = 1
+  d.dzdq = Eigen::Matrix<double, 2, 1>(0.2, 0.0);
+  d.z_offset = d.z0 - d.dzdp * d.p0;
+  d.z_lower = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
+  d.z_upper = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  RealtimeOptions o;
+  o.tolerance = 1e-12;
+  o.max_iterations = 60;
+  o.broyden = false;
+  const RealtimeResult fixed = realtime_update(d, Cubic{}, p1(3.0), o);
+  o.broyden = true;
+  const RealtimeResult broyden = realtime_update(d, Cubic{}, p1(3.0), o);
+  ASSERT_EQ(fixed.status, RealtimeStatus::Converged);
+  ASSERT_EQ(broyden.status, RealtimeStatus::Converged);
+  const double root = 1.1745594102929802;  // z^2 + z^3 = 3
+  EXPECT_NEAR(fixed.z[0], root, 1e-12);
+  EXPECT_NEAR(broyden.z[0], root, 1e-12);
+  EXPECT_EQ(broyden.z[1], 0.3 + 0.1);  // the Taylor step only: dz/dq has no z1 component
+  EXPECT_LT(broyden.history.size() + 3, fixed.history.size());
+}

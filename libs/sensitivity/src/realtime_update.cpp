@@ -106,6 +106,7 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
   const int n_active_eq_or_ineq = static_cast<int>(d.active_constraints.size());
 
   double prev_error = 0.0;
+  int n_pairs = 0;  // Broyden pairs in use
   for (int k = 1;; ++k) {
     t0 = clock();
     // Newly violated bounds: pure control bounds are fixed (Remark 5.30), others abort.
@@ -179,8 +180,28 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
     if (k >= opt.max_iterations) return finish(RealtimeStatus::IterationLimit);
     t0 = clock();
     w.dz.noalias() = d.dzdq * w.ga;  // (5.17), sign convention of sensitivity_data.hpp
+    if (opt.broyden) {
+      // H_k g = dzdq g + sum_i u_i (y_i^T g) / (y_i^T y_i) (columns of bu, scaled y of by).
+      for (int i = 0; i < n_pairs; ++i) w.dz.noalias() += w.bu.col(i) * w.by.col(i).dot(w.ga);
+    }
     for (Eigen::Index i = 0; i < nz; ++i)
       if (w.fixed[i]) w.dz[i] = 0.0;
+    if (opt.broyden && k > 1) {
+      // Bad Broyden update from s = z[k] - z[k-1] = -H_{k-1} g_a[k-1] and y = g_a[k] - g_a[k-1]:
+      // H_k = H_{k-1} + (s - H_{k-1} y) y^T / (y^T y), where s - H_{k-1} y = -H_{k-1} g_a[k],
+      // so H_k g_a[k] = H_{k-1} g_a[k] (1 - y^T g_a[k] / y^T y): one product with dz/dq per step.
+      w.prev_ga = w.ga - w.prev_ga;  // y
+      const double yy = w.prev_ga.squaredNorm();
+      if (yy > 0.0) {
+        if (w.bu.rows() != nz || w.bu.cols() <= n_pairs) w.bu.conservativeResize(nz, n_pairs + 8);
+        if (w.by.rows() != w.ga.size() || w.by.cols() <= n_pairs) w.by.conservativeResize(w.ga.size(), n_pairs + 8);
+        w.bu.col(n_pairs) = -w.dz;
+        w.by.col(n_pairs) = w.prev_ga / yy;
+        w.dz *= 1.0 - w.by.col(n_pairs).dot(w.ga);
+        ++n_pairs;
+      }
+    }
+    if (opt.broyden) w.prev_ga = w.ga;
     r.z -= w.dz;
     if (multipliers) r.mu.noalias() -= d.dmudq * w.ga;  // (5.18f)
     t.q_step += clock() - t0;

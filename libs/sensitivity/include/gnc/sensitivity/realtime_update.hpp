@@ -20,6 +20,12 @@ struct RealtimeOptions {
   bool clamp_control_bounds = true;  // Remark 5.30 for newly violated control bounds
   bool stop_on_deactivation = true;  // multiplier of an active inequality turned negative
   double activity_tolerance = 1e-9;  // an inactive inequality counts as violated above this
+  // Corrector matrix: false = dz/dq of the reference throughout, the fixed-matrix iteration (5.17);
+  // true = dz/dq with rank-one ("bad") Broyden updates from the observed steps and constraint
+  // changes (docs/feedback_law.md, "Broyden corrector"). The updates stay in the range of dz/dq,
+  // so the corrections remain combinations of the optimal sensitivity directions; only the
+  // step lengths adapt to the nonlinearity. Feasibility is tested exactly as with (5.17).
+  bool broyden = true;
 };
 
 enum class RealtimeStatus {
@@ -74,7 +80,8 @@ struct RealtimeTimings {  // seconds, accumulated over one call
 
 // Scratch storage reused between calls (no heap allocation after the first call of a size).
 struct RealtimeWorkspace {
-  Eigen::VectorXd g, ga, dp, dz, prev_defects;
+  Eigen::VectorXd g, ga, dp, dz, prev_defects, prev_ga;
+  Eigen::MatrixXd bu, by;  // Broyden pairs: columns u_i (nz) and y_i / (y_i^T y_i) (na)
   std::vector<char> bound_active, fixed, constraint_active;
 };
 
