@@ -13,10 +13,11 @@ add_library(gnc_bridge STATIC
   src/bridge_factory.cpp
   src/bridge_node.cpp
   src/link_stats.cpp
-  src/tracker_setup.cpp)
+  src/tracker_setup.cpp
+  src/update_setup.cpp)
 target_include_directories(gnc_bridge PUBLIC include)
 find_package(nlohmann_json 3.10 REQUIRED)
-target_link_libraries(gnc_bridge PUBLIC gnc_wire gnc_nodes_logic gnc_scenario gnc_bus PRIVATE gnc_feedback_analysis gnc_catalog_file nlohmann_json::nlohmann_json)
+target_link_libraries(gnc_bridge PUBLIC gnc_wire gnc_guidance_guest gnc_nodes_logic gnc_scenario gnc_bus PRIVATE gnc_feedback_analysis gnc_catalog_file nlohmann_json::nlohmann_json)
 
 # The guest images (pure V8; needs the SPARC cross compiler and newlib-source): not part of ALL.
 add_custom_target(gnc_leon2_guest

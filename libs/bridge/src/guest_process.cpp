@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -141,10 +142,15 @@ std::vector<std::string> guest_command_line(const GuestCommand& c, int port) {
   std::vector<std::string> v;
   switch (c.mode) {
     case GuestMode::Bare:
-      v = {"qemu-system-sparc", "-M", "leon3_generic", "-cpu", "LEON2", "-m", "64M", "-display", "none",
-           "-monitor", "none", "-chardev",
+      v = {"qemu-system-sparc", "-M", "leon3_generic", "-cpu", "LEON2", "-m", std::to_string(c.ram_mb) + "M",
+           "-display", "none", "-monitor", "none", "-chardev",
            "socket,id=s0,host=127.0.0.1,port=" + std::to_string(port) + ",nodelay=on", "-serial", "chardev:s0",
            "-bios", c.rom, "-kernel", c.image};
+      if (!c.load_file.empty()) {
+        char addr[16];
+        std::snprintf(addr, sizeof addr, "0x%08x", static_cast<unsigned>(c.load_address));
+        v.insert(v.end(), {"-device", "loader,file=" + c.load_file + ",addr=" + addr + ",force-raw=on"});
+      }
       break;
     case GuestMode::User: v = {"qemu-sparc", "-cpu", "LEON2"}; break;
     case GuestMode::Native: break;

@@ -1,6 +1,7 @@
 #include "gnc/bridge/guest_session.hpp"
 
 #include <chrono>
+#include <fstream>
 #include <stdexcept>
 
 namespace gnc::bridge {
@@ -98,5 +99,70 @@ wire::StepReply GuestSession::step(const wire::StepRequest& q) {
   stats_.guest = reply.counts;
   return reply;
 }
+
+msg::ReferenceTrajectory GuestSession::setup_update(const wire::UpdateSetup& u, const std::string& catalog_file,
+                                                   double load_timeout_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  stats_.catalog_file = catalog_file;
+  stats_.catalog_bytes = u.catalog_bytes;
+  stats_.catalog_source = u.catalog_source == wire::CatalogSource::Memory ? "memory" : "link";
+  send(MsgType::UpdateSetup, wire::encode(u));
+  if (u.catalog_source == wire::CatalogSource::Link) {
+    std::ifstream in(catalog_file, std::ios::binary);
+    if (!in) fail("cannot read the catalog " + catalog_file);
+    std::vector<std::uint8_t> chunk(wire::kMaxPayload);
+    std::uint64_t left = u.catalog_bytes;
+    while (left > 0) {
+      const std::size_t n = left < chunk.size() ? static_cast<std::size_t>(left) : chunk.size();
+      chunk.resize(n);
+      if (!in.read(reinterpret_cast<char*>(chunk.data()), static_cast<std::streamsize>(n)))
+        fail("the catalog " + catalog_file + " ends before its " + std::to_string(u.catalog_bytes) + " bytes");
+      send(MsgType::CatalogChunk, chunk);
+      left -= n;
+    }
+  }
+  const double normal = reply_timeout_s_;
+  reply_timeout_s_ = std::max(normal, load_timeout_s);
+  wire::Frame f = receive("the guest's UpdateAck (decoding the catalog " + catalog_file + ")");
+  wire::UpdateAck ack;
+  if (f.type != static_cast<std::uint8_t>(MsgType::UpdateAck) || !wire::decode(f.payload, ack))
+    fail("expected the guest's UpdateAck, got frame type " + std::to_string(f.type));
+  if (ack.status != wire::UpdateStatus::Ok)
+    fail(std::string("guest refused the online update: ") + wire::update_status_text(ack.status) +
+         (ack.text.empty() ? "" : ": " + ack.text) + " (catalog " + catalog_file + ")");
+  stats_.guest_heap_catalog = ack.heap_bytes;
+  stats_.catalog_references = ack.references;
+  stats_.catalog_load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  f = receive("the guest's nominal reference");
+  reply_timeout_s_ = normal;
+  wire::UpdateReply nominal;
+  if (f.type != static_cast<std::uint8_t>(MsgType::UpdateReply) || !wire::decode(f.payload, nominal))
+    fail("expected the guest's nominal reference, got frame type " + std::to_string(f.type));
+  stats_.guest = nominal.counts;
+  return nominal.reference;
+}
+
+wire::UpdateReply GuestSession::update(const wire::UpdateRequest& q) {
+  const auto t0 = std::chrono::steady_clock::now();
+  send(MsgType::UpdateRequest, wire::encode(q));
+  wire::UpdateReply reply;
+  for (;;) {
+    const wire::Frame f = receive("the UpdateReply of tick " + std::to_string(q.tick));
+    if (f.type == static_cast<std::uint8_t>(MsgType::UpdateReply) && wire::decode(f.payload, reply) &&
+        reply.reference.computed_tick == q.tick)
+      break;
+    ++stats_.host_malformed;  // not acted on
+  }
+  last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats_.update_total_s += last_update_s_;
+  stats_.update_max_s = std::max(stats_.update_max_s, last_update_s_);
+  last_update_missed_ = stats_.update_slot_s > 0.0 && last_update_s_ > stats_.update_slot_s;
+  stats_.update_slot_misses += last_update_missed_ ? 1 : 0;
+  ++stats_.updates;
+  stats_.guest = reply.counts;
+  return reply;
+}
+
+void GuestSession::drop_reference(std::uint32_t seq) { send(MsgType::DropReference, wire::encode(wire::DropReference{seq})); }
 
 }  // namespace gnc::bridge

@@ -8,6 +8,7 @@
 #include "gnc/bridge/bridge_factory.hpp"
 #include "gnc/bridge/bridge_node.hpp"
 #include "gnc/bus/in_process_bus.hpp"
+#include "gnc/launch/process_roles.hpp"
 #include "gnc/nodes/environment_node.hpp"
 #include "gnc/nodes/node_factory.hpp"
 #include "gnc/recorder/bus_tap.hpp"
@@ -21,9 +22,9 @@ InProcessRun run_in_process(const scenario::Scenario& s, recorder::McapSink* rec
   if (record) recorder::tap_bus(bus, *record, recorder::select_topics({}, ""));
   std::vector<std::unique_ptr<nodes::Node>> all;
   const bool leon2 = s.guidance.target == scenario::GuidanceTarget::Leon2Qemu;
-  for (msg::NodeId id : nodes::launch_nodes(s))
-    all.push_back(leon2 && id == msg::NodeId::DragTracking ? bridge::make_bridge_node(s, bus, "")
-                                                           : nodes::make_node(id, s, bus));
+  for (const auto& p : launch_processes(s))  // the bridge may also play the trajectory-update role
+    all.push_back(leon2 && p.first == msg::NodeId::DragTracking ? bridge::make_bridge_node(s, bus, "")
+                                                                : nodes::make_node(p.first, s, bus));
   for (const auto& n : all) n->start();  // in node-id order: environment first
   bus.run();
   const auto& env = static_cast<const nodes::EnvironmentNode&>(*all.front());

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gnc/bridge/bridge_factory.hpp"
+#include "gnc/launch/process_roles.hpp"
 #include "gnc/dds/domain_lease.hpp"
 #include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/in_process.hpp"
@@ -89,8 +90,8 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     domain = lease->domain_id();
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const std::set<msg::NodeId> launch_set = nodes::launch_nodes(s);
-  const std::vector<msg::NodeId> ids(launch_set.begin(), launch_set.end());
+  std::vector<msg::NodeId> ids;  // the node processes (the bridge may play two roles)
+  for (const auto& p : launch_processes(s)) ids.push_back(p.first);
   // Stale outputs must not pass for this run's.
   std::filesystem::remove(dir / "summary.json");
   std::filesystem::remove(dir / "trajectory.csv");

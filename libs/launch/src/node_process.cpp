@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gnc/dds/dds_bus.hpp"
+#include "gnc/launch/process_roles.hpp"
 #include "gnc/nodes/environment_node.hpp"
 #include "gnc/nodes/node_factory.hpp"
 #include "gnc/nodes/run_scenario.hpp"
@@ -80,11 +81,13 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
   try {
     dds::DdsBus bus(dds_config(s, domain), "gnc-" + name);
     std::unique_ptr<nodes::Node> node = make ? make(s, bus, out_dir) : nodes::make_node(id, s, bus);
-    const std::set<msg::NodeId> launch = nodes::launch_nodes(s);
+    const std::vector<nodes::EndpointNeed> needs = process_endpoint_needs(id, s, recording);
+    for (const nodes::EndpointNeed& n : needs)
+      if (n.writer) bus.advertise(n.topic);
     for (int i = 0; i < msg::kTopicCount; ++i)
       if (nodes::publishers(static_cast<msg::Topic>(i)).count(id)) bus.advertise(static_cast<msg::Topic>(i));
     const auto discovery_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(s.transport.timeout_s);
-    for (const nodes::EndpointNeed& n : nodes::endpoint_needs(id, launch, recording)) {
+    for (const nodes::EndpointNeed& n : needs) {
       auto matched = [&] { return n.writer ? bus.matched_readers(n.topic) : bus.matched_writers(n.topic); };
       while (matched() < n.remote && std::chrono::steady_clock::now() < discovery_deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));

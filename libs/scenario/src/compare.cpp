@@ -46,7 +46,7 @@ bool same(const OpenLoop& a, const OpenLoop& b) {
 }
 auto tie(const Tracking& t) { return std::tie(t.rate_hz, t.parameters); }
 bool same(const Guidance& a, const Guidance& b) {
-  return a.target == b.target && tie(a.trajectory_update) == tie(b.trajectory_update) &&
+  return a.target == b.target && a.leon2.on_guest_loss == b.leon2.on_guest_loss && tie(a.trajectory_update) == tie(b.trajectory_update) &&
          same(a.open_loop, b.open_loop) && tie(a.tracking) == tie(b.tracking);
 }
 auto tie(const Simulation& s) { return std::tie(s.rate_hz, s.rtol, s.atol, s.realtime_factor); }

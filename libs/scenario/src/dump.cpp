@@ -62,6 +62,9 @@ void mach_sine(Writer& w, const std::string& key, const MachSine& m) {
 void guidance(Writer& w, const Guidance& g) {
   w.open("guidance");
   w.kv("target", to_string(g.target));
+  w.open("leon2");
+  w.kv("on_guest_loss", to_string(g.leon2.on_guest_loss));
+  w.close();
   w.open("trajectory_update");
   w.kv("mode", to_string(g.trajectory_update.mode));
   w.kv("period_s", g.trajectory_update.period_s);

@@ -22,6 +22,12 @@ const std::vector<std::pair<std::string, GuidanceTarget>>& guidance_target_names
   return n;
 }
 
+const std::vector<std::pair<std::string, GuestLoss>>& guest_loss_names() {
+  static const std::vector<std::pair<std::string, GuestLoss>> n{
+      {"end_run", GuestLoss::EndRun}, {"keep_last_trajectory", GuestLoss::KeepLastTrajectory}};
+  return n;
+}
+
 const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names() {
   static const std::vector<std::pair<std::string, UpdateMode>> n{
       {"fixed", UpdateMode::Fixed},
@@ -48,6 +54,7 @@ const char* name_of(const std::vector<std::pair<std::string, E>>& names, E v) {
 const char* to_string(AtmosphereVariant v) { return name_of(variant_names(), v); }
 const char* to_string(WindModel m) { return name_of(wind_model_names(), m); }
 const char* to_string(GuidanceTarget t) { return name_of(guidance_target_names(), t); }
+const char* to_string(GuestLoss l) { return name_of(guest_loss_names(), l); }
 const char* to_string(UpdateMode m) { return name_of(update_mode_names(), m); }
 const char* to_string(FixedReference r) { return name_of(fixed_reference_names(), r); }
 

@@ -12,6 +12,7 @@ namespace gnc::scenario {
 const std::vector<std::pair<std::string, AtmosphereVariant>>& variant_names();
 const std::vector<std::pair<std::string, WindModel>>& wind_model_names();
 const std::vector<std::pair<std::string, GuidanceTarget>>& guidance_target_names();
+const std::vector<std::pair<std::string, GuestLoss>>& guest_loss_names();
 const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names();
 const std::vector<std::pair<std::string, FixedReference>>& fixed_reference_names();
 

@@ -231,6 +231,7 @@ void read_tracking(Section s, Tracking& t) {
 
 void read_guidance(Section s, Guidance& g) {
   s.choice("target", g.target, guidance_target_names());
+  s.section("leon2", {"on_guest_loss"}).choice("on_guest_loss", g.leon2.on_guest_loss, guest_loss_names());
   Section u = s.section("trajectory_update",
                         {"mode", "period_s", "latency_s", "catalog", "fixed_reference", "asynchronous"});
   TrajectoryUpdate& t = g.trajectory_update;
@@ -316,7 +317,7 @@ Scenario read_sections(Context& ctx, const YAML::Node& root, const std::string& 
                   s.navigation);
   read_attitude(top.section("attitude", {"kp", "ki", "kd", "max_rate_deg_s", "max_accel_deg_s2", "initial_bank_deg"}),
                 s.attitude);
-  read_guidance(top.section("guidance", {"target", "trajectory_update", "open_loop", "tracking"}), s.guidance);
+  read_guidance(top.section("guidance", {"target", "leon2", "trajectory_update", "open_loop", "tracking"}), s.guidance);
   read_simulation(top.section("simulation", {"rate_hz", "rtol", "atol", "realtime_factor"}), s.simulation);
   read_transport(top.section("transport", {"domain_id", "interfaces", "peers", "timeout_s"}), s.transport);
   read_output(top.section("output", {"dir", "record"}), s.output, s.name);

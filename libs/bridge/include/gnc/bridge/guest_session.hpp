@@ -1,7 +1,8 @@
 // One conversation with the guidance guest over a GuestLink: frames out (with optional
 // corrupt-frame injection), frames in through the streaming decoder (damaged frames dropped and
-// counted), the handshake (Ready, TrackerSetup, SetupAck) and one step (StepRequest ->
-// StepReply). Used by the bridge node and by `gnc bench leon2`.
+// counted), the handshake (Ready, TrackerSetup, SetupAck), one step (StepRequest ->
+// StepReply), and the online update (UpdateSetup + catalog -> UpdateAck + nominal;
+// UpdateRequest -> UpdateReply). Used by the bridge node and by `gnc bench leon2`.
 // Faults throw std::runtime_error naming what was awaited, the guest process state and the link.
 #pragma once
 
@@ -29,6 +30,20 @@ class GuestSession {
   // Sends the request and returns the guest's reply for that tick.
   wire::StepReply step(const wire::StepRequest& q);
 
+  // The online update's set-up: sends `u` and, for CatalogSource::Link, the bytes of
+  // catalog_file in CatalogChunk frames; waits (at least load_timeout_s) for the UpdateAck
+  // (refusals throw with the guest's text) and returns the guest's nominal reference (seq 1).
+  msg::ReferenceTrajectory setup_update(const wire::UpdateSetup& u, const std::string& catalog_file,
+                                        double load_timeout_s);
+  // Sends the request and returns the guest's reference computed at that tick.
+  wire::UpdateReply update(const wire::UpdateRequest& q);
+  // Real-time mode: an update whose round trip exceeds slot_s misses its slot (0: off).
+  void set_update_slot(double slot_s) { stats_.update_slot_s = slot_s; }
+  bool last_update_missed_slot() const { return last_update_missed_; }
+  double last_update_s() const { return last_update_s_; }
+  void drop_reference(std::uint32_t seq);
+  LinkStats& mutable_stats() { return stats_; }
+
   // Real-time mode: a step whose round trip exceeds slot_s is counted as a slot miss (0: off).
   void set_slot(double slot_s) { stats_.slot_s = slot_s; }
   bool last_step_missed_slot() const { return last_missed_; }
@@ -44,6 +59,8 @@ class GuestSession {
   wire::FrameDecoder decoder_;
   LinkStats stats_;
   bool last_missed_ = false;
+  bool last_update_missed_ = false;
+  double last_update_s_ = 0.0;
 };
 
 }  // namespace gnc::bridge

@@ -178,8 +178,17 @@ struct Tracking {
   std::map<std::string, double> parameters;  // drag-tracker parameters (docs/drag_tracking.md)
 };
 
+// target leon2-qemu: what the bridge does when the LEON2 guest stops answering (docs/leon2.md):
+// end_run ends the run with a message naming the tick; keep_last_trajectory goes on tracking on
+// the host with the last valid trajectory (no further updates).
+enum class GuestLoss { EndRun, KeepLastTrajectory };
+struct Leon2 {
+  GuestLoss on_guest_loss = GuestLoss::EndRun;
+};
+
 struct Guidance {
   GuidanceTarget target = GuidanceTarget::Native;
+  Leon2 leon2;
   TrajectoryUpdate trajectory_update;
   OpenLoop open_loop;
   Tracking tracking;
@@ -233,6 +242,7 @@ inline bool operator!=(const Scenario& a, const Scenario& b) { return !(a == b);
 const char* to_string(AtmosphereVariant v);
 const char* to_string(WindModel m);
 const char* to_string(GuidanceTarget t);
+const char* to_string(GuestLoss l);
 const char* to_string(UpdateMode m);
 const char* to_string(FixedReference r);
 

@@ -1,0 +1,51 @@
+#include "gnc/launch/process_roles.hpp"
+
+#include "gnc/bridge/bridge_node.hpp"
+#include "gnc/nodes/node_factory.hpp"
+
+namespace gnc::launch {
+
+std::vector<std::pair<msg::NodeId, std::set<msg::NodeId>>> launch_processes(const scenario::Scenario& s) {
+  const bool shared = bridge::guest_runs_update(s);
+  std::vector<std::pair<msg::NodeId, std::set<msg::NodeId>>> v;
+  for (msg::NodeId id : nodes::launch_nodes(s)) {
+    if (shared && id == msg::NodeId::TrajectoryUpdate) continue;
+    std::set<msg::NodeId> roles{id};
+    if (shared && id == msg::NodeId::DragTracking) roles.insert(msg::NodeId::TrajectoryUpdate);
+    v.emplace_back(id, roles);
+  }
+  return v;
+}
+
+std::vector<nodes::EndpointNeed> process_endpoint_needs(msg::NodeId process, const scenario::Scenario& s,
+                                                        bool recording) {
+  const auto processes = launch_processes(s);
+  std::set<msg::NodeId> mine;
+  for (const auto& [id, roles] : processes)
+    if (id == process) mine = roles;
+  auto plays = [](const std::set<msg::NodeId>& roles, const std::set<msg::NodeId>& who) {
+    for (msg::NodeId r : roles)
+      if (who.count(r)) return true;
+    return false;
+  };
+  std::vector<nodes::EndpointNeed> needs;
+  for (int i = 0; i < msg::kTopicCount; ++i) {
+    const msg::Topic t = static_cast<msg::Topic>(i);
+    auto others = [&](const std::set<msg::NodeId>& who) {
+      int n = 0;
+      for (const auto& [id, roles] : processes) n += (id != process && plays(roles, who)) ? 1 : 0;
+      return n;
+    };
+    if (plays(mine, nodes::publishers(t))) {
+      const int n = others(nodes::subscribers(t)) + (recording ? 1 : 0);
+      if (n > 0) needs.push_back({t, n, true});
+    }
+    if (plays(mine, nodes::subscribers(t))) {
+      const int n = others(nodes::publishers(t));
+      if (n > 0) needs.push_back({t, n, false});
+    }
+  }
+  return needs;
+}
+
+}  // namespace gnc::launch

@@ -1,0 +1,207 @@
+// The online update on the LEON2 guest (scenarios/mpl_leon2_two_dof.yaml): the bridge in place
+// of the trajectory-update and drag-tracking nodes, against the native two-DOF run of the same
+// scenario (mpl_two_dof's guidance on the host):
+//  - native guest (host build of the guest over pipes): bit-identical trajectory, the same
+//    references (seq, computed/valid ticks, verdict, reason, samples) published;
+//  - user mode (qemu-sparc -cpu LEON2): terminal state within 1e-6 relative, the same
+//    accepted/rejected sequence and the same references flown;
+//  - real time: an update later than its slot is counted, published rejected and never flown;
+//  - a guest that stops answering ends the run naming the update, or with
+//    on_guest_loss: keep_last_trajectory the run goes on with the last valid trajectory.
+// The catalog is the scenario's `auto` catalog (prepared on first use and cached, as for
+// tests/nodes two_dof_run_test).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "gnc/bridge/bridge_factory.hpp"
+#include "gnc/bridge/bridge_node.hpp"
+#include "gnc/bus/in_process_bus.hpp"
+#include "gnc/launch/process_roles.hpp"
+#include "gnc/nodes/environment_node.hpp"
+#include "gnc/nodes/node_factory.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+
+using namespace gnc;
+
+namespace {
+
+const std::string kRoot = GNC_SOURCE_DIR;
+const std::string kBin = GNC_BIN_DIR;
+
+struct Env {
+  Env(const char* k, const std::string& v) : key(k) { ::setenv(k, v.c_str(), 1); }
+  ~Env() { ::unsetenv(key); }
+  const char* key;
+};
+
+struct LoopRun {
+  nodes::RunSummary summary;
+  std::string csv;
+  std::vector<msg::ReferenceTrajectory> references;  // as published, in order
+  nlohmann::json link;                              // the bridge's LinkStats (leon2 only)
+};
+
+// As launch::run_in_process, also collecting every published reference.
+LoopRun run(const scenario::Scenario& s) {
+  bus::InProcessBus bus;
+  LoopRun r;
+  bus.subscribe(msg::Topic::ReferenceTrajectory,
+                [&](const msg::Message& m) { r.references.push_back(std::get<msg::ReferenceTrajectory>(m)); });
+  std::vector<std::unique_ptr<nodes::Node>> all;
+  const bool leon2 = s.guidance.target == scenario::GuidanceTarget::Leon2Qemu;
+  for (const auto& p : launch::launch_processes(s))
+    all.push_back(leon2 && p.first == msg::NodeId::DragTracking ? bridge::make_bridge_node(s, bus, "")
+                                                                : nodes::make_node(p.first, s, bus));
+  for (const auto& n : all) n->start();
+  bus.run();
+  const auto& env = static_cast<const nodes::EnvironmentNode&>(*all.front());
+  if (!env.finished()) throw std::runtime_error("stalled: environment waits for " + env.waiting_for());
+  r.summary = env.summary();
+  r.csv = env.log().csv();
+  for (const auto& n : all)
+    if (const auto* b = dynamic_cast<const bridge::BridgeNode*>(n.get())) r.link = nlohmann::json::parse(to_json(b->stats()));
+  return r;
+}
+
+scenario::Scenario leon2_two_dof() { return nodes::load_run_scenario(kRoot + "/scenarios/mpl_leon2_two_dof.yaml"); }
+
+const LoopRun& native_run() {
+  static const LoopRun r = [] {
+    scenario::Scenario s = leon2_two_dof();
+    s.guidance.target = scenario::GuidanceTarget::Native;
+    return run(s);
+  }();
+  return r;
+}
+
+std::string native_guest() { return "native:" + kBin + "/gnc_guest_native"; }
+
+double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
+
+double terminal_difference(const msg::RunResult& a, const msg::RunResult& b) {
+  double d = 0.0;
+  for (auto [x, y] : {std::pair{a.time_s, b.time_s}, {a.altitude_m, b.altitude_m}, {a.longitude_rad, b.longitude_rad},
+                      {a.latitude_rad, b.latitude_rad}, {a.velocity_mps, b.velocity_mps},
+                      {a.dynamic_pressure_pa, b.dynamic_pressure_pa}})
+    d = std::max(d, rel(x, y));
+  return d;
+}
+
+// The references' identity and verdicts must agree one for one.
+void expect_same_sequence(const std::vector<msg::ReferenceTrajectory>& got,
+                          const std::vector<msg::ReferenceTrajectory>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].seq, want[i].seq) << i;
+    EXPECT_EQ(got[i].computed_tick, want[i].computed_tick) << i;
+    EXPECT_EQ(got[i].valid_from_tick, want[i].valid_from_tick) << i;
+    EXPECT_EQ(got[i].valid, want[i].valid) << i;
+    EXPECT_EQ(got[i].reason, want[i].reason) << i;
+    EXPECT_EQ(got[i].source, want[i].source) << i;
+    EXPECT_EQ(got[i].energy_jkg.size(), want[i].energy_jkg.size()) << i;
+  }
+}
+
+bool on_path(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
+
+}  // namespace
+
+TEST(GuestUpdate, NativeGuestIsBitIdenticalToTheNativeNodes) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  const LoopRun r = run(leon2_two_dof());
+  const LoopRun& n = native_run();
+  ASSERT_GT(n.references.size(), 10u);  // the nominal and one per 10 s
+  expect_same_sequence(r.references, n.references);
+  for (std::size_t i = 0; i < r.references.size(); ++i) {
+    EXPECT_EQ(r.references[i].drag_mps2, n.references[i].drag_mps2) << i;
+    EXPECT_EQ(r.references[i].longitude_rad, n.references[i].longitude_rad) << i;
+    EXPECT_EQ(r.references[i].iterations, n.references[i].iterations) << i;
+  }
+  EXPECT_EQ(r.csv, n.csv);
+  EXPECT_EQ(r.summary.references, n.summary.references);
+  EXPECT_EQ(r.summary.references_flown, n.summary.references_flown);
+  EXPECT_EQ(r.link["updates"].get<std::size_t>(), n.references.size() - 1);
+  EXPECT_EQ(r.link["catalog_source"], "link");
+  EXPECT_GT(r.link["catalog_bytes"].get<double>(), 1e6);
+  EXPECT_EQ(r.link["update_slot_misses"].get<int>(), 0);
+}
+
+TEST(GuestUpdate, UserModeAgreesWithTheNativeRun) {
+  if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
+  if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
+  Env link("GNC_LEON2_LINK", "user");
+  const LoopRun r = run(leon2_two_dof());
+  const LoopRun& n = native_run();
+  expect_same_sequence(r.references, n.references);
+  EXPECT_EQ(r.summary.references_flown, n.summary.references_flown);
+  const double d = terminal_difference(r.summary.result, n.summary.result);
+  EXPECT_LT(d, 1e-6);
+  EXPECT_GT(r.link["guest_heap_bytes_catalog"].get<double>(), 0.9 * r.link["catalog_bytes"].get<double>());
+  std::cout << "user mode two-DOF: terminal state max relative difference " << d << ", references "
+            << r.summary.references << " (flown " << r.summary.references_flown << "), identical trajectory: "
+            << (r.csv == n.csv) << "\n  link " << r.link.dump() << "\n";
+}
+
+// Real time with a slot far shorter than any update (factor 1e7): every update misses its slot,
+// is published rejected with the reason, and is never flown (the tracker keeps the nominal).
+TEST(GuestUpdate, RealTimeUpdateSlotMissesAreCountedAndNeverFlown) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  scenario::Scenario s = leon2_two_dof();
+  s.simulation.realtime_factor = 1e7;
+  s.stop.max_time_s = 45.0;
+  const LoopRun r = run(s);
+  ASSERT_EQ(r.references.size(), 5u);  // nominal, then ticks 100, 200, 300, 400
+  EXPECT_TRUE(r.references[0].valid);
+  for (std::size_t i = 1; i < r.references.size(); ++i) {
+    EXPECT_FALSE(r.references[i].valid) << i;
+    EXPECT_EQ(r.references[i].reason.rfind("missed its slot", 0), 0u) << r.references[i].reason;
+  }
+  EXPECT_EQ(r.link["update_slot_misses"].get<int>(), 4);
+  EXPECT_EQ(r.link["updates"].get<int>(), 4);
+  EXPECT_NEAR(r.link["update_slot_ms"].get<double>(), 1e-5, 1e-12);  // one tick (latency 0.1 s)
+  EXPECT_LE(r.summary.references_flown, 1u);  // at most the nominal (the held commands may carry none)
+}
+
+TEST(GuestUpdate, SilentGuestEndsTheRunNamingTheUpdate) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  Env stop("GNC_LEON2_STOP_AT", "300");
+  scenario::Scenario s = leon2_two_dof();
+  s.transport.timeout_s = 1.0;
+  try {
+    run(s);
+    FAIL() << "the run went on without the guest";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("UpdateReply of tick 300"), std::string::npos) << e.what();
+  }
+}
+
+// keep_last_trajectory: the run completes; up to the loss it equals the native run, the
+// references computed before it are the native ones, and none is published after it.
+TEST(GuestUpdate, LostGuestDegradesToTheLastValidTrajectory) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  Env stop("GNC_LEON2_STOP_AT", "305");
+  scenario::Scenario s = leon2_two_dof();
+  s.transport.timeout_s = 1.0;
+  s.guidance.leon2.on_guest_loss = scenario::GuestLoss::KeepLastTrajectory;
+  const LoopRun r = run(s);
+  EXPECT_EQ(r.summary.result.status, msg::RunStatus::Completed);
+  EXPECT_EQ(r.link["guest_lost_at_tick"].get<int>(), 305);
+  EXPECT_NE(r.link["guest_lost_reason"].get<std::string>().find("StepReply of tick 305"), std::string::npos);
+  const LoopRun& n = native_run();
+  ASSERT_EQ(r.references.size(), 4u);  // nominal, ticks 100, 200, 300
+  expect_same_sequence(r.references, std::vector<msg::ReferenceTrajectory>(n.references.begin(), n.references.begin() + 4));
+  // Rows of ticks 0..304 are the native run's.
+  std::istringstream a(r.csv), b(n.csv);
+  std::string la, lb;
+  for (int i = 0; i <= 305; ++i) {
+    ASSERT_TRUE(std::getline(a, la) && std::getline(b, lb));
+    EXPECT_EQ(la, lb) << i;
+  }
+  EXPECT_LT(r.summary.result.velocity_mps, 1000.0);  // it flew on to the target energy
+}
