@@ -65,6 +65,9 @@ TEST(CampaignSummary, CsvRowRoundTripAndBadInput) {
   r.dispersion.wind_east_mps = -0.1;
   r.ticks = 2334;
   r.reversals = -1;
+  r.updates_accepted = 5;
+  r.updates_rejected = 19;
+  r.tau_last_accepted = 0.3125;
   const std::string text = gc::csv_header() + gc::csv_row(r);
   const std::vector<gc::CaseRow> back = gc::parse_cases_csv(text, "x.csv");
   ASSERT_EQ(back.size(), 1u);
@@ -72,6 +75,9 @@ TEST(CampaignSummary, CsvRowRoundTripAndBadInput) {
   EXPECT_EQ(back[0].dispersion.wind_east_mps, -0.1);
   EXPECT_EQ(back[0].message, r.message);
   EXPECT_EQ(back[0].reversals, -1);
+  EXPECT_EQ(back[0].updates_accepted, 5u);
+  EXPECT_EQ(back[0].updates_rejected, 19u);
+  EXPECT_EQ(back[0].tau_last_accepted, 0.3125);
   EXPECT_EQ(gc::csv_header() + gc::csv_row(back[0]), text);
   try {
     gc::parse_cases_csv(gc::csv_header() + "1,a,2,completed,3,\"m\"\n", "x.csv");

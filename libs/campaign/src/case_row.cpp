@@ -18,11 +18,26 @@ const char* const kNumberColumns[] = {
     "horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_error_mps", "terminal_course_deg",
     "time_s",
     "chute_q_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g", "ticks",
-    "reversals", "references", "references_flown"};
+    "reversals", "references", "references_flown", "updates_accepted", "updates_rejected", "tau_last_accepted"};
 constexpr size_t kNumbers = sizeof(kNumberColumns) / sizeof(kNumberColumns[0]);
 
-std::vector<double*> number_fields(CaseRow& r, double& ticks, double& reversals, double& references,
-                                   double& flown) {
+// The integer columns as doubles while a row is written or read.
+struct Counts {
+  double ticks = 0, reversals = 0, references = 0, flown = 0, accepted = 0, rejected = 0;
+  explicit Counts(const CaseRow& r)
+      : ticks(r.ticks), reversals(r.reversals), references(r.references), flown(r.references_flown),
+        accepted(r.updates_accepted), rejected(r.updates_rejected) {}
+  void store(CaseRow& r) const {
+    r.ticks = static_cast<uint32_t>(ticks);
+    r.reversals = static_cast<int32_t>(reversals);
+    r.references = static_cast<uint32_t>(references);
+    r.references_flown = static_cast<uint32_t>(flown);
+    r.updates_accepted = static_cast<uint32_t>(accepted);
+    r.updates_rejected = static_cast<uint32_t>(rejected);
+  }
+};
+
+std::vector<double*> number_fields(CaseRow& r, Counts& n) {
   Dispersion& d = r.dispersion;
   scenario::Perturbations& p = d.perturbations;
   return {&p.altitude_m, &p.longitude_deg, &p.latitude_deg, &p.velocity_mps, &p.flight_path_deg,
@@ -32,7 +47,8 @@ std::vector<double*> number_fields(CaseRow& r, double& ticks, double& reversals,
           &d.cl_sine.wavelength_mach, &d.cl_sine.phase_deg, &d.wind_north_mps, &d.wind_east_mps,
           &r.miss.horizontal_km, &r.miss.downrange_km, &r.miss.crossrange_km, &r.miss.altitude_km,
           &r.velocity_error_mps, &r.terminal_course_deg, &r.time_s, &r.chute_q_pa, &r.peaks.heat_flux_kw_m2,
-          &r.peaks.dynamic_pressure_kpa, &r.peaks.load_factor_g, &ticks, &reversals, &references, &flown};
+          &r.peaks.dynamic_pressure_kpa, &r.peaks.load_factor_g, &n.ticks, &n.reversals, &n.references, &n.flown,
+          &n.accepted, &n.rejected, &r.tau_last_accepted};
 }
 
 std::string number(double v) {
@@ -70,6 +86,9 @@ void set_outcome(CaseRow& row, const nodes::RunSummary& s, double target_velocit
   row.reversals = s.reversals;
   row.references = s.references;
   row.references_flown = s.references_flown;
+  row.updates_accepted = s.updates.accepted;
+  row.updates_rejected = s.updates.rejected;
+  row.tau_last_accepted = s.updates.tau_last_accepted;
   row.message = s.result.message;
 }
 
@@ -81,10 +100,10 @@ std::string csv_header() {
 
 std::string csv_row(const CaseRow& r) {
   CaseRow c = r;
-  double ticks = r.ticks, reversals = r.reversals, references = r.references, flown = r.references_flown;
+  Counts n(r);
   std::string line = std::to_string(r.index) + "," + r.mode + "," + std::to_string(r.seed) + "," +
                      (r.completed ? "completed" : "failed");
-  for (double* v : number_fields(c, ticks, reversals, references, flown)) line += "," + number(*v);
+  for (double* v : number_fields(c, n)) line += "," + number(*v);
   return line + "," + quote(r.message) + "\n";
 }
 
@@ -113,16 +132,13 @@ std::vector<CaseRow> parse_cases_csv(const std::string& text, const std::string&
     if (f[2].empty() || *end) throw bad("seed: not an integer: " + f[2]);
     if (f[3] != "completed" && f[3] != "failed") throw bad("status: expected completed or failed, got " + f[3]);
     r.completed = f[3] == "completed";
-    double ticks = 0, reversals = 0, references = 0, flown = 0;
-    const std::vector<double*> fields = number_fields(r, ticks, reversals, references, flown);
+    Counts counts(r);
+    const std::vector<double*> fields = number_fields(r, counts);
     for (size_t i = 0; i < kNumbers; ++i) {
       *fields[i] = std::strtod(f[4 + i].c_str(), &end);
       if (f[4 + i].empty() || *end) throw bad(std::string(kNumberColumns[i]) + ": not a number: " + f[4 + i]);
     }
-    r.ticks = static_cast<uint32_t>(ticks);
-    r.reversals = static_cast<int32_t>(reversals);
-    r.references = static_cast<uint32_t>(references);
-    r.references_flown = static_cast<uint32_t>(flown);
+    counts.store(r);
     const std::string m = line.substr(q + 2, line.size() - q - 3);
     for (size_t i = 0; i < m.size(); ++i) {
       r.message += m[i];

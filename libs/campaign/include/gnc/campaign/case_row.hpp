@@ -36,6 +36,11 @@ struct CaseRow {
   int32_t reversals = 0;
   uint32_t references = 0;        // published by the trajectory-update node (valid or rejected)
   uint32_t references_flown = 0;  // distinct references the tracker flew
+  // Sensitivity updates (two_dof) accepted and rejected by Theta, and the normalised time tau of
+  // the nearest reference of the last accepted one (-1: none) (summary guidance.updates_*).
+  uint32_t updates_accepted = 0;
+  uint32_t updates_rejected = 0;
+  double tau_last_accepted = -1.0;
   std::string message;  // run end message, or the failure
 
   bool constraint_violated() const;
