@@ -40,25 +40,25 @@ class TimeProblem {
 
   template <class T>
   void dynamics(const T* x, const T* u, const T* p, T* f) const {
-    using std::cos;
-    using std::sin;
-    rates(x, u, p, T(sin(x[kXSigma])), T(cos(x[kXSigma])), f);
+    T ss, cs;
+    models::sin_cos(x[kXSigma], ss, cs);
+    rates(x, u, p, ss, cs, f);
   }
 
   template <class T>
   T lagrange(const T* x, const T* u, const T*) const {
-    using std::cos;
-    return lagrange_at(model_.atmosphere.eval(x[kXH]).rho, T(cos(x[kXSigma])), x, u);
+    T ss, cs;
+    models::sin_cos(x[kXSigma], ss, cs);
+    return lagrange_at(model_.atmosphere.eval(x[kXH]).rho, cs, x, u);
   }
 
   // dynamics() and lagrange() at one point, sharing the density and cos(sigma) (the optional
   // member of the problem concept that rk4_step uses): the same values as the two calls.
   template <class T>
   T dynamics_lagrange(const T* x, const T* u, const T* p, T* f) const {
-    using std::cos;
-    using std::sin;
-    const T cs = cos(x[kXSigma]);
-    return lagrange_at(rates(x, u, p, T(sin(x[kXSigma])), cs, f), cs, x, u);
+    T ss, cs;
+    models::sin_cos(x[kXSigma], ss, cs);
+    return lagrange_at(rates(x, u, p, ss, cs, f), cs, x, u);
   }
 
   template <class T>

@@ -2,7 +2,7 @@
 // gravity, no wind, i.e. (2.17) with Omega = 0 as the guidance problem uses them (6.16b), written
 // directly in the trajectory axes. Mathematically identical to time_rates(m, x, sigma) with
 // Planet::guidance() (which builds the aerodynamic acceleration in NED and projects it back);
-// equal to it up to rounding (tests/models), at about half the cost: 8 sin/cos instead of 12,
+// equal to it up to rounding (tests/models), at about half the cost: 4 sin/cos pairs (sin_cos.hpp) instead of 6,
 // no square roots (the air speed is v without wind), no NED vectors. The planet's rotation and
 // J2 are NOT applied, whatever m.planet says: use it only for the guidance model.
 //   h'      = v sin g                                                 (2.15a)
@@ -18,6 +18,7 @@
 
 #include "gnc/models/aero_accelerations.hpp"
 #include "gnc/models/entry_model.hpp"
+#include "gnc/models/sin_cos.hpp"
 #include "gnc/models/state.hpp"
 
 namespace gnc::models {
@@ -48,15 +49,14 @@ struct GuidanceRates {
 template <class S, class Atmo, class Aero>
 GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x, const S& ss,
                                 const S& cs) {
-  using std::cos;
-  using std::sin;
   const S v = x[kV];
   const GuidanceAero<S> a = guidance_aero(m, x[kH], v);
   const S r = m.planet.radius + x[kH];  // (2.8)
   const S gr = m.planet.mu / (r * r);   // (2.7)
-  const S sg = sin(x[kGamma]), cg = cos(x[kGamma]);
-  const S sc = sin(x[kChi]), cc = cos(x[kChi]);
-  const S sp = sin(x[kLat]), cp = cos(x[kLat]);
+  S sg, cg, sc, cc, sp, cp;
+  sin_cos(x[kGamma], sg, cg);
+  sin_cos(x[kChi], sc, cc);
+  sin_cos(x[kLat], sp, cp);
   const S v2r = v * v / r;
   GuidanceRates<S> out;
   out.dx[kH] = v * sg;                                          // (2.15a)
@@ -71,9 +71,9 @@ GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVect
 
 template <class S, class Atmo, class Aero>
 GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x, const S& sigma) {
-  using std::cos;
-  using std::sin;
-  return guidance_rates(m, x, S(sin(sigma)), S(cos(sigma)));
+  S ss, cs;
+  sin_cos(sigma, ss, cs);
+  return guidance_rates(m, x, ss, cs);
 }
 
 }  // namespace gnc::models
