@@ -51,6 +51,9 @@ TEST(TwoDof, NominalEntryFliesTheUpdatedTrajectories) {
   EXPECT_EQ(u.accepted + u.rejected, counted);
   EXPECT_EQ(u.outcomes.count("converged") ? u.outcomes.at("converged") : 0u, u.accepted);
   EXPECT_GT(u.rejected, 0u);
+  // Updates 1-7 (10-70 s) converge; with the bank state bounded at +-180 deg the 70 s one was
+  // rejected on that bound (docs/two_dof.md "Measured: why updates fail").
+  EXPECT_GE(u.accepted, 7u);
   EXPECT_GE(u.accepted + 1u, r.summary.references_flown);  // flown: the accepted and the nominal
   EXPECT_GT(u.tau_last_accepted, 0.0);
   EXPECT_LE(r.summary.result.dynamic_pressure_pa, 550.0);      // chute opening (issue 2)

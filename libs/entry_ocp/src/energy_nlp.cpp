@@ -8,7 +8,7 @@ namespace gnc::entry_ocp {
 EnergyNlp make_energy_nlp(const entry::EnergyProblem& pb, const sensitivity::Layout& L, const Eigen::VectorXd& p) {
   EnergyNlp nlp(pb, L, p);
   nlp.set_control_bounds(0, -kMaxBankRate, kMaxBankRate);
-  nlp.set_state_bounds(entry::kXSigma, -models::kPi, models::kPi);
+  nlp.set_state_bounds(entry::kXSigma, -kBankStateBound, kBankStateBound);
   nlp.set_bound(L.x(L.lx() - 1, entry::kXV), -EnergyNlp::kInf, pb.config().max_final_velocity);  // (6.22d)
   nlp.set_duration_bounds(kMinEnergyDrop, kMaxEnergyDrop);
   return nlp;

@@ -42,7 +42,7 @@ sensitivity::Layout make_layout(const std::vector<double>& tau, Method method, i
 EntryNlp make_nlp(const entry::TimeProblem& pb, const sensitivity::Layout& L, const Eigen::VectorXd& p) {
   EntryNlp nlp(pb, L, p);
   nlp.set_control_bounds(0, -kMaxBankRate, kMaxBankRate);
-  nlp.set_state_bounds(entry::kXSigma, -models::kPi, models::kPi);
+  nlp.set_state_bounds(entry::kXSigma, -kBankStateBound, kBankStateBound);
   const int last = L.lx() - 1;
   nlp.set_bound(L.x(last, entry::kXV), -EntryNlp::kInf, pb.config().max_final_velocity);  // (6.16d)
   nlp.set_duration_bounds(kMinDuration, kMaxDuration);

@@ -112,6 +112,7 @@ std::string catalog_cache_key(const scenario::Scenario& s) {
   h.number(o.refine_passes);
   h.number(o.references);
   h.number(o.tnom_end);
+  h.number(entry_ocp::kBankStateBound);  // a problem bound in code (entry_nlp.hpp)
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h.h));
   return hex;

@@ -1,7 +1,7 @@
 // The transcribed entry problem (Problem 6.15 on a Layout) as an Ipopt-ready OcpNlp with the
 // project's bounds: v_f <= max_final_velocity on the terminal state node (6.16d), duration in
 // [kMinDuration, kMaxDuration], |sigma_dot| <= kMaxBankRate (never active at a solution: a
-// safeguard against wild Newton steps), |sigma| <= 180 deg.
+// safeguard against wild Newton steps), |sigma| <= kBankStateBound.
 #pragma once
 
 #include <string>
@@ -21,6 +21,13 @@ enum class Method { MultipleShooting, SingleShooting, FullDiscretisation };
 constexpr double kMinDuration = 30.0;               // [s]
 constexpr double kMaxDuration = 1000.0;             // [s]
 constexpr double kMaxBankRate = 0.5;                // [rad/s]
+// Bound on the bank state sigma (decision, docs/entry_ocp.md "Bank state bound"): the dynamics
+// and the objective are 2 pi-periodic in sigma, so a bound is only a representation limit. At
+// +-180 deg it sat exactly at full lift-down, where the optimal bank of the catalog's nominal
+// and of its adapted solutions goes: the corrector of Theta then saw that bound become active
+// and rejected the update ("active set changed" on x(k, sigma), docs/two_dof.md). 360 deg is
+// never reached and never active.
+constexpr double kBankStateBound = 2.0 * 3.14159265358979323846;  // [rad]
 
 // "multiple-shooting" | "single-shooting" | "full-discretisation"; throws std::invalid_argument.
 Method parse_method(const std::string& name);
