@@ -57,7 +57,7 @@ TEST(TwoDof, NominalEntryFliesTheUpdatedTrajectories) {
   EXPECT_GE(u.accepted + 1u, r.summary.references_flown);  // flown: the accepted and the nominal
   EXPECT_GT(u.tau_last_accepted, 0.0);
   EXPECT_LE(r.summary.result.dynamic_pressure_pa, 550.0);      // chute opening (issue 2)
-  // Not yet the issue-2 1 km: the nominal two-DOF run ends about 19 km short (docs/two_dof.md).
+  // Not yet the issue-2 1 km: the nominal two-DOF run ends about 14 km short (docs/two_dof.md).
   EXPECT_LT(r.summary.miss.horizontal_km, 25.0);
   EXPECT_LT(r.summary.peaks.dynamic_pressure_kpa, 17.0);
   EXPECT_LT(r.summary.peaks.load_factor_g, 15.0);
