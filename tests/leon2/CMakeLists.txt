@@ -95,7 +95,7 @@ add_executable(gnc_leon2_update_tests bridge_update_test.cpp)
 target_compile_definitions(gnc_leon2_update_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 target_link_libraries(gnc_leon2_update_tests PRIVATE gnc_launch nlohmann_json::nlohmann_json GTest::gtest_main)
-add_dependencies(gnc_leon2_update_tests gnc_guest_native)
+add_dependencies(gnc_leon2_update_tests gnc_guest_native gnc-bridge gnc-environment gnc-navigation)
 gtest_discover_tests(gnc_leon2_update_tests PROPERTIES FIXTURES_REQUIRED leon2_guest TIMEOUT 900)
 
 # The online feedback law on the guest (bench guest image, scripts/leon2/build-guest-bench.sh)

@@ -7,7 +7,8 @@
 //    accepted/rejected sequence and the same references flown;
 //  - real time: an update later than its slot is counted, published rejected and never flown;
 //  - a guest that stops answering ends the run naming the update, or with
-//    on_guest_loss: keep_last_trajectory the run goes on with the last valid trajectory.
+//    on_guest_loss: keep_last_trajectory the run goes on with the last valid trajectory;
+//  - bare metal through gnc launch (catalog with the image): terminal state within 1e-6.
 // The catalog is the scenario's `auto` catalog (prepared on first use and cached, as for
 // tests/nodes two_dof_run_test).
 #include <gtest/gtest.h>
@@ -15,6 +16,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -22,9 +25,11 @@
 #include "gnc/bridge/bridge_factory.hpp"
 #include "gnc/bridge/bridge_node.hpp"
 #include "gnc/bus/in_process_bus.hpp"
+#include "gnc/launch/launch.hpp"
 #include "gnc/launch/process_roles.hpp"
 #include "gnc/nodes/environment_node.hpp"
 #include "gnc/nodes/node_factory.hpp"
+#include "gnc/nodes/run_log.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 
 using namespace gnc;
@@ -204,4 +209,32 @@ TEST(GuestUpdate, LostGuestDegradesToTheLastValidTrajectory) {
     EXPECT_EQ(la, lb) << i;
   }
   EXPECT_LT(r.summary.result.velocity_mps, 1000.0);  // it flew on to the target energy
+}
+
+// Bare metal through gnc launch (DDS processes, qemu-system-sparc, the catalog put into guest RAM
+// by QEMU's loader): terminal state within 1e-6 of the native run, the same number of references
+// and references flown (about 20 s).
+TEST(GuestUpdate, BareMetalLaunchAgreesWithTheNativeRun) {
+  if (!on_path("qemu-system-sparc")) GTEST_SKIP() << "qemu-system-sparc not found: install the Debian package qemu-system-sparc";
+  if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_bare.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
+  const std::string out = std::filesystem::temp_directory_path() / ("gnc_leon2_two_dof_" + std::to_string(::getpid()));
+  launch::LaunchOptions o;
+  o.scenario_path = kRoot + "/scenarios/mpl_leon2_two_dof.yaml";
+  o.out_dir = out;
+  o.bin_dir = kBin;
+  std::ostringstream so, se;
+  ASSERT_EQ(launch::launch(o, so, se), 0) << so.str() << se.str();
+  std::ifstream f(out + "/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const LoopRun& n = native_run();
+  const double d = terminal_difference(nodes::parse_summary_json(text).result, n.summary.result);
+  EXPECT_LT(d, 1e-6);
+  EXPECT_EQ(j["guidance"]["references"].get<unsigned>(), n.summary.references);
+  EXPECT_EQ(j["guidance"]["references_flown"].get<unsigned>(), n.summary.references_flown);
+  EXPECT_EQ(j["leon2_link"]["catalog_source"], "memory");
+  EXPECT_EQ(j["leon2_link"]["updates"].get<std::size_t>(), n.references.size() - 1);
+  std::cout << "bare metal two-DOF: terminal state max relative difference " << d << "\n  link "
+            << j["leon2_link"].dump() << "\n";
+  std::filesystem::remove_all(out);
 }
