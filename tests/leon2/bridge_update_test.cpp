@@ -31,6 +31,8 @@
 #include "gnc/nodes/node_factory.hpp"
 #include "gnc/nodes/run_log.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "gnc/scenario/dump.hpp"
+#include "gnc/scenario/load.hpp"
 
 using namespace gnc;
 
@@ -237,4 +239,24 @@ TEST(GuestUpdate, BareMetalLaunchAgreesWithTheNativeRun) {
   std::cout << "bare metal two-DOF: terminal state max relative difference " << d << "\n  link "
             << j["leon2_link"].dump() << "\n";
   std::filesystem::remove_all(out);
+}
+
+// The key of the degraded mode: parsed, dumped and compared; a bad value names file, line and key.
+TEST(GuestUpdate, OnGuestLossKey) {
+  const std::string yaml = "guidance:\n  target: leon2-qemu\n  leon2:\n    on_guest_loss: keep_last_trajectory\n";
+  const scenario::Scenario s = scenario::parse_scenario(yaml, "t.yaml", ".");
+  EXPECT_EQ(s.guidance.leon2.on_guest_loss, scenario::GuestLoss::KeepLastTrajectory);
+  EXPECT_EQ(scenario::parse_scenario(scenario::dump_scenario(s), "dump.yaml", ".").guidance.leon2.on_guest_loss,
+            scenario::GuestLoss::KeepLastTrajectory);
+  EXPECT_EQ(scenario::parse_scenario("guidance: {}\n", "t.yaml", ".").guidance.leon2.on_guest_loss,
+            scenario::GuestLoss::EndRun);
+  try {
+    scenario::parse_scenario("guidance:\n  leon2:\n    on_guest_loss: keep_going\n", "t.yaml", ".");
+    FAIL() << "a bad value was accepted";
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("t.yaml:3"), std::string::npos) << m;
+    EXPECT_NE(m.find("on_guest_loss"), std::string::npos) << m;
+    EXPECT_NE(m.find("keep_last_trajectory"), std::string::npos) << m;
+  }
 }
