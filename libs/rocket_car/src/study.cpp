@@ -105,6 +105,7 @@ StudyResult run_study(const StudyOptions& o) {
   ro.check_contraction = false;
   ro.check_defects = false;
   ro.max_iterations = o.iterations;
+  ro.broyden = false;  // Table 5.1 is the fixed-matrix corrector (5.17)
   const sensitivity::RealtimeResult rs = sensitivity::realtime_update(ss.sensitivity.data, ss.nlp.transcription(), p, ro);
   const sensitivity::RealtimeResult rf = sensitivity::realtime_update(fd.sensitivity.data, fd.nlp.transcription(), p, ro);
   const int rows = static_cast<int>(std::min(rs.history.size(), rf.history.size()));
