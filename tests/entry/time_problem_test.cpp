@@ -78,7 +78,9 @@ TEST(EntryTimeProblem, DynamicsMatchModelsEomAtNominalParameters) {
   pb.dynamics(y.data(), y.data() + 7, y.data() + 8, f);
   gm::StateVector<double> s = y.head<6>();
   const gm::StateVector<double> r = gm::time_rates(entry_test::model(), s, y[6]);
-  for (int j = 0; j < 6; ++j) EXPECT_EQ(f[j], r[j]) << "state " << j;
+  // The problem uses the guidance EOM (models/eom_guidance.hpp: trajectory axes, no NED
+  // vectors), the same equations as time_rates on the non-rotating planet to rounding.
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(f[j], r[j], 1e-14 * (1 + std::fabs(r[j]))) << "state " << j;
   EXPECT_EQ(f[6], y[7]);
 }
 
