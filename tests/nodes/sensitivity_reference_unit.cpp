@@ -16,6 +16,7 @@
 #include "gnc/guidance/reference_profile.hpp"
 #include "gnc/models/constants.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
+#include "gnc/nodes/update_verdict.hpp"
 #include "gnc/scenario/load.hpp"
 
 namespace gnc::nodes {
@@ -75,7 +76,7 @@ TEST_F(SensitivityReferenceTest, ThetaAtTheNominalEntryGivesTheNominal) {
   const msg::ReferenceTrajectory nom = g.nominal();
   const msg::ReferenceTrajectory r = g.update(entry_nav());
   ASSERT_TRUE(r.valid) << r.reason;
-  EXPECT_EQ(r.reason, "converged");
+  EXPECT_EQ(r.reason, "converged (tau 0.0000)");  // the verdict text of the nearest reference, tau 0
   ASSERT_EQ(r.drag_mps2.size(), nom.drag_mps2.size());
   for (size_t i = 0; i < r.drag_mps2.size(); ++i) {
     EXPECT_NEAR(r.drag_mps2[i], nom.drag_mps2[i], 1e-6 * (1.0 + nom.drag_mps2[i])) << i;
@@ -111,7 +112,8 @@ TEST_F(SensitivityReferenceTest, StateOutsideTheCorrectionSpaceIsRejected) {
   const msg::ReferenceTrajectory r = g.update(n);
   EXPECT_FALSE(r.valid);
   EXPECT_FALSE(r.reason.empty());
-  EXPECT_NE(r.reason, "converged");
+  EXPECT_NE(parse_verdict(r.reason).outcome, "converged");
+  EXPECT_GE(parse_verdict(r.reason).tau, 0.0);
   EXPECT_TRUE(r.energy_jkg.empty());
   EXPECT_EQ(guidance::check_reference(r), guidance::ReferenceError::NotValid);
 }

@@ -2,24 +2,13 @@
 // vector count that overruns, is refused; a hand-checked StepRequest prefix.
 #include <gtest/gtest.h>
 
-#include "gnc/wire/frame.hpp"
-#include "gnc/wire/guest_messages.hpp"
+#include "guest_test_support.hpp"
 
 using namespace gnc;
 using namespace gnc::wire;
 
 namespace {
-template <class M>
-void expect_size_checked(const M& m) {
-  std::vector<std::uint8_t> p = encode(m);
-  M back;
-  ASSERT_TRUE(decode(p, back));
-  p.push_back(0);
-  EXPECT_FALSE(decode(p, back));
-  p.pop_back();
-  p.pop_back();
-  EXPECT_FALSE(decode(p, back));
-}
+using wire_test::expect_size_checked;
 
 msg::ReferenceTrajectory sample_reference() {
   msg::ReferenceTrajectory r;

@@ -5,45 +5,15 @@
 
 #include <cmath>
 
-#include "gnc/guidance_guest/guest_tracker.hpp"
-#include "gnc/models/aerodynamics.hpp"
-#include "gnc/models/atmosphere_model.hpp"
+#include "guest_test_support.hpp"
 
 using namespace gnc;
 using wire::MsgType;
+using wire_test::feed;
+using wire_test::frames_of;
+using wire_test::nominal_tracker_setup;
 
 namespace {
-
-std::vector<wire::Frame> frames_of(const std::vector<std::uint8_t>& bytes) {
-  wire::FrameDecoder d;
-  d.push(bytes.data(), bytes.size());
-  std::vector<wire::Frame> v;
-  wire::Frame f;
-  while (d.next(f)) v.push_back(f);
-  return v;
-}
-
-std::vector<wire::Frame> feed(guidance_guest::GuestTracker& g, const std::vector<std::uint8_t>& frame) {
-  std::vector<std::uint8_t> out;
-  g.receive(frame.data(), frame.size(), out);
-  return frames_of(out);
-}
-
-wire::TrackerSetup setup() {
-  wire::TrackerSetup s;
-  s.planet = models::Planet::guidance();
-  const models::AtmosphereTable a = models::make_atmosphere(models::AtmosphereVariant::Nominal);
-  s.altitude_m = a.altitudes();
-  s.density_kgm3 = a.densities();
-  s.sound_speed_mps = a.sound_speeds();
-  const models::AeroTable aero = models::AeroTable::representative();
-  s.mach = aero.machs();
-  for (double m : s.mach) {
-    s.cd.push_back(aero.eval(m).cd);
-    s.cl.push_back(aero.eval(m).cl);
-  }
-  return s;
-}
 
 // A reference of constant drag level `drag` (spline derivatives: no states).
 msg::ReferenceTrajectory reference(std::uint32_t seq, double drag, std::uint32_t valid_from) {
@@ -80,7 +50,7 @@ TEST(GuestTracker, RefusesStepsBeforeSetupAndBadTables) {
   auto r = feed(g, wire::frame_of(MsgType::StepRequest, wire::StepRequest{0, 0.0, 0, nav(0)}));
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].type, static_cast<std::uint8_t>(MsgType::Fault));
-  wire::TrackerSetup bad = setup();
+  wire::TrackerSetup bad = nominal_tracker_setup();
   bad.density_kgm3[3] = -1.0;
   r = feed(g, wire::frame_of(MsgType::Setup, bad));
   wire::SetupAck ack;
@@ -94,7 +64,7 @@ TEST(GuestTracker, RefusesStepsBeforeSetupAndBadTables) {
 
 TEST(GuestTracker, ChoosesReferencesAsTheNodeDoes) {
   guidance_guest::GuestTracker g;
-  const wire::TrackerSetup s = setup();
+  const wire::TrackerSetup s = nominal_tracker_setup();
   auto r = feed(g, wire::frame_of(MsgType::Setup, s));
   wire::SetupAck ack;
   ASSERT_TRUE(wire::decode(r.at(0).payload, ack));

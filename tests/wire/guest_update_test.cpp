@@ -10,41 +10,14 @@
 #include <algorithm>
 
 #include "../feedback_law/small_catalog.hpp"
-#include "gnc/guidance_guest/guest_tracker.hpp"
-#include "gnc/models/aerodynamics.hpp"
-#include "gnc/models/atmosphere_model.hpp"
+#include "guest_test_support.hpp"
 
 using namespace gnc;
 using wire::MsgType;
+using wire_test::feed;
+using wire_test::nominal_tracker_setup;
 
 namespace {
-
-std::vector<wire::Frame> feed(guidance_guest::GuestTracker& g, const std::vector<std::uint8_t>& bytes) {
-  std::vector<std::uint8_t> out;
-  g.receive(bytes.data(), bytes.size(), out);
-  wire::FrameDecoder d;
-  d.push(out.data(), out.size());
-  std::vector<wire::Frame> v;
-  wire::Frame f;
-  while (d.next(f)) v.push_back(f);
-  return v;
-}
-
-wire::TrackerSetup tracker_setup() {
-  wire::TrackerSetup s;
-  s.planet = models::Planet::guidance();
-  const models::AtmosphereTable a = models::make_atmosphere(models::AtmosphereVariant::Nominal);
-  s.altitude_m = a.altitudes();
-  s.density_kgm3 = a.densities();
-  s.sound_speed_mps = a.sound_speeds();
-  const models::AeroTable aero = models::AeroTable::representative();
-  s.mach = aero.machs();
-  for (double m : s.mach) {
-    s.cd.push_back(aero.eval(m).cd);
-    s.cl.push_back(aero.eval(m).cl);
-  }
-  return s;
-}
 
 wire::UpdateSetup update_setup(std::uint32_t catalog_bytes) {
   wire::UpdateSetup u;
@@ -95,7 +68,7 @@ TEST(GuestUpdate, RefusedBeforeTheTrackerAndWhenMalformed) {
   guidance_guest::GuestTracker g;
   EXPECT_EQ(ack_of(feed(g, wire::frame_of(MsgType::UpdateSetup, update_setup(0)))).status,
             wire::UpdateStatus::NoTracker);
-  ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, tracker_setup())).empty());
+  ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, nominal_tracker_setup())).empty());
   EXPECT_EQ(ack_of(feed(g, wire::encode_frame(static_cast<std::uint8_t>(MsgType::UpdateSetup), {1, 2}))).status,
             wire::UpdateStatus::Malformed);
   wire::UpdateSetup no_period = update_setup(0);
@@ -112,7 +85,7 @@ TEST(GuestUpdate, CatalogStreamedInChunksIsDecodedAndChecked) {
   const std::vector<std::uint8_t> file = feedback_law::encode(feedback_law::test::small_catalog());
   for (std::size_t chunk : {std::size_t{7}, std::size_t{1000}, file.size()}) {
     guidance_guest::GuestTracker g;
-    ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, tracker_setup())).empty());
+    ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, nominal_tracker_setup())).empty());
     // The small catalog decodes (every chunk consumed) but is not one of the entry problem.
     std::vector<std::uint8_t> bytes = setup_and_chunks(file, chunk);
     const auto step = step_frame(0);
@@ -132,7 +105,7 @@ TEST(GuestUpdate, DamagedOrShortCatalogIsRefusedWithTheDecodersMessage) {
   std::vector<std::uint8_t> file = feedback_law::encode(feedback_law::test::small_catalog());
   file[file.size() / 2] ^= 0x10;  // inside the payload: the catalog's own CRC no longer matches
   guidance_guest::GuestTracker g;
-  ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, tracker_setup())).empty());
+  ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, nominal_tracker_setup())).empty());
   wire::UpdateAck a = ack_of(feed(g, setup_and_chunks(file, 500)));
   EXPECT_EQ(a.status, wire::UpdateStatus::BadCatalog);
   EXPECT_FALSE(a.text.empty());

@@ -257,10 +257,6 @@ void GuestTracker::on_update(const wire::UpdateRequest& q, std::vector<std::uint
   if (q.tick != next_update_tick_ || q.nav.tick != q.tick) return fault(5, "update request off its slot", out);
   next_update_tick_ += update_period_;
   msg::ReferenceTrajectory r = update_->update(q.nav);
-  // The verdict text of the trajectory-update node (nodes::verdict_text): "OUTCOME (tau X)".
-  char tau[32];
-  std::snprintf(tau, sizeof tau, " (tau %.4f)", update_->last()->reference.tau);
-  r.reason += tau;
   r.computed_tick = q.tick;
   r.valid_from_tick = q.tick + update_latency_;
   reply_reference(std::move(r), out);

@@ -1,8 +1,16 @@
 #include "gnc/guidance_guest/online_update.hpp"
 
+#include <cstdio>
+
 #include "gnc/entry/reference_output.hpp"
 
 namespace gnc::guidance_guest {
+
+std::string verdict_text(const std::string& outcome, double tau) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f)", tau);
+  return outcome + kVerdictTauTag + buf;
+}
 
 OnlineUpdate::OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
                            const entry::TerminalTarget& target, double nominal_mass_kg)
@@ -39,7 +47,7 @@ msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
   if (t.valid) r = entry::reference_from_solution(problem_, catalog_.layout, t.z(), p, nav.time_s);
   r.valid = t.valid;
   r.source = msg::ReferenceSource::Sensitivity;
-  r.reason = t.reason;
+  r.reason = verdict_text(t.reason, t.reference.tau);
   r.iterations = t.iterations;
   return r;
 }

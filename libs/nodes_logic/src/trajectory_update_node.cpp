@@ -53,9 +53,7 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
 }
 
 msg::ReferenceTrajectory TrajectoryUpdateNode::sensitivity_update(const msg::NavEstimate& n) {
-  msg::ReferenceTrajectory r = generator_->update(n);
-  r.reason = verdict_text(r.reason, generator_->last()->reference.tau);
-  return r;
+  return generator_->update(n);  // reason: the verdict text (update_verdict.hpp)
 }
 
 std::string TrajectoryUpdateNode::waiting_for() const {

@@ -7,17 +7,11 @@ namespace gnc::nodes {
 
 namespace {
 
-constexpr const char* kTauTag = " (tau ";
+constexpr const char* kTauTag = guidance_guest::kVerdictTauTag;
 
 std::size_t length(const char* s) { return std::char_traits<char>::length(s); }
 
 }  // namespace
-
-std::string verdict_text(const std::string& outcome, double tau) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f)", tau);
-  return outcome + kTauTag + buf;
-}
 
 // "OUTCOME (tau X)" -> outcome, tau; anything else -> the whole text, tau -1.
 Verdict parse_verdict(const std::string& text) {

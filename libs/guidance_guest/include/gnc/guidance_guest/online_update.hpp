@@ -7,9 +7,13 @@
 //  - update(nav): p = entry::parameters_from_estimate(nav, target, m0), Theta(p) with the
 //    default options (Algorithm 3), and for a valid result the adapted trajectory
 //    (entry::reference_from_solution, times from nav.time_s on); an invalid result carries
-//    Theta's reason and no samples.
-// source is Sensitivity; seq, computed_tick and valid_from_tick are left to the caller.
+//    no samples. reason is the verdict text: Theta's outcome and the normalised time tau of the
+//    nearest reference, "iteration limit (tau 0.3120)" (verdict_text).
+// source is Sensitivity; seq, computed_tick and valid_from_tick are left to the caller. The
+// native node (nodes::SensitivityReference) runs this same class.
 #pragma once
+
+#include <string>
 
 #include "gnc/entry/parameters.hpp"
 #include "gnc/entry/time_problem.hpp"
@@ -19,6 +23,10 @@
 #include "gnc/sensitivity/transcription.hpp"
 
 namespace gnc::guidance_guest {
+
+// "OUTCOME (tau X)" with X to 4 decimals; kVerdictTauTag is what separates the two.
+constexpr const char* kVerdictTauTag = " (tau ";
+std::string verdict_text(const std::string& outcome, double tau);
 
 class OnlineUpdate {
  public:

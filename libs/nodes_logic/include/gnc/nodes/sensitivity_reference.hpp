@@ -1,25 +1,26 @@
 // The reference trajectories of trajectory-update mode `sensitivity` (Section 6.4): the
 // near-optimal feedback law Theta (Algorithm 3, libs/feedback_law) on the scenario's catalog
-// and entry problem (entry_problem_factory.hpp).
+// and entry problem (entry_problem_factory.hpp). The update itself is the portable
+// guidance_guest::OnlineUpdate, the class the LEON2 guest runs; this class adds the checks of
+// the catalog against the scenario.
 //  - nominal(): the catalog's nominal optimal trajectory (its reference at tau = 0, solved at
 //    p0), the reference published at start and the `fixed_reference: catalog` baseline;
 //  - update(nav): p from the navigation estimate and the EKF factors (entry::
 //    parameters_from_estimate: dL, dD, dm, the estimated state, the target), Theta(p), and the
 //    adapted trajectory as drag and vertical L/D against energy (entry::reference_from_solution,
 //    times from nav.time_s on). valid carries Theta's verdict (converged and no inactive
-//    constraint violated); an invalid result carries the reason and no samples, so the tracker
-//    keeps its current reference (msg::ReferenceTrajectory).
+//    constraint violated); an invalid result carries no samples, so the tracker keeps its
+//    current reference (msg::ReferenceTrajectory); reason is the verdict text
+//    (update_verdict.hpp).
 // seq, computed_tick and valid_from_tick are left to the node.
 #pragma once
 
 #include <memory>
 
-#include "gnc/entry/time_problem.hpp"
 #include "gnc/feedback_law/catalog.hpp"
-#include "gnc/feedback_law/theta.hpp"
+#include "gnc/guidance_guest/online_update.hpp"
 #include "gnc/msg/messages.hpp"
 #include "gnc/scenario/scenario.hpp"
-#include "gnc/sensitivity/transcription.hpp"
 
 namespace gnc::nodes {
 
@@ -31,21 +32,16 @@ class SensitivityReference {
   SensitivityReference(const SensitivityReference&) = delete;
   SensitivityReference& operator=(const SensitivityReference&) = delete;
 
-  msg::ReferenceTrajectory nominal() const;
-  msg::ReferenceTrajectory update(const msg::NavEstimate& nav);
+  msg::ReferenceTrajectory nominal() const { return update_.nominal(); }
+  msg::ReferenceTrajectory update(const msg::NavEstimate& nav) { return update_.update(nav); }
 
   const feedback_law::Catalog& catalog() const { return *catalog_; }
   // The Theta result of the last update() (nullptr before the first).
-  const feedback_law::ThetaResult* last() const { return last_; }
+  const feedback_law::ThetaResult* last() const { return update_.last(); }
 
  private:
   std::shared_ptr<const feedback_law::Catalog> catalog_;  // shared read only (catalog_cache.hpp)
-  entry::TimeProblem problem_;
-  entry::TerminalTarget target_;
-  double nominal_mass_kg_;
-  sensitivity::Transcription<entry::TimeProblem> g_;
-  feedback_law::Theta theta_;  // refers to *catalog_ and g_
-  const feedback_law::ThetaResult* last_ = nullptr;
+  guidance_guest::OnlineUpdate update_;                   // refers to *catalog_
 };
 
 }  // namespace gnc::nodes

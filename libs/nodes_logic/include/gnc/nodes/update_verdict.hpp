@@ -2,15 +2,18 @@
 // ReferenceTrajectory.reason: Theta's outcome (sensitivity::to_string of the corrector status,
 // e.g. "converged", "iteration limit", "active set changed") followed by the normalised time
 // tau of the nearest reference, "iteration limit (tau 0.3120)". The environment node parses it
-// back to count the outcomes per run (UpdateStats, summary guidance.update_outcomes).
+// back to count the outcomes per run (UpdateStats, summary guidance.update_outcomes). The text
+// is made by guidance_guest::verdict_text (the update the native node and the LEON2 guest share).
 #pragma once
 
 #include <map>
 #include <string>
 
+#include "gnc/guidance_guest/online_update.hpp"
+
 namespace gnc::nodes {
 
-std::string verdict_text(const std::string& outcome, double tau);
+using guidance_guest::verdict_text;
 
 struct Verdict {
   std::string outcome;  // the text before " (tau ", or the whole text
