@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bridge_test_support.hpp"
+
 #include "gnc/bridge/leon2_benchmark.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
@@ -25,6 +27,12 @@
 using namespace gnc;
 
 namespace {
+
+using leon2_test::Env;
+using leon2_test::native_guest;
+using leon2_test::on_path;
+using leon2_test::rel;
+using leon2_test::terminal_difference;
 
 const std::string kRoot = GNC_SOURCE_DIR;
 const std::string kBin = GNC_BIN_DIR;
@@ -39,28 +47,6 @@ const launch::InProcessRun& native_run() {
   }();
   return r;
 }
-
-double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
-
-// Largest relative difference of the terminal state (RunResult) against the native run.
-double terminal_difference(const msg::RunResult& a, const msg::RunResult& b) {
-  double d = 0.0;
-  for (auto [x, y] : {std::pair{a.time_s, b.time_s}, {a.altitude_m, b.altitude_m}, {a.longitude_rad, b.longitude_rad},
-                      {a.latitude_rad, b.latitude_rad}, {a.velocity_mps, b.velocity_mps},
-                      {a.dynamic_pressure_pa, b.dynamic_pressure_pa}})
-    d = std::max(d, rel(x, y));
-  return d;
-}
-
-bool on_path(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
-
-struct Env {
-  Env(const char* k, const std::string& v) : key(k) { ::setenv(k, v.c_str(), 1); }
-  ~Env() { ::unsetenv(key); }
-  const char* key;
-};
-
-std::string native_guest() { return "native:" + kBin + "/gnc_guest_native"; }
 
 nlohmann::json link_json(const launch::InProcessRun& r) { return nlohmann::json::parse(r.leon2_link_json); }
 

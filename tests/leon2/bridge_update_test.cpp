@@ -22,6 +22,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bridge_test_support.hpp"
+
 #include "gnc/bridge/bridge_factory.hpp"
 #include "gnc/bridge/bridge_node.hpp"
 #include "gnc/bus/in_process_bus.hpp"
@@ -38,14 +40,14 @@ using namespace gnc;
 
 namespace {
 
+using leon2_test::Env;
+using leon2_test::native_guest;
+using leon2_test::on_path;
+using leon2_test::rel;
+using leon2_test::terminal_difference;
+
 const std::string kRoot = GNC_SOURCE_DIR;
 const std::string kBin = GNC_BIN_DIR;
-
-struct Env {
-  Env(const char* k, const std::string& v) : key(k) { ::setenv(k, v.c_str(), 1); }
-  ~Env() { ::unsetenv(key); }
-  const char* key;
-};
 
 struct LoopRun {
   nodes::RunSummary summary;
@@ -87,19 +89,6 @@ const LoopRun& native_run() {
   return r;
 }
 
-std::string native_guest() { return "native:" + kBin + "/gnc_guest_native"; }
-
-double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
-
-double terminal_difference(const msg::RunResult& a, const msg::RunResult& b) {
-  double d = 0.0;
-  for (auto [x, y] : {std::pair{a.time_s, b.time_s}, {a.altitude_m, b.altitude_m}, {a.longitude_rad, b.longitude_rad},
-                      {a.latitude_rad, b.latitude_rad}, {a.velocity_mps, b.velocity_mps},
-                      {a.dynamic_pressure_pa, b.dynamic_pressure_pa}})
-    d = std::max(d, rel(x, y));
-  return d;
-}
-
 // The references' identity and verdicts must agree one for one.
 void expect_same_sequence(const std::vector<msg::ReferenceTrajectory>& got,
                           const std::vector<msg::ReferenceTrajectory>& want) {
@@ -114,8 +103,6 @@ void expect_same_sequence(const std::vector<msg::ReferenceTrajectory>& got,
     EXPECT_EQ(got[i].energy_jkg.size(), want[i].energy_jkg.size()) << i;
   }
 }
-
-bool on_path(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
 
 }  // namespace
 
