@@ -10,8 +10,6 @@ source "$(dirname "$0")/common.sh"
 OUT=${1:?usage: build-guest-bench.sh OUTDIR}
 R=$LEON2_ROOT
 LIBS=(msg models guidance wire sensitivity entry feedback_law)
-HOST_ONLY='/(csv_loaders|catalog_file)\.cpp$'  # file I/O with exceptions (gnc_models_io, gnc_catalog_file)
-lib_sources() { find "$R/libs/$1/src" -name '*.cpp' | grep -Ev "$HOST_ONLY" | sort; }
 mkdir -p "$OUT"
 exec 9>"$OUT/.build-bench.lock"
 flock 9

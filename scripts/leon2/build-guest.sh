@@ -6,7 +6,7 @@
 # Sources: scripts/leon2/guest/main.cpp and the portable libraries it needs (msg, models,
 # guidance, wire, sensitivity, entry, feedback_law, guidance_guest), compiled directly
 # (independent of other portable folders);
-# host-only sources of those folders (HOST_ONLY below) are left out.
+# host-only sources of those folders (HOST_ONLY, common.sh) are left out.
 # Usage: scripts/leon2/build-guest.sh OUTDIR   (the CMake target gnc_leon2_guest runs it into
 # BUILD/leon2). Skipped (exit 0) when the images are newer than every source.
 set -euo pipefail
@@ -14,8 +14,6 @@ source "$(dirname "$0")/common.sh"
 OUT=${1:?usage: build-guest.sh OUTDIR}
 R=$LEON2_ROOT
 LIBS=(msg models guidance wire sensitivity entry feedback_law guidance_guest)
-HOST_ONLY='/(csv_loaders|catalog_file)\.cpp$'  # file I/O with exceptions (gnc_models_io, gnc_catalog_file)
-lib_sources() { find "$R/libs/$1/src" -name '*.cpp' | grep -Ev "$HOST_ONLY" | sort; }
 mkdir -p "$OUT"
 exec 9>"$OUT/.build.lock"
 flock 9
