@@ -76,6 +76,11 @@ void guidance(Writer& w, const Guidance& g) {
   w.kv("position_error_km", g.trajectory_update.asynchronous.position_error_km);
   w.kv("drag_error_fraction", g.trajectory_update.asynchronous.drag_error_fraction);
   w.close();
+  w.open("predictor_corrector");
+  w.kv("step_s", g.trajectory_update.predictor_corrector.step_s);
+  w.kv("max_iterations", std::to_string(g.trajectory_update.predictor_corrector.max_iterations));
+  w.kv("tolerance_km", g.trajectory_update.predictor_corrector.tolerance_km);
+  w.close();
   w.close();
   w.open("open_loop");
   if (g.open_loop.schedule.empty()) {

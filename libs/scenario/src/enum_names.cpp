@@ -32,7 +32,8 @@ const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names() {
   static const std::vector<std::pair<std::string, UpdateMode>> n{
       {"fixed", UpdateMode::Fixed},
       {"open_loop", UpdateMode::OpenLoop},
-      {"sensitivity", UpdateMode::Sensitivity}};
+      {"sensitivity", UpdateMode::Sensitivity},
+      {"predictor_corrector", UpdateMode::PredictorCorrector}};
   return n;
 }
 

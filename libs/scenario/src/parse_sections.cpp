@@ -233,7 +233,8 @@ void read_guidance(Section s, Guidance& g) {
   s.choice("target", g.target, guidance_target_names());
   s.section("leon2", {"on_guest_loss"}).choice("on_guest_loss", g.leon2.on_guest_loss, guest_loss_names());
   Section u = s.section("trajectory_update",
-                        {"mode", "period_s", "latency_s", "catalog", "fixed_reference", "asynchronous"});
+                        {"mode", "period_s", "latency_s", "catalog", "fixed_reference", "asynchronous",
+                         "predictor_corrector"});
   TrajectoryUpdate& t = g.trajectory_update;
   u.choice("mode", t.mode, update_mode_names());
   u.number("period_s", t.period_s, greater_than(0.0));
@@ -244,6 +245,10 @@ void read_guidance(Section s, Guidance& g) {
   a.boolean("enabled", t.asynchronous.enabled);
   a.number("position_error_km", t.asynchronous.position_error_km, greater_than(0.0));
   a.number("drag_error_fraction", t.asynchronous.drag_error_fraction, greater_than(0.0));
+  Section p = u.section("predictor_corrector", {"step_s", "max_iterations", "tolerance_km"});
+  p.number("step_s", t.predictor_corrector.step_s, above_up_to(0.0, 10.0));
+  p.unsigned_integer("max_iterations", t.predictor_corrector.max_iterations, 1, 100);
+  p.number("tolerance_km", t.predictor_corrector.tolerance_km, greater_than(0.0));
   read_open_loop(s.section("open_loop", {"bank_deg"}), g.open_loop);
   read_tracking(s.section("tracking", {"rate_hz", "parameters"}), g.tracking);
 }

@@ -135,7 +135,7 @@ struct Attitude {
 };
 
 enum class GuidanceTarget { Native, Leon2Qemu };
-enum class UpdateMode { Fixed, OpenLoop, Sensitivity };
+enum class UpdateMode { Fixed, OpenLoop, Sensitivity, PredictorCorrector };
 
 // Mode fixed: which fixed reference is tracked.
 enum class FixedReference { Design, Catalog };
@@ -150,6 +150,15 @@ struct Asynchronous {
   double drag_error_fraction = 0.02;
 };
 
+// Mode predictor_corrector (Section 3.2.2, docs/predictor_corrector.md): on every update slot
+// the bank profile, linear in energy from the current to the stop energy, is re-solved on the
+// on-board model so that the predicted flight reaches the target.
+struct PredictorCorrector {
+  double step_s = 1.0;          // RK4 step of the predictor
+  uint64_t max_iterations = 6;  // Levenberg-Marquardt iterations per update
+  double tolerance_km = 0.05;   // stop when the residual (downrange, altitude) is below
+};
+
 struct TrajectoryUpdate {
   UpdateMode mode = UpdateMode::Fixed;
   double period_s = 10.0;
@@ -159,6 +168,7 @@ struct TrajectoryUpdate {
   std::string catalog = "auto";
   FixedReference fixed_reference = FixedReference::Design;  // mode fixed only
   Asynchronous asynchronous;                                // mode sensitivity only
+  PredictorCorrector predictor_corrector;                   // mode predictor_corrector only
 };
 
 struct BankPoint {
