@@ -15,7 +15,8 @@ constexpr double kDeg = 57.295779513082320876798;
 }
 
 const std::vector<std::string>& known_mode_names() {
-  static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop", "fixed_design"};
+  static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop", "predictor_corrector",
+                                                      "fixed_design"};
   return names;
 }
 
@@ -70,6 +71,10 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
       modes.push_back({n, [](scenario::Scenario& s) {
                          s.guidance.trajectory_update.mode = scenario::UpdateMode::Fixed;
                          s.guidance.trajectory_update.fixed_reference = scenario::FixedReference::Design;
+                       }});
+    } else if (n == "predictor_corrector") {
+      modes.push_back({n, [](scenario::Scenario& s) {
+                         s.guidance.trajectory_update.mode = scenario::UpdateMode::PredictorCorrector;
                        }});
     } else if (n == "open_loop") {
       if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));

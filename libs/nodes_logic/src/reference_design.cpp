@@ -23,6 +23,11 @@ constexpr double kDeg = models::kDegToRad;
 constexpr double kSampleEvery_s = 1.0;
 
 using Ext = sim::SimState;
+
+Eigen::Vector2d clamped(Eigen::Vector2d q, double lo, double hi) {
+  for (int i = 0; i < 2; ++i) q[i] = std::fmin(hi, std::fmax(lo, q[i]));
+  return q;
+}
 }  // namespace
 
 DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
@@ -100,32 +105,13 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceMod
   return out;
 }
 
-ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral) {
-  ReferenceDesign d;
-  const guidance::GuidanceModel g = make_guidance_model(s);
-  const double lo = lateral.bank_min_rad, hi = lateral.bank_max_rad;
-  auto residual = [&](const Eigen::Vector2d& p) {
-    ++d.flights;
-    const DesignFlight f = fly_design(s, g, lateral, p[0], p[1], false);
-    return Eigen::Vector2d(f.miss.downrange_km, f.miss.altitude_km);
-  };
-  auto clamp = [&](Eigen::Vector2d p) {
-    for (int i = 0; i < 2; ++i) p[i] = std::fmin(hi, std::fmax(lo, p[i]));
-    return p;
-  };
-  // Start: the constant bank (coarse scan) with the smallest downrange miss.
-  Eigen::Vector2d p(60 * kDeg, 60 * kDeg);
-  double best = 1e300;
-  for (double b = 20; b <= 160; b += 20) {
-    const Eigen::Vector2d q(b * kDeg, b * kDeg);
-    const double r = residual(q).norm();
-    if (r < best) best = r, p = clamp(q);
-  }
-  // Levenberg-Marquardt with a forward-difference Jacobian.
+BankProfileFit fit_bank_profile(const BankResidual& residual, Eigen::Vector2d p, double lo, double hi,
+                                int max_iterations, double tolerance) {
+  BankProfileFit fit;
   Eigen::Vector2d r = residual(p);
   double lambda = 1e-3;
   const double h = 0.2 * kDeg;
-  for (d.iterations = 0; d.iterations < 30 && r.norm() > 1e-3; ++d.iterations) {
+  for (fit.iterations = 0; fit.iterations < max_iterations && r.norm() > tolerance; ++fit.iterations) {
     Eigen::Matrix2d J;
     for (int i = 0; i < 2; ++i) {
       Eigen::Vector2d q = p;
@@ -137,7 +123,7 @@ ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidan
       Eigen::Matrix2d A = J.transpose() * J;
       A.diagonal() *= 1.0 + lambda;  // Marquardt's scaling
       const Eigen::Vector2d step = -A.inverse() * (J.transpose() * r);
-      const Eigen::Vector2d pn = clamp(p + step);
+      const Eigen::Vector2d pn = clamped(p + step, lo, hi);
       const Eigen::Vector2d rn = residual(pn);
       if (rn.norm() < r.norm()) {
         p = pn, r = rn, lambda = std::fmax(lambda / 10, 1e-9), improved = true;
@@ -147,6 +133,31 @@ ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidan
     }
     if (!improved) break;
   }
+  fit.p = p;
+  fit.r = r;
+  return fit;
+}
+
+ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral) {
+  ReferenceDesign d;
+  const guidance::GuidanceModel g = make_guidance_model(s);
+  const double lo = lateral.bank_min_rad, hi = lateral.bank_max_rad;
+  auto residual = [&](const Eigen::Vector2d& p) {
+    ++d.flights;
+    const DesignFlight f = fly_design(s, g, lateral, p[0], p[1], false);
+    return Eigen::Vector2d(f.miss.downrange_km, f.miss.altitude_km);
+  };
+  // Start: the constant bank (coarse scan) with the smallest downrange miss.
+  Eigen::Vector2d p(60 * kDeg, 60 * kDeg);
+  double best = 1e300;
+  for (double b = 20; b <= 160; b += 20) {
+    const Eigen::Vector2d q(b * kDeg, b * kDeg);
+    const double r = residual(q).norm();
+    if (r < best) best = r, p = clamped(q, lo, hi);
+  }
+  const BankProfileFit fit = fit_bank_profile(residual, p, lo, hi, 30, 1e-3);
+  d.iterations = fit.iterations;
+  p = fit.p;
   const DesignFlight f = fly_design(s, g, lateral, p[0], p[1], true);
   d.reference = f.samples;
   d.reference.valid = f.reached_energy && d.reference.energy_jkg.size() >= 4;

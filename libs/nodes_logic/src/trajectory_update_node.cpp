@@ -36,6 +36,9 @@ void TrajectoryUpdateNode::start() {
   } else if (u.mode == scenario::UpdateMode::Fixed) {
     design_ = design_fixed_reference(scenario_, make_tracker_config(scenario_));
     publish(design_.reference, 0, 0);
+  } else if (u.mode == scenario::UpdateMode::PredictorCorrector) {
+    planner_ = std::make_unique<PredictorCorrector>(scenario_, make_tracker_config(scenario_));
+    publish(planner_->initial().reference, 0, 0);
   }
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Ready, 0, refs_published_, ""});
 }
@@ -48,6 +51,7 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
   next_update_tick_ += period_ticks_;
   if (updating && (!u.asynchronous.enabled || trigger_.needs_update()))
     publish(sensitivity_update(n), n.tick, n.tick + latency_ticks_);
+  if (planner_) publish(planner_->update(n).reference, n.tick, n.tick + latency_ticks_);
   // Acknowledge the update slot (with the count including a reference just published).
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Running, n.tick, refs_published_, ""});
 }

@@ -13,7 +13,10 @@
 // the states), keeping only samples of strictly decreasing energy.
 #pragma once
 
+#include <functional>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "gnc/guidance/drag_tracker_config.hpp"
 #include "gnc/guidance/guidance_model.hpp"
@@ -45,6 +48,20 @@ struct DesignFlight {
 DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
                         const guidance::DragTrackerConfig& lateral, double bank_start_rad,
                         double bank_end_rad, bool record);
+
+// Levenberg-Marquardt on the two bank parameters p = (sigma_0, sigma_f) with a forward-difference
+// Jacobian (step 0.2 deg, backwards at the upper bound), Marquardt's diagonal scaling and p
+// clamped to [lo, hi]: from p, at most max_iterations iterations, until |r| <= tolerance or no
+// trial step (up to 8 per iteration) lowers |r|. The result is the least-squares compromise
+// when r = 0 is not reachable.
+struct BankProfileFit {
+  Eigen::Vector2d p;
+  Eigen::Vector2d r;
+  int iterations = 0;
+};
+using BankResidual = std::function<Eigen::Vector2d(const Eigen::Vector2d&)>;
+BankProfileFit fit_bank_profile(const BankResidual& residual, Eigen::Vector2d p, double lo, double hi,
+                                int max_iterations, double tolerance);
 
 ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral);
 

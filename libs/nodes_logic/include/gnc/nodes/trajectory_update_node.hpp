@@ -10,13 +10,17 @@
 //    valid or rejected, its reason Theta's outcome and the tau of the nearest reference
 //    (update_verdict.hpp). Asynchronous (asynchronous.enabled): on an update tick
 //    it recomputes only when the tracked trajectory's errors cross a threshold
-//    (update_trigger.hpp), else it only acknowledges.
+//    (update_trigger.hpp), else it only acknowledges;
+//  - predictor_corrector (Section 3.2.2, docs/predictor_corrector.md): publishes a plan from the
+//    unperturbed entry at start, then on every update tick k re-plans from NavEstimate(k)
+//    (predictor_corrector.hpp) and publishes it with valid_from_tick = k + latency.
 #pragma once
 
 #include <memory>
 
 #include "gnc/bus/bus.hpp"
 #include "gnc/nodes/node.hpp"
+#include "gnc/nodes/predictor_corrector.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/nodes/sensitivity_reference.hpp"
 #include "gnc/nodes/update_trigger.hpp"
@@ -45,6 +49,7 @@ class TrajectoryUpdateNode final : public Node {
   uint32_t latency_ticks_;
   ReferenceDesign design_;
   std::unique_ptr<SensitivityReference> generator_;  // modes using the catalog
+  std::unique_ptr<PredictorCorrector> planner_;      // mode predictor_corrector
   UpdateTrigger trigger_;
   uint32_t refs_published_ = 0;
   uint32_t next_update_tick_;

@@ -1,0 +1,99 @@
+// The numeric predictor-corrector trajectory update (trajectory_update.mode predictor_corrector,
+// thesis Section 3.2.2, docs/predictor_corrector.md).
+//
+// Predictor: the on-board model (make_guidance_model: nominal tables) with the navigation's EKF
+// factors applied as the entry problem applies them (C_D x drag_factor / mass_factor, C_L x
+// lift_factor / mass_factor, entry/model_adapters.hpp), over the scenario's planet (rotation,
+// J2) as the fixed design flies, no wind, integrated by RK4 with step_s from the estimated
+// state down to the stop energy E_f (energy (2.20) as the navigation computes it). The bank
+// magnitude is linear in energy from the start energy E_now,
+//   |sigma|(E) = sigma_0 + (sigma_f - sigma_0) (E_now - E) / (E_now - E_f),
+// its sign from the tracker's reversal logic (guidance::BankSignLogic, heading-error deadband)
+// evaluated every step and primed with the sign of the current bank; the attitude loop is
+// replaced by a bank that moves to the command at the loop's rate limit (linearly within a step).
+//
+// Corrector: (sigma_0, sigma_f) solve downrange miss = 0 and altitude = target altitude at E_f
+// (fit_bank_profile: Levenberg-Marquardt, forward-difference 2x2 Jacobian), i.e. the Taylor
+// step (3.49)-(3.51) with (sigma_0, sigma_f) in the place of (L_cur, E_nxt), warm-started from the
+// previous plan's profile evaluated at E_now, clamped to the tracker's bank limits. An
+// unreachable target gives the least-squares compromise, published with its residual.
+#pragma once
+
+#include <string>
+
+#include "gnc/guidance/drag_tracker_config.hpp"
+#include "gnc/guidance/guidance_model.hpp"
+#include "gnc/msg/messages.hpp"
+#include "gnc/nodes/reference_design.hpp"
+#include "gnc/scenario/scenario.hpp"
+
+namespace gnc::nodes {
+
+// Where a prediction starts: the estimated state, bank and EKF factors.
+struct PredictorStart {
+  double time_s = 0.0;
+  double altitude_m = 0.0, longitude_rad = 0.0, latitude_rad = 0.0;
+  double velocity_mps = 0.0, flight_path_rad = 0.0, heading_rad = 0.0;
+  double bank_rad = 0.0;
+  double lift_factor = 1.0, drag_factor = 1.0, mass_factor = 1.0;
+};
+PredictorStart predictor_start(const msg::NavEstimate& n);
+// The scenario's unperturbed entry with factors 1 and the attitude loop's initial bank.
+PredictorStart nominal_start(const scenario::Scenario& s);
+
+class Predictor {
+ public:
+  Predictor(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral);
+  // One predicted flight; miss and terminal velocity at E_f, samples (1 s) when record.
+  DesignFlight fly(const PredictorStart& x0, double bank_start_rad, double bank_end_rad, bool record) const;
+  double stop_energy_jkg() const { return stop_energy_; }
+  double energy_jkg(const PredictorStart& x0) const;
+  const guidance::DragTrackerConfig& lateral() const { return lateral_; }
+
+ private:
+  scenario::Scenario scenario_;
+  guidance::DragTrackerConfig lateral_;
+  guidance::GuidanceModel model_;  // planet: the scenario's (rotation, J2)
+  double stop_energy_;
+  double step_s_;
+  double max_bank_rate_;
+};
+
+struct PredictorPlan {
+  msg::ReferenceTrajectory reference;  // valid, source Fixed, reason; the node sets seq/ticks
+  double start_energy_jkg = 0.0;       // E_now
+  double bank_start_rad = 0.0;         // sigma_0 at E_now
+  double bank_end_rad = 0.0;           // sigma_f at E_f
+  Miss miss;                           // of the predicted flight at E_f
+  int iterations = 0;
+  int flights = 0;
+};
+
+// The plan from x0 by the corrector, started at (guess_start, guess_end) [rad].
+PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double guess_start_rad, double guess_end_rad,
+                           int max_iterations, double tolerance_km);
+
+// The node's planner: the first plan from the nominal entry, then one per update, each warm-
+// started from the previous plan.
+class PredictorCorrector {
+ public:
+  PredictorCorrector(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral);
+  // From nominal_start: the best constant bank of a coarse scan (20..160 deg), then the corrector
+  // with up to 30 iterations (as design_fixed_reference).
+  const PredictorPlan& initial();
+  // From the navigation estimate, warm-started from the last valid plan; a valid result becomes
+  // the last plan.
+  PredictorPlan update(const msg::NavEstimate& n);
+  const PredictorPlan& last() const { return plan_; }
+  const Predictor& predictor() const { return predictor_; }
+
+  static constexpr int kInitialIterations = 30;
+
+ private:
+  Predictor predictor_;
+  scenario::PredictorCorrector options_;
+  PredictorStart nominal_;
+  PredictorPlan plan_;
+};
+
+}  // namespace gnc::nodes

@@ -1,0 +1,212 @@
+#include "gnc/nodes/predictor_corrector.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "gnc/entry/model_adapters.hpp"
+#include "gnc/guidance/lateral_logic.hpp"
+#include "gnc/models/energy.hpp"
+#include "gnc/models/eom_time.hpp"
+#include "gnc/models/rk4.hpp"
+#include "gnc/nodes/guidance_model_factory.hpp"
+#include "gnc/scenario/derived.hpp"
+#include "gnc/sim/environment_simulation.hpp"
+
+namespace gnc::nodes {
+
+namespace {
+constexpr double kDeg = models::kDegToRad;
+constexpr double kSampleEvery_s = 1.0;
+constexpr int kMinSamples = 4;  // guidance::check_reference
+
+using State = models::StateVector<double>;
+
+double clamp(double x, double lo, double hi) { return std::fmin(hi, std::fmax(lo, x)); }
+
+std::string format(const char* fmt, double a, double b, int n) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a, b, n);
+  return buf;
+}
+}  // namespace
+
+PredictorStart predictor_start(const msg::NavEstimate& n) {
+  PredictorStart x;
+  x.time_s = n.time_s;
+  x.altitude_m = n.altitude_m;
+  x.longitude_rad = n.longitude_rad;
+  x.latitude_rad = n.latitude_rad;
+  x.velocity_mps = n.velocity_mps;
+  x.flight_path_rad = n.flight_path_rad;
+  x.heading_rad = n.heading_rad;
+  x.bank_rad = n.bank_rad;
+  x.lift_factor = n.lift_factor;
+  x.drag_factor = n.drag_factor;
+  x.mass_factor = n.mass_factor;
+  return x;
+}
+
+PredictorStart nominal_start(const scenario::Scenario& s) {
+  scenario::Scenario nominal = s;
+  nominal.perturbations = scenario::Perturbations{};
+  const State e = sim::entry_state(nominal);
+  PredictorStart x;
+  x.altitude_m = e[models::kH];
+  x.longitude_rad = e[models::kLon];
+  x.latitude_rad = e[models::kLat];
+  x.velocity_mps = e[models::kV];
+  x.flight_path_rad = e[models::kGamma];
+  x.heading_rad = e[models::kChi];
+  x.bank_rad = s.attitude.initial_bank_deg * kDeg;
+  return x;
+}
+
+Predictor::Predictor(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral)
+    : scenario_(s),
+      lateral_(lateral),
+      model_(make_guidance_model(s)),
+      stop_energy_(scenario::stop_energy_jkg(s)),
+      step_s_(s.guidance.trajectory_update.predictor_corrector.step_s),
+      max_bank_rate_(s.attitude.max_rate_deg_s * kDeg) {
+  model_.planet = models::Planet::simulation();  // as fly_design: the scenario's rotation and J2
+  model_.planet.rotation = s.planet.rotation;
+  model_.planet.j2_on = s.planet.j2;
+}
+
+double Predictor::energy_jkg(const PredictorStart& x0) const {
+  return models::specific_energy(models::Planet::guidance(), x0.altitude_m, x0.velocity_mps);  // (2.20)
+}
+
+DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double bank_end, bool record) const {
+  const double m0 = model_.vehicle.mass;
+  const auto m = entry::perturbed_model(model_, x0.lift_factor - 1.0, x0.drag_factor - 1.0, (x0.mass_factor - 1.0) * m0);
+  const models::Planet energy_planet = models::Planet::guidance();  // as the navigation computes E
+  const models::Vector3<double> calm = models::Vector3<double>::Zero();
+  State x;
+  x << x0.altitude_m, x0.longitude_rad, x0.latitude_rad, x0.velocity_mps, x0.flight_path_rad, x0.heading_rad;
+  const double e0 = energy_jkg(x0), ef = stop_energy_;
+  const double dt = step_s_;
+  const long sample_every = std::lround(kSampleEvery_s / dt) > 0 ? std::lround(kSampleEvery_s / dt) : 1;
+  guidance::BankSignLogic sign_logic;
+  sign_logic.update(x0.bank_rad < 0.0 ? 1.0 : -1.0, 0.0);  // primed: the first sign is the current one
+  double bank = guidance::wrap_angle(x0.bank_rad);
+
+  DesignFlight out;
+  msg::ReferenceTrajectory& ref = out.samples;
+  double last_sample_e = 1e300;
+  const double t_max = scenario_.stop.max_time_s;
+  double t = x0.time_s, e_prev = e0;
+  State x_prev = x;
+  for (long k = 0; t <= t_max; ++k, t = x0.time_s + k * dt) {
+    const double e = models::specific_energy(energy_planet, x[0], x[3]);
+    if (e <= ef || x[0] < scenario_.stop.altitude_floor_m || !(x[3] > 0.0)) {
+      const double w = (e_prev == e || e > ef) ? 1.0 : (e_prev - ef) / (e_prev - e);
+      const State xf = x_prev + w * (x - x_prev);
+      out.reached_energy = e <= ef;
+      out.terminal_velocity_mps = xf[3];
+      out.miss = miss_distance({scenario_.entry.longitude_deg * kDeg, scenario_.entry.latitude_deg * kDeg},
+                               {scenario_.target.longitude_deg * kDeg, scenario_.target.latitude_deg * kDeg},
+                               scenario_.target.altitude_m, {xf[1], xf[2]}, xf[0]);
+      break;
+    }
+    // Bank magnitude from the profile, sign from the reversal logic; the realised bank moves to
+    // the command at the attitude loop's rate limit.
+    double f = e0 > ef ? (e0 - e) / (e0 - ef) : 1.0;
+    f = clamp(f, 0.0, 1.0);
+    const double mag = bank_start + (bank_end - bank_start) * f;
+    const double bearing = guidance::bearing_to(x[1], x[2], lateral_.target_longitude_rad, lateral_.target_latitude_rad);
+    const double err = guidance::wrap_angle(x[5] - bearing);
+    const int sign = sign_logic.update(err, guidance::deadband_half_width(lateral_.deadband, x[3]));
+    const double move = clamp(guidance::wrap_angle(sign * mag - bank), -max_bank_rate_ * dt, max_bank_rate_ * dt);
+    if (record && k % sample_every == 0 && e < last_sample_e) {
+      const models::AeroState<double> a = models::aero_state(m, x, calm);
+      ref.time_s.push_back(t);
+      ref.energy_jkg.push_back(e);
+      ref.drag_mps2.push_back(a.drag);
+      ref.lod_vertical.push_back(a.lift / a.drag * std::cos(bank));
+      ref.altitude_m.push_back(x[0]);
+      ref.longitude_rad.push_back(x[1]);
+      ref.latitude_rad.push_back(x[2]);
+      ref.velocity_mps.push_back(x[3]);
+      ref.flight_path_rad.push_back(x[4]);
+      ref.heading_rad.push_back(x[5]);
+      ref.bank_rad.push_back(bank);
+      last_sample_e = e;
+    }
+    x_prev = x;
+    e_prev = e;
+    const double t0 = t, bank0 = bank;
+    x = models::rk4_step(
+        [&](double ts, const State& y) { return models::time_rates(m, y, bank0 + move * ((ts - t0) / dt), calm); }, t, x,
+        dt);
+    bank = guidance::wrap_angle(bank0 + move);
+  }
+  return out;
+}
+
+PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double guess_start, double guess_end,
+                           int max_iterations, double tolerance_km) {
+  PredictorPlan plan;
+  const double lo = p.lateral().bank_min_rad, hi = p.lateral().bank_max_rad;
+  auto residual = [&](const Eigen::Vector2d& q) {
+    ++plan.flights;
+    const DesignFlight f = p.fly(x0, q[0], q[1], false);
+    return Eigen::Vector2d(f.miss.downrange_km, f.miss.altitude_km);
+  };
+  const Eigen::Vector2d guess(clamp(guess_start, lo, hi), clamp(guess_end, lo, hi));
+  const BankProfileFit fit = fit_bank_profile(residual, guess, lo, hi, max_iterations, tolerance_km);
+  const DesignFlight f = p.fly(x0, fit.p[0], fit.p[1], true);
+  plan.start_energy_jkg = p.energy_jkg(x0);
+  plan.bank_start_rad = fit.p[0];
+  plan.bank_end_rad = fit.p[1];
+  plan.miss = f.miss;
+  plan.iterations = fit.iterations;
+  plan.reference = f.samples;
+  msg::ReferenceTrajectory& r = plan.reference;
+  r.valid = f.reached_energy && static_cast<int>(r.energy_jkg.size()) >= kMinSamples;
+  r.source = msg::ReferenceSource::Fixed;  // no new ReferenceSource value: it would change the IDL and wire
+  r.iterations = fit.iterations;
+  const double residual_km = std::hypot(f.miss.downrange_km, f.miss.altitude_km);
+  if (!f.reached_energy)
+    r.reason = "predictor-corrector (source Fixed): predicted flight does not reach the stop energy";
+  else if (!r.valid)
+    r.reason = "predictor-corrector (source Fixed): too close to the stop energy";
+  else
+    r.reason = format(residual_km <= tolerance_km
+                          ? "predictor-corrector (source Fixed): converged, residual %.3f km (downrange %.3f km), %d iterations"
+                          : "predictor-corrector (source Fixed): least squares, residual %.3f km (downrange %.3f km), %d iterations",
+                      residual_km, f.miss.downrange_km, fit.iterations);
+  return plan;
+}
+
+PredictorCorrector::PredictorCorrector(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral)
+    : predictor_(s, lateral), options_(s.guidance.trajectory_update.predictor_corrector), nominal_(nominal_start(s)) {}
+
+const PredictorPlan& PredictorCorrector::initial() {
+  double best = 1e300, bank = 60 * kDeg;
+  int flights = 0;
+  for (double b = 20; b <= 160; b += 20) {  // the constant bank with the smallest miss
+    const DesignFlight f = predictor_.fly(nominal_, b * kDeg, b * kDeg, false);
+    ++flights;
+    const double r = std::hypot(f.miss.downrange_km, f.miss.altitude_km);
+    if (r < best) best = r, bank = b * kDeg;
+  }
+  plan_ = correct_plan(predictor_, nominal_, bank, bank, kInitialIterations, options_.tolerance_km);
+  plan_.flights += flights;
+  return plan_;
+}
+
+PredictorPlan PredictorCorrector::update(const msg::NavEstimate& n) {
+  const PredictorStart x0 = predictor_start(n);
+  // Warm start: the previous plan's profile evaluated at E_now, its end value kept.
+  const double e_now = predictor_.energy_jkg(x0), ef = predictor_.stop_energy_jkg();
+  const double span = plan_.start_energy_jkg - ef;
+  const double f = span > 0.0 ? clamp((plan_.start_energy_jkg - e_now) / span, 0.0, 1.0) : 1.0;
+  const double guess_start = plan_.bank_start_rad + (plan_.bank_end_rad - plan_.bank_start_rad) * f;
+  PredictorPlan next = correct_plan(predictor_, x0, guess_start, plan_.bank_end_rad,
+                                    static_cast<int>(options_.max_iterations), options_.tolerance_km);
+  if (next.reference.valid) plan_ = next;  // an invalid plan is published (rejected) but not kept
+  return next;
+}
+
+}  // namespace gnc::nodes

@@ -1,0 +1,21 @@
+# ESA Mars Precision Lander, nominal entry (thesis Table 6.1) flown by the numeric
+# predictor-corrector of Section 3.2.2 (docs/predictor_corrector.md): every 10 s the
+# trajectory-update node re-plans the bank profile, linear in energy from the current energy to
+# the stop energy, on the on-board model scaled by the EKF factors so that the predicted flight
+# reaches the target, and the drag tracker follows the newest plan, blending its vertical L/D
+# with the feedback linearisation (6.36). Keys not written here take their defaults
+# (docs/scenario.md).
+name: mpl_predictor_corrector
+seed: 1
+
+guidance:
+  trajectory_update:
+    mode: predictor_corrector
+    period_s: 10         # 0.1 Hz, as the sensitivity updates (Section 6.5.1)
+    latency_s: 0.1
+    predictor_corrector:
+      step_s: 1          # RK4 step of the predictor
+      max_iterations: 6  # Levenberg-Marquardt iterations per update
+      tolerance_km: 0.05
+  tracking:
+    rate_hz: 10          # Section 6.5.1
