@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "gnc/entry/reference_output.hpp"
+#include "gnc/guidance_guest/online_update_target.hpp"
 
 namespace gnc::guidance_guest {
 
@@ -13,11 +14,13 @@ std::string verdict_text(const std::string& outcome, double tau) {
 }
 
 OnlineUpdate::OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
-                           const entry::TerminalTarget& target, double nominal_mass_kg)
+                           const entry::TerminalTarget& target, double nominal_mass_kg,
+                           const OnlineUpdateOptions& options)
     : catalog_(catalog),
       problem_(problem),
       target_(target),
       nominal_mass_kg_(nominal_mass_kg),
+      options_(options),
       g_(problem_, catalog_.layout),
       theta_(catalog_, g_) {}
 
@@ -40,7 +43,9 @@ msg::ReferenceTrajectory OnlineUpdate::nominal() const {
 }
 
 msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
-  const Eigen::VectorXd p = entry::parameters_from_estimate(nav, target_, nominal_mass_kg_);
+  Eigen::VectorXd p = entry::parameters_from_estimate(nav, target_, nominal_mass_kg_);
+  if (options_.keep_reference_crossrange)  // the reference Theta will correct (same search)
+    keep_reference_crossrange(catalog_.dense_p.col(theta_.nearest(p).dense), p);
   const feedback_law::ThetaResult& t = theta_.update(p);
   last_ = &t;
   msg::ReferenceTrajectory r;

@@ -55,6 +55,9 @@ class Theta {
   // overwritten by the next call.
   const ThetaResult& update(const Eigen::VectorXd& p, sensitivity::RealtimeClock clock = {});
 
+  // The reference update(p) starts from (Algorithm 3, lines 3-5); p must have catalog.np entries.
+  NearestReference nearest(const Eigen::VectorXd& p) const { return search_.find(p.data()); }
+
   const Catalog& catalog() const { return c_; }
   const ThetaOptions& options() const { return options_; }
 
