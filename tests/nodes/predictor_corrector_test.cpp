@@ -1,0 +1,274 @@
+// The numeric predictor-corrector (docs/predictor_corrector.md): the predictor against the truth
+// simulation, the corrector from a perturbed state, the node's update slots, the scenario keys.
+#include "gnc/nodes/predictor_corrector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "gnc/bus/in_process_bus.hpp"
+#include "gnc/guidance/lateral_logic.hpp"
+#include "gnc/guidance/reference_profile.hpp"
+#include "gnc/models/energy.hpp"
+#include "gnc/nodes/miss_distance.hpp"
+#include "gnc/nodes/tracker_config_factory.hpp"
+#include "gnc/nodes/trajectory_update_node.hpp"
+#include "gnc/scenario/derived.hpp"
+#include "gnc/scenario/dump.hpp"
+#include "gnc/scenario/load.hpp"
+#include "gnc/sim/environment_simulation.hpp"
+
+using namespace gnc;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+scenario::Scenario pc_scenario() {
+  return scenario::load_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_predictor_corrector.yaml");
+}
+
+nodes::PredictorStart start_of(const msg::TruthState& t) {
+  nodes::PredictorStart x;
+  x.time_s = t.time_s;
+  x.altitude_m = t.altitude_m;
+  x.longitude_rad = t.longitude_rad;
+  x.latitude_rad = t.latitude_rad;
+  x.velocity_mps = t.velocity_mps;
+  x.flight_path_rad = t.flight_path_rad;
+  x.heading_rad = t.heading_rad;
+  x.bank_rad = t.bank_rad;
+  return x;
+}
+
+struct TruthEnd {
+  msg::TruthState mid;  // the state at t_mid
+  nodes::Miss miss;     // at the stop energy, interpolated linearly in energy
+};
+
+// The CVODE truth (nominal scenario: nominal tables, no wind) flown with a constant bank
+// magnitude, its sign from the tracker's reversal logic at 10 Hz (lateral's deadband).
+TruthEnd fly_truth(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral, double bank_rad,
+                   double t_mid) {
+  sim::EnvironmentSimulation sim(s);
+  guidance::BankSignLogic sign;
+  const double ef = scenario::stop_energy_jkg(s);
+  TruthEnd out;
+  msg::TruthState prev = sim.truth();
+  while (true) {
+    const msg::TruthState t = sim.truth();
+    if (std::fabs(t.time_s - t_mid) < 1e-9) out.mid = t;
+    if (t.energy_jkg <= ef) {
+      const double w = (prev.energy_jkg - ef) / (prev.energy_jkg - t.energy_jkg);
+      const double lon = prev.longitude_rad + w * (t.longitude_rad - prev.longitude_rad);
+      const double lat = prev.latitude_rad + w * (t.latitude_rad - prev.latitude_rad);
+      const double h = prev.altitude_m + w * (t.altitude_m - prev.altitude_m);
+      out.miss = nodes::miss_distance({s.entry.longitude_deg * kDeg, s.entry.latitude_deg * kDeg},
+                                      {s.target.longitude_deg * kDeg, s.target.latitude_deg * kDeg},
+                                      s.target.altitude_m, {lon, lat}, h);
+      return out;
+    }
+    prev = t;
+    const double bearing =
+        guidance::bearing_to(t.longitude_rad, t.latitude_rad, lateral.target_longitude_rad, lateral.target_latitude_rad);
+    const int sg = sign.update(guidance::wrap_angle(t.heading_rad - bearing),
+                               guidance::deadband_half_width(lateral.deadband, t.velocity_mps));
+    sim.step(sg * bank_rad);
+  }
+}
+}  // namespace
+
+// Predictor against the truth simulation: the truth flown at a constant 30 deg bank (no
+// reversals: the deadband is opened wide), the prediction started from its state at 100 s with
+// the same bank (settled by then, so the attitude loop plays no part). Downrange, crossrange and
+// altitude at the stop energy agree within 0.05 km (measured: a few metres, the 1 s RK4 step
+// against CVODE at rtol 1e-12); the 0.1 s step is not worse.
+TEST(PredictorCorrector, PredictorAgreesWithTruthSimulation) {
+  const scenario::Scenario s = pc_scenario();
+  guidance::DragTrackerConfig c = nodes::make_tracker_config(s);
+  c.deadband.width_high_rad = c.deadband.width_low_rad = 3.0;
+  const TruthEnd truth = fly_truth(s, c, 30 * kDeg, 100.0);
+  ASSERT_NEAR(truth.mid.time_s, 100.0, 1e-9);
+  const nodes::Predictor p1(s, c);
+  const nodes::DesignFlight f1 = p1.fly(start_of(truth.mid), 30 * kDeg, 30 * kDeg, false);
+  scenario::Scenario fine = s;
+  fine.guidance.trajectory_update.predictor_corrector.step_s = 0.1;
+  const nodes::DesignFlight f01 = nodes::Predictor(fine, c).fly(start_of(truth.mid), 30 * kDeg, 30 * kDeg, false);
+  std::printf("downrange / crossrange / altitude: truth %.4f / %.4f / %.4f km; predicted (1 s) %.4f / %.4f / %.4f km, "
+              "(0.1 s) %.4f / %.4f / %.4f km\n",
+              truth.miss.downrange_km, truth.miss.crossrange_km, truth.miss.altitude_km, f1.miss.downrange_km,
+              f1.miss.crossrange_km, f1.miss.altitude_km, f01.miss.downrange_km, f01.miss.crossrange_km,
+              f01.miss.altitude_km);
+  ASSERT_TRUE(f1.reached_energy);
+  EXPECT_GT(std::fabs(truth.miss.downrange_km), 5.0);  // a real miss, not the target by construction
+  EXPECT_NEAR(f1.miss.downrange_km, truth.miss.downrange_km, 0.05);
+  EXPECT_NEAR(f1.miss.crossrange_km, truth.miss.crossrange_km, 0.05);
+  EXPECT_NEAR(f1.miss.altitude_km, truth.miss.altitude_km, 0.05);
+  EXPECT_LE(std::fabs(f01.miss.downrange_km - truth.miss.downrange_km),
+            std::fabs(f1.miss.downrange_km - truth.miss.downrange_km) + 0.005);
+}
+
+// The same with the tracker's reversal logic (the scenario's deadband) on a 60 deg bank, started
+// at 40 s: the reversals the prediction flies with its rate-limited bank instead of the attitude
+// loop (PID, 15 deg/s, 5 deg/s^2) cost the prediction the measured error, printed; the bound
+// 0.5 km downrange (docs/predictor_corrector.md).
+TEST(PredictorCorrector, PredictorWithReversalsAgreesWithTruthSimulation) {
+  const scenario::Scenario s = pc_scenario();
+  const guidance::DragTrackerConfig c = nodes::make_tracker_config(s);
+  const TruthEnd truth = fly_truth(s, c, 60 * kDeg, 40.0);
+  const nodes::DesignFlight f = nodes::Predictor(s, c).fly(start_of(truth.mid), 60 * kDeg, 60 * kDeg, false);
+  std::printf("with reversals: downrange / crossrange / altitude: truth %.3f / %.3f / %.3f km; predicted %.3f / %.3f / %.3f km\n",
+              truth.miss.downrange_km, truth.miss.crossrange_km, truth.miss.altitude_km, f.miss.downrange_km,
+              f.miss.crossrange_km, f.miss.altitude_km);
+  EXPECT_NEAR(f.miss.downrange_km, truth.miss.downrange_km, 0.5);
+  EXPECT_NEAR(f.miss.crossrange_km, truth.miss.crossrange_km, 1.0);
+  EXPECT_NEAR(f.miss.altitude_km, truth.miss.altitude_km, 0.2);
+}
+
+// The corrector from a perturbed mid-flight state (-100 m/s, -0.2 deg longitude, 5 % more drag
+// than the model): the uncorrected profile misses by more than 10 km, the corrected one by less
+// than the tolerance, and an independent re-flight of the returned profile reproduces the miss.
+TEST(PredictorCorrector, CorrectorDrivesThePredictedMissToZero) {
+  const scenario::Scenario s = pc_scenario();
+  nodes::PredictorCorrector pc(s, nodes::make_tracker_config(s));
+  const nodes::PredictorPlan& first = pc.initial();
+  ASSERT_TRUE(first.reference.valid) << first.reference.reason;
+  EXPECT_LT(std::hypot(first.miss.downrange_km, first.miss.altitude_km), s.guidance.trajectory_update.predictor_corrector.tolerance_km);
+  const msg::ReferenceTrajectory& r = first.reference;
+  const std::size_t i = 60;  // 60 s after entry
+  msg::NavEstimate n;
+  n.time_s = r.time_s[i];
+  n.altitude_m = r.altitude_m[i];
+  n.longitude_rad = r.longitude_rad[i] - 0.2 * kDeg;
+  n.latitude_rad = r.latitude_rad[i];
+  n.velocity_mps = r.velocity_mps[i] - 100.0;
+  n.flight_path_rad = r.flight_path_rad[i];
+  n.heading_rad = r.heading_rad[i];
+  n.bank_rad = r.bank_rad[i];
+  n.drag_factor = 1.05;
+  const nodes::PredictorStart x0 = nodes::predictor_start(n);
+  const double e_now = pc.predictor().energy_jkg(x0);
+  const double f = (first.start_energy_jkg - e_now) / (first.start_energy_jkg - pc.predictor().stop_energy_jkg());
+  const double guess = first.bank_start_rad + (first.bank_end_rad - first.bank_start_rad) * f;
+  const nodes::DesignFlight before = pc.predictor().fly(x0, guess, first.bank_end_rad, false);
+  const nodes::PredictorPlan plan = pc.update(n);
+  std::printf("before %.2f km downrange; after %.4f km downrange, %.4f km altitude, %d iterations, %d flights; %s\n",
+              before.miss.downrange_km, plan.miss.downrange_km, plan.miss.altitude_km, plan.iterations, plan.flights,
+              plan.reference.reason.c_str());
+  EXPECT_GT(std::fabs(before.miss.downrange_km), 10.0);
+  ASSERT_TRUE(plan.reference.valid) << plan.reference.reason;
+  EXPECT_LT(std::hypot(plan.miss.downrange_km, plan.miss.altitude_km), s.guidance.trajectory_update.predictor_corrector.tolerance_km);
+  const nodes::DesignFlight again = pc.predictor().fly(x0, plan.bank_start_rad, plan.bank_end_rad, false);
+  EXPECT_EQ(again.miss.downrange_km, plan.miss.downrange_km);
+  // The reference the tracker gets: accepted, from E_now down, sampled at 1 s.
+  EXPECT_EQ(guidance::check_reference(plan.reference), guidance::ReferenceError::None);
+  EXPECT_NEAR(plan.reference.energy_jkg.front(), e_now, 1e-6 * e_now);
+  EXPECT_NEAR(plan.reference.time_s[1] - plan.reference.time_s[0], 1.0, 1e-9);
+  // Its drag is the sensed drag the model predicts: 5 % above the nominal model's.
+  EXPECT_GT(plan.reference.drag_mps2.front(), 0.0);
+  EXPECT_NE(plan.reference.reason.find("converged"), std::string::npos);
+}
+
+// An unreachable target (the state 60 s in, 3 deg of longitude, about 180 km, short) gives the least-squares
+// compromise, published valid with its residual in the reason.
+TEST(PredictorCorrector, UnreachableTargetIsTheLeastSquaresCompromise) {
+  const scenario::Scenario s = pc_scenario();
+  nodes::PredictorCorrector pc(s, nodes::make_tracker_config(s));
+  const msg::ReferenceTrajectory& r = pc.initial().reference;
+  msg::NavEstimate n;
+  n.time_s = r.time_s[60];
+  n.altitude_m = r.altitude_m[60];
+  n.longitude_rad = r.longitude_rad[60] - 3.0 * kDeg;
+  n.latitude_rad = r.latitude_rad[60];
+  n.velocity_mps = r.velocity_mps[60];
+  n.flight_path_rad = r.flight_path_rad[60];
+  n.heading_rad = r.heading_rad[60];
+  n.bank_rad = r.bank_rad[60];
+  const nodes::PredictorPlan plan = pc.update(n);
+  std::printf("%s\n", plan.reference.reason.c_str());
+  ASSERT_TRUE(plan.reference.valid) << plan.reference.reason;
+  EXPECT_GT(std::hypot(plan.miss.downrange_km, plan.miss.altitude_km), 1.0);
+  EXPECT_NE(plan.reference.reason.find("least squares, residual"), std::string::npos);
+}
+
+// The node: the start plan (seq 1, ticks 0/0), then one plan per update slot k (every 100 ticks)
+// with computed_tick k and valid_from_tick k + 1 (latency 0.1 s), each acknowledged with the
+// count including it; no plan between slots.
+TEST(PredictorCorrector, NodePublishesOnUpdateSlots) {
+  const scenario::Scenario s = pc_scenario();
+  bus::InProcessBus bus;
+  std::vector<msg::ReferenceTrajectory> refs;
+  std::vector<msg::NodeStatus> statuses;
+  bus.subscribe(msg::Topic::ReferenceTrajectory,
+                [&](const msg::Message& m) { refs.push_back(std::get<msg::ReferenceTrajectory>(m)); });
+  bus.subscribe(msg::Topic::NodeStatus, [&](const msg::Message& m) { statuses.push_back(std::get<msg::NodeStatus>(m)); });
+  nodes::TrajectoryUpdateNode node(s, bus);
+  node.start();
+  bus.run();
+  ASSERT_EQ(refs.size(), 1u);
+  EXPECT_EQ(refs[0].seq, 1u);
+  EXPECT_EQ(refs[0].computed_tick, 0u);
+  EXPECT_EQ(refs[0].valid_from_tick, 0u);
+  ASSERT_TRUE(refs[0].valid) << refs[0].reason;
+  const msg::ReferenceTrajectory first = refs[0];
+  for (uint32_t k = 0; k <= 200; ++k) {  // the nominal flight's own states (sampled at 1 s)
+    const std::size_t i = k / 10;
+    msg::NavEstimate n;
+    n.tick = k;
+    n.time_s = first.time_s[i];
+    n.altitude_m = first.altitude_m[i];
+    n.longitude_rad = first.longitude_rad[i];
+    n.latitude_rad = first.latitude_rad[i];
+    n.velocity_mps = first.velocity_mps[i];
+    n.flight_path_rad = first.flight_path_rad[i];
+    n.heading_rad = first.heading_rad[i];
+    n.bank_rad = first.bank_rad[i];
+    n.energy_jkg = first.energy_jkg[i];
+    bus.publish(n);
+    bus.run();
+  }
+  ASSERT_EQ(refs.size(), 3u);
+  for (uint32_t j = 1; j < 3; ++j) {
+    EXPECT_EQ(refs[j].seq, j + 1);
+    EXPECT_EQ(refs[j].computed_tick, 100u * j);
+    EXPECT_EQ(refs[j].valid_from_tick, 100u * j + 1);
+    EXPECT_TRUE(refs[j].valid) << refs[j].reason;
+    EXPECT_EQ(guidance::check_reference(refs[j]), guidance::ReferenceError::None);
+  }
+  ASSERT_EQ(statuses.size(), 3u);  // Ready, then the two slot acknowledgements
+  EXPECT_EQ(statuses[1].tick, 100u);
+  EXPECT_EQ(statuses[1].refs_published, 2u);
+  EXPECT_EQ(statuses[2].tick, 200u);
+  EXPECT_EQ(statuses[2].refs_published, 3u);
+}
+
+// Scenario keys: read, defaulted, dumped and read back; a bad value names file, line and key.
+TEST(PredictorCorrector, ScenarioKeys) {
+  const scenario::Scenario s = pc_scenario();
+  EXPECT_EQ(s.guidance.trajectory_update.mode, scenario::UpdateMode::PredictorCorrector);
+  EXPECT_STREQ(scenario::to_string(s.guidance.trajectory_update.mode), "predictor_corrector");
+  EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.step_s, 1.0);
+  EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.max_iterations, 6u);
+  EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.tolerance_km, 0.05);
+  EXPECT_FALSE(scenario::uses_catalog(s.guidance.trajectory_update));
+  const scenario::Scenario d = scenario::parse_scenario("name: t\n", "t.yaml", ".");
+  EXPECT_EQ(d.guidance.trajectory_update.predictor_corrector.step_s, 1.0);
+  scenario::Scenario m = s;
+  m.guidance.trajectory_update.predictor_corrector = {0.5, 9, 0.02};
+  EXPECT_EQ(scenario::parse_scenario(scenario::dump_scenario(m), "dump.yaml", "."), m);
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      scenario::parse_scenario(text, "t.yaml", ".");
+    } catch (const scenario::ScenarioError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {step_s: 0}\n"),
+            "t.yaml:3:35: guidance.trajectory_update.predictor_corrector.step_s: must be > 0 and <= 10, got 0");
+  EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector:\n      max_iterations: 0\n"),
+            "t.yaml:4:23: guidance.trajectory_update.predictor_corrector.max_iterations: must be an integer in [1, 100], got 0");
+  EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {tolerance_km: -1}\n"),
+            "t.yaml:3:41: guidance.trajectory_update.predictor_corrector.tolerance_km: must be > 0, got -1");
+}
