@@ -81,7 +81,7 @@ TruthEnd fly_truth(const scenario::Scenario& s, const guidance::DragTrackerConfi
 
 // Predictor against the truth simulation: the truth flown at a constant 30 deg bank (no
 // reversals: the deadband is opened wide), the prediction started from its state at 100 s with
-// the same bank (settled by then, so the attitude loop plays no part). Downrange, crossrange and
+// the same bank (settled by then). Downrange, crossrange and
 // altitude at the stop energy agree within 0.05 km (measured: a few metres, the 1 s RK4 step
 // against CVODE at rtol 1e-12); the 0.1 s step is not worse.
 TEST(PredictorCorrector, PredictorAgreesWithTruthSimulation) {
@@ -110,9 +110,9 @@ TEST(PredictorCorrector, PredictorAgreesWithTruthSimulation) {
 }
 
 // The same with the tracker's reversal logic (the scenario's deadband) on a 60 deg bank, started
-// at 40 s: the reversals the prediction flies with its rate-limited bank instead of the attitude
-// loop (PID, 15 deg/s, 5 deg/s^2) cost the prediction the measured error, printed; the bound
-// 0.5 km downrange (docs/predictor_corrector.md).
+// at 40 s: the predictor flies the reversals through the simulation's attitude loop, integrated
+// on its own in 0.1 s sub-steps and started at rest; measured 0.03 km downrange (a bank moving at
+// the loop's rate limit instead gave 0.69 km), bound 0.2 km (docs/predictor_corrector.md).
 TEST(PredictorCorrector, PredictorWithReversalsAgreesWithTruthSimulation) {
   const scenario::Scenario s = pc_scenario();
   const guidance::DragTrackerConfig c = nodes::make_tracker_config(s);
@@ -121,9 +121,9 @@ TEST(PredictorCorrector, PredictorWithReversalsAgreesWithTruthSimulation) {
   std::printf("with reversals: downrange / crossrange / altitude: truth %.3f / %.3f / %.3f km; predicted %.3f / %.3f / %.3f km\n",
               truth.miss.downrange_km, truth.miss.crossrange_km, truth.miss.altitude_km, f.miss.downrange_km,
               f.miss.crossrange_km, f.miss.altitude_km);
-  EXPECT_NEAR(f.miss.downrange_km, truth.miss.downrange_km, 0.5);
-  EXPECT_NEAR(f.miss.crossrange_km, truth.miss.crossrange_km, 1.0);
-  EXPECT_NEAR(f.miss.altitude_km, truth.miss.altitude_km, 0.2);
+  EXPECT_NEAR(f.miss.downrange_km, truth.miss.downrange_km, 0.2);
+  EXPECT_NEAR(f.miss.crossrange_km, truth.miss.crossrange_km, 0.2);
+  EXPECT_NEAR(f.miss.altitude_km, truth.miss.altitude_km, 0.05);
 }
 
 // The corrector from a perturbed mid-flight state (-100 m/s, -0.2 deg longitude, 5 % more drag

@@ -1,5 +1,6 @@
 #include "gnc/nodes/predictor_corrector.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +11,7 @@
 #include "gnc/models/rk4.hpp"
 #include "gnc/nodes/guidance_model_factory.hpp"
 #include "gnc/scenario/derived.hpp"
+#include "gnc/sim/attitude_loop.hpp"
 #include "gnc/sim/environment_simulation.hpp"
 
 namespace gnc::nodes {
@@ -18,6 +20,7 @@ namespace {
 constexpr double kDeg = models::kDegToRad;
 constexpr double kSampleEvery_s = 1.0;
 constexpr int kMinSamples = 4;  // guidance::check_reference
+constexpr double kAttitudeStep_s = 0.1;  // the attitude loop's sub-step (the tracker's 10 Hz)
 
 using State = models::StateVector<double>;
 
@@ -67,7 +70,8 @@ Predictor::Predictor(const scenario::Scenario& s, const guidance::DragTrackerCon
       model_(make_guidance_model(s)),
       stop_energy_(scenario::stop_energy_jkg(s)),
       step_s_(s.guidance.trajectory_update.predictor_corrector.step_s),
-      max_bank_rate_(s.attitude.max_rate_deg_s * kDeg) {
+      attitude_(sim::make_attitude_config(s.attitude)),
+      attitude_substeps_(2 * std::max(1L, std::lround(0.5 * step_s_ / kAttitudeStep_s))) {
   model_.planet = models::Planet::simulation();  // as fly_design: the scenario's rotation and J2
   model_.planet.rotation = s.planet.rotation;
   model_.planet.j2_on = s.planet.j2;
@@ -89,7 +93,14 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
   const long sample_every = std::lround(kSampleEvery_s / dt) > 0 ? std::lround(kSampleEvery_s / dt) : 1;
   guidance::BankSignLogic sign_logic;
   sign_logic.update(x0.bank_rad < 0.0 ? 1.0 : -1.0, 0.0);  // primed: the first sign is the current one
-  double bank = guidance::wrap_angle(x0.bank_rad);
+  // The attitude loop (bank, bank rate, error integral), started at rest at the estimated bank;
+  // it depends on the command only, so it is integrated on its own, in sub-steps.
+  Eigen::Vector3d att(guidance::wrap_angle(x0.bank_rad), 0.0, 0.0);
+  auto attitude = [&](double cmd, const Eigen::Vector3d& a) {
+    const sim::AttitudeRates r = sim::attitude_rates(attitude_, cmd, a[0], a[1], a[2]);
+    return Eigen::Vector3d(r.bank_rate, r.bank_accel, r.error);
+  };
+  const double h_att = dt / attitude_substeps_;
 
   DesignFlight out;
   msg::ReferenceTrajectory& ref = out.samples;
@@ -109,15 +120,15 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
                                scenario_.target.altitude_m, {xf[1], xf[2]}, xf[0]);
       break;
     }
-    // Bank magnitude from the profile, sign from the reversal logic; the realised bank moves to
-    // the command at the attitude loop's rate limit.
+    // Bank magnitude from the profile, sign from the reversal logic; the command is held over the
+    // step and the attitude loop realises it.
     double f = e0 > ef ? (e0 - e) / (e0 - ef) : 1.0;
     f = clamp(f, 0.0, 1.0);
     const double mag = bank_start + (bank_end - bank_start) * f;
     const double bearing = guidance::bearing_to(x[1], x[2], lateral_.target_longitude_rad, lateral_.target_latitude_rad);
     const double err = guidance::wrap_angle(x[5] - bearing);
     const int sign = sign_logic.update(err, guidance::deadband_half_width(lateral_.deadband, x[3]));
-    const double move = clamp(guidance::wrap_angle(sign * mag - bank), -max_bank_rate_ * dt, max_bank_rate_ * dt);
+    const double bank = att[0];
     if (record && k % sample_every == 0 && e < last_sample_e) {
       const models::AeroState<double> a = models::aero_state(m, x, calm);
       ref.time_s.push_back(t);
@@ -130,16 +141,22 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
       ref.velocity_mps.push_back(x[3]);
       ref.flight_path_rad.push_back(x[4]);
       ref.heading_rad.push_back(x[5]);
-      ref.bank_rad.push_back(bank);
+      ref.bank_rad.push_back(guidance::wrap_angle(bank));
       last_sample_e = e;
     }
     x_prev = x;
     e_prev = e;
-    const double t0 = t, bank0 = bank;
-    x = models::rk4_step(
-        [&](double ts, const State& y) { return models::time_rates(m, y, bank0 + move * ((ts - t0) / dt), calm); }, t, x,
-        dt);
-    bank = guidance::wrap_angle(bank0 + move);
+    // The realised bank at the RK4 stage times t, t + dt/2 (twice) and t + dt.
+    double stage_bank[4] = {bank, 0.0, 0.0, 0.0};
+    for (long j = 1; j <= attitude_substeps_; ++j) {
+      att = models::rk4_step([&](double, const Eigen::Vector3d& a) { return attitude(sign * mag, a); }, 0.0, att, h_att);
+      if (2 * j == attitude_substeps_) stage_bank[1] = stage_bank[2] = att[0];
+    }
+    stage_bank[3] = att[0];
+    int stage = 0;
+    x = models::rk4_step([&](double, const State& y) { return models::time_rates(m, y, stage_bank[stage++], calm); }, t,
+                         x, dt);
+    att[0] = guidance::wrap_angle(att[0]);
   }
   return out;
 }

@@ -9,8 +9,9 @@
 // magnitude is linear in energy from the start energy E_now,
 //   |sigma|(E) = sigma_0 + (sigma_f - sigma_0) (E_now - E) / (E_now - E_f),
 // its sign from the tracker's reversal logic (guidance::BankSignLogic, heading-error deadband)
-// evaluated every step and primed with the sign of the current bank; the attitude loop is
-// replaced by a bank that moves to the command at the loop's rate limit (linearly within a step).
+// evaluated every step and primed with the sign of the current bank; the command is held over a
+// step and realised by the simulation's attitude loop (sim::attitude_rates, started at rest at the
+// estimated bank), integrated on its own in 0.1 s sub-steps since it depends on the command only.
 //
 // Corrector: (sigma_0, sigma_f) solve downrange miss = 0 and altitude = target altitude at E_f
 // (fit_bank_profile: Levenberg-Marquardt, forward-difference 2x2 Jacobian), i.e. the Taylor
@@ -26,6 +27,7 @@
 #include "gnc/msg/messages.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/scenario/scenario.hpp"
+#include "gnc/sim/attitude_loop.hpp"
 
 namespace gnc::nodes {
 
@@ -56,7 +58,8 @@ class Predictor {
   guidance::GuidanceModel model_;  // planet: the scenario's (rotation, J2)
   double stop_energy_;
   double step_s_;
-  double max_bank_rate_;
+  sim::AttitudeLoopConfig attitude_;
+  long attitude_substeps_;  // per step, even (the RK4 midpoint is a sub-step boundary)
 };
 
 struct PredictorPlan {
