@@ -124,7 +124,7 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
     // step and the attitude loop realises it.
     double f = e0 > ef ? (e0 - e) / (e0 - ef) : 1.0;
     f = clamp(f, 0.0, 1.0);
-    const double mag = bank_start + (bank_end - bank_start) * f;
+    const double mag = bank_start + (bank_end - bank_start) * f;  // |sigma|(E), linear in energy
     const double bearing = guidance::bearing_to(x[1], x[2], lateral_.target_longitude_rad, lateral_.target_latitude_rad);
     const double err = guidance::wrap_angle(x[5] - bearing);
     const int sign = sign_logic.update(err, guidance::deadband_half_width(lateral_.deadband, x[3]));
@@ -170,6 +170,8 @@ PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double 
     const DesignFlight f = p.fly(x0, q[0], q[1], false);
     return Eigen::Vector2d(f.miss.downrange_km, f.miss.altitude_km);
   };
+  // (3.49)-(3.52): forward-difference Jacobian and (damped) Newton step, with (sigma_0, sigma_f)
+  // in the place of (L_cur, E_nxt) and (downrange, altitude) in that of (downrange, crossrange).
   const Eigen::Vector2d guess(clamp(guess_start, lo, hi), clamp(guess_end, lo, hi));
   const BankProfileFit fit = fit_bank_profile(residual, guess, lo, hi, max_iterations, tolerance_km);
   const DesignFlight f = p.fly(x0, fit.p[0], fit.p[1], true);
