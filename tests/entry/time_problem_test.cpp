@@ -139,14 +139,38 @@ TEST(EntryParameters, NominalAndFromEstimate) {
   n.drag_factor = 0.95;
   n.mass_factor = 1.02;
   const Eigen::VectorXd p = ge::parameters_from_estimate(n, ge::TerminalTarget{}, 1050.0);
-  EXPECT_NEAR(p[ge::kDL], 0.1, 1e-15);
-  EXPECT_NEAR(p[ge::kDD], -0.05, 1e-15);
-  EXPECT_NEAR(p[ge::kDM], 21.0, 1e-12);
+  EXPECT_NEAR(p[ge::kDL], 1.1 / 1.02 - 1.0, 1e-15);  // the mass factor folded in, dm = 0
+  EXPECT_NEAR(p[ge::kDD], 0.95 / 1.02 - 1.0, 1e-15);
+  EXPECT_EQ(p[ge::kDM], 0.0);
   EXPECT_EQ(p[ge::kHs], 50e3);
   EXPECT_EQ(p[ge::kGammas], -0.1);
   EXPECT_EQ(p[ge::kHf], 10e3);
   // The mass factor enters like the thesis's 1050/(1050 + dm): kL/km of parameter_ekf.hpp.
   EXPECT_NEAR((1 + p[ge::kDL]) * 1050 / (1050 + p[ge::kDM]), 1.1 / 1.02, 1e-15);
+}
+
+// The folded parameters give the same problem: dynamics, path constraints and objective at
+// (kL/km - 1, kD/km - 1, 0) equal those at (kL - 1, kD - 1, (km - 1) m0), (6.16f, 6.16g).
+TEST(EntryParameters, FoldedMassFactorIsTheSameProblem) {
+  const ge::TimeProblem tp = entry_test::time_problem();
+  const double m0 = tp.model().vehicle.mass;
+  Eigen::VectorXd y = sample_point();
+  double* x = y.data();
+  double* u = y.data() + 7;
+  Eigen::VectorXd with_mass(ge::kNumParams);
+  with_mass << 0.15 - 1.0, 0.14 - 1.0, (0.145 - 1.0) * m0, 0, 0, 0, 0, 0, 0, 0, 0, 0;  // a drifted EKF
+  gnc::msg::NavEstimate n;
+  n.lift_factor = 0.15;
+  n.drag_factor = 0.14;
+  n.mass_factor = 0.145;
+  Eigen::VectorXd folded = ge::parameters_from_estimate(n, ge::TerminalTarget{}, m0);
+  double f1[7], f2[7], c1[3], c2[3];
+  tp.dynamics(x, u, with_mass.data(), f1);
+  tp.dynamics(x, u, folded.data(), f2);
+  tp.path(x, u, with_mass.data(), c1);
+  tp.path(x, u, folded.data(), c2);
+  for (int j = 0; j < 7; ++j) EXPECT_NEAR(f1[j], f2[j], 1e-13 * (1.0 + std::fabs(f1[j]))) << j;
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(c1[j], c2[j], 1e-13 * (1.0 + std::fabs(c1[j]))) << j;
 }
 
 // Problem 6.21: x'(E) = f_time / E_dot with E_dot = -v D (2.21): the energy-domain rates times

@@ -19,9 +19,10 @@ Eigen::VectorXd nominal_parameters(const models::EntryState& e, const TerminalTa
   return p;
 }
 
-Eigen::VectorXd parameters_from_estimate(const msg::NavEstimate& n, const TerminalTarget& t, double m0) {
+Eigen::VectorXd parameters_from_estimate(const msg::NavEstimate& n, const TerminalTarget& t, double) {
   Eigen::VectorXd p(kNumParams);
-  p << n.lift_factor - 1.0, n.drag_factor - 1.0, (n.mass_factor - 1.0) * m0, n.altitude_m, n.longitude_rad,
+  // The mass factor folded into the aerodynamic ones, dm = 0 (parameters.hpp).
+  p << n.lift_factor / n.mass_factor - 1.0, n.drag_factor / n.mass_factor - 1.0, 0.0, n.altitude_m, n.longitude_rad,
       n.latitude_rad, n.velocity_mps, n.flight_path_rad, n.heading_rad, t.h, t.lon, t.lat;
   return p;
 }

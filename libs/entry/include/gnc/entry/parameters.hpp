@@ -35,9 +35,14 @@ const char* parameter_unit(int j);  // "-", "kg", "m", "rad", "m/s"
 // p0 = (0, 0, 0, x_s, target).
 Eigen::VectorXd nominal_parameters(const models::EntryState& entry, const TerminalTarget& target);
 
-// p from a navigation estimate: dL = lift_factor - 1, dD = drag_factor - 1,
-// dm = (mass_factor - 1) m0 (the EKF's km = (m0 + dm)/m0, parameter_ekf.hpp), the estimated
-// state, and the target.
+// p from a navigation estimate: the estimated state, the target, and the EKF factors
+// (parameter_ekf.hpp: kL, kD and km = (m0 + dm)/m0) as dL = kL/km - 1, dD = kD/km - 1, dm = 0.
+// Decision (docs/two_dof.md "Model factors"): the problem depends on dL, dD, dm only through
+// (1 + dL) m0/(m0 + dm) and (1 + dD) m0/(m0 + dm) (6.16f, 6.16g), so this p is the same NLP as
+// (kL - 1, kD - 1, (km - 1) m0). The EKF cannot observe km apart from kL and kD and drifts
+// along that direction (closed loop: kL, kD, km all near 0.15 at 100 s, ratios near 1); Theta's
+// Taylor step is linear in p and would take that drift as an 85 % drag change. nominal_mass_kg
+// is therefore not needed; it is kept in the signature for the callers.
 Eigen::VectorXd parameters_from_estimate(const msg::NavEstimate& nav, const TerminalTarget& target,
                                          double nominal_mass_kg);
 
