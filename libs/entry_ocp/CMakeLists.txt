@@ -4,7 +4,7 @@
 find_package(nlohmann_json REQUIRED)
 add_library(gnc_entry_ocp STATIC src/entry_nlp.cpp src/initial_guess.cpp src/objective_split.cpp src/nominal.cpp
             src/grid_refinement.cpp src/preparation.cpp src/preparation_report.cpp
-            src/energy_nlp.cpp)
+            src/energy_nlp.cpp src/bound_activation.cpp)
 target_include_directories(gnc_entry_ocp PUBLIC include)
 target_link_libraries(gnc_entry_ocp PUBLIC gnc_entry gnc_ocp gnc_feedback_law gnc_catalog_file gnc_plot gnc_models_io
                       PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

@@ -59,7 +59,7 @@ TEST(CatalogErrors, WrongMagicVersionAndFlags) {
   b[5] = kCatalogVersion + 1;
   DecodeResult r = decode_bytes(b, c);
   EXPECT_EQ(r.status, DecodeStatus::BadVersion);
-  EXPECT_NE(r.message.find("format version 2, this build reads version 1"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("format version 3, this build reads version 2"), std::string::npos) << r.message;
   b = bytes;
   b[6] = 0x80;
   EXPECT_EQ(decode_bytes(b, c).status, DecodeStatus::InconsistentSizes);

@@ -61,6 +61,13 @@ void expect_same(const Catalog& a, const Catalog& b) {
       EXPECT_EQ(x.active_bounds[k].upper, y.active_bounds[k].upper);
       EXPECT_EQ(bits(x.active_bounds[k].bound), bits(y.active_bounds[k].bound));
     }
+    ASSERT_EQ(x.activations.size(), y.activations.size());
+    for (size_t k = 0; k < x.activations.size(); ++k) {
+      EXPECT_EQ(x.activations[k].bound.variable, y.activations[k].bound.variable);
+      EXPECT_EQ(x.activations[k].bound.upper, y.activations[k].bound.upper);
+      EXPECT_EQ(bits(x.activations[k].bound.bound), bits(y.activations[k].bound.bound));
+      expect_same_bits(x.activations[k].direction, y.activations[k].direction);
+    }
     EXPECT_EQ(x.n_eq, y.n_eq);
     EXPECT_EQ(x.n_controls, y.n_controls);
     EXPECT_EQ(x.nx, y.nx);

@@ -158,6 +158,63 @@ TEST(EntryTheta, ErrorAgainstTheResolvedNlpShrinksQuadraticallyPerParameter) {
   }
 }
 
+// Bound activation (docs/feedback_law.md): a perturbation whose Taylor step ends above
+// v_f <= 450 m/s is corrected with the bound active. Reference: the NLP re-solved by Ipopt at
+// the same p, where the bound is active too.
+TEST(EntryTheta, TerminalVelocityBoundIsActivatedLikeTheResolvedNlp) {
+  const Entry& e = entry_catalog();
+  const sensitivity::Layout& L = e.catalog.layout;
+  const int vf = L.x(L.lx() - 1, entry::kXV);
+  const double vmax = e.problem.config().max_final_velocity;
+  // the first reference and smallest step (inside the correction space, docs/feedback_law.md)
+  // along an entry-state direction or the speed of the closed-loop failures (+-100 m/s) whose
+  // Taylor step ends 2-15 m/s above the bound
+  std::vector<EipError> dirs(std::begin(kTable63), std::end(kTable63));
+  dirs.push_back({entry::kVs, 100.0});
+  dirs.push_back({entry::kDD, 0.04});
+  Eigen::VectorXd p;
+  int ref = 0;
+  for (; ref < e.catalog.lp() && p.size() == 0; ++ref) {
+    const sensitivity::SensitivityData& d = e.catalog.references[ref].data;
+    ASSERT_EQ(d.activations.size(), 1u);
+    ASSERT_EQ(d.activations[0].bound.variable, vf);
+    for (double f = 0.05; f <= 1.0 && p.size() == 0; f *= 1.25) {
+      for (const EipError& err : dirs) {
+        for (double sign : {-1.0, 1.0}) {
+          Eigen::VectorXd q = d.p0;
+          q[err.parameter] += sign * f * err.magnitude;
+          const double v = d.z0[vf] + d.dzdp.row(vf).dot(q - d.p0);
+          if (p.size() == 0 && v > vmax + 2.0 && v < vmax + 15.0) p = q;
+        }
+      }
+    }
+  }
+  const sensitivity::SensitivityData& d = e.catalog.references[ref - 1].data;
+  ASSERT_EQ(p.size(), entry::kNumParams) << "no perturbation pushes the Taylor step above the bound";
+  feedback_law::ThetaOptions off = options(1e-8);
+  off.realtime.activate_bounds = false;
+  feedback_law::Theta without(e.catalog, e.g, off);
+  const feedback_law::ThetaResult& r0 = without.update(p);
+  EXPECT_FALSE(r0.valid);
+  EXPECT_EQ(r0.realtime.culprit, vf);
+  const Eigen::VectorXd taylor = d.z0 + d.dzdp * (p - d.p0);
+
+  feedback_law::Theta theta(e.catalog, e.g, options(1e-8));
+  const feedback_law::ThetaResult& r = theta.update(p);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_EQ(r.realtime.activated, std::vector<int>{vf});
+  EXPECT_NEAR(r.z()[vf], vmax, 1e-9);
+  const entry_ocp::Solved s = entry_ocp::solve_warm(e.problem, L, p, d.z0);
+  ASSERT_TRUE(s.solution.success) << s.solution.status_name;
+  EXPECT_NEAR(s.solution.z[vf], vmax, 1e-5);  // the bound is active in the re-solved NLP too
+  const Eigen::ArrayXd scale = d.z0.cwiseAbs().array().max(1e-3);
+  const double err = ((r.z() - s.solution.z).array().abs() / scale).maxCoeff();
+  const double err_taylor = ((taylor - s.solution.z).array().abs() / scale).maxCoeff();
+  std::printf("v_f Taylor %.2f m/s: Theta %s after %d iterations, error against the re-solved NLP %.2e (Taylor step %.2e)\n",
+              taylor[vf], r.reason, r.iterations, err, err_taylor);
+  EXPECT_LT(err, 0.2 * err_taylor);
+}
+
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--prepare") {
     try {

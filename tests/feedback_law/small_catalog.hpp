@@ -48,6 +48,12 @@ inline Catalog small_catalog(bool multipliers = true) {
     d.z_lower = Eigen::VectorXd::Constant(nz, -std::numeric_limits<double>::infinity());
     d.z_upper = Eigen::VectorXd::Constant(nz, std::numeric_limits<double>::infinity());
     d.z_upper[1] = 0.5;
+    d.z_upper[4] = 3.5 + i;  // an inactive bound with activation data (format version 2)
+    sensitivity::BoundActivation a;
+    a.bound = {4, true, d.z_upper[4]};
+    a.direction = Eigen::VectorXd::LinSpaced(nz, -0.3, 1.7 + i);
+    a.direction[4] = 1.0;
+    d.activations.push_back(a);
     d.n_controls = c.layout.n_controls();
     d.nx = c.layout.nx;
     d.defects_per_state = c.layout.arcs();

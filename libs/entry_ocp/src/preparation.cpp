@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "gnc/entry_ocp/bound_activation.hpp"
 #include "gnc/feedback_law/norm_weights.hpp"
 #include "gnc/ocp/kkt_point.hpp"
 #include "gnc/sensitivity/transcription.hpp"
@@ -202,6 +203,17 @@ Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, con
         EntryNlp nlp = make_nlp(pb, L, sp.p0);
         const ocp::KktPoint kkt = ocp::kkt_point(nlp, sp.solution);
         sp.analysis = ocp::analyse(kkt);
+        // v_f <= max_final_velocity may become active online (docs/feedback_law.md "Bound activation")
+        const int vf = L.x(L.lx() - 1, entry::kXV);
+        bool active = false;
+        for (const sensitivity::ActiveBound& b : sp.analysis.data.active_bounds) active = active || b.variable == vf;
+        if (!active) {
+          try {
+            sp.analysis.data.activations.push_back(bound_activation(kkt, vf, true));
+          } catch (const ocp::SensitivityError&) {
+            // augmented KKT matrix singular (late sub-problems): the bound ends the corrector there
+          }
+        }
         sp.limits = ocp::validity_limits(kkt, sp.analysis);
       } catch (const std::exception& e) {
         errors[k] = e.what();

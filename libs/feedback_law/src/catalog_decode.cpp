@@ -201,6 +201,16 @@ void read_data(Reader& r, const std::string& at, bool multipliers, sensitivity::
     b.upper = r.u8() != 0;
     b.bound = r.f64();
   }
+  r.field = at + ".activations";
+  d.activations.resize(r.count(17));
+  for (std::size_t a = 0; a < d.activations.size(); ++a) {
+    sensitivity::BoundActivation& b = d.activations[a];
+    r.field = at + ".activations";
+    b.bound.variable = r.i32();
+    b.bound.upper = r.u8() != 0;
+    b.bound.bound = r.f64();
+    read_vec(r, at + ".activations[" + number(a) + "].direction", b.direction);
+  }
   r.field = at + ".n_eq";
   d.n_eq = r.i32();
   read_vec(r, at + ".z_lower", d.z_lower);

@@ -70,6 +70,13 @@ void write_data(Writer& w, const sensitivity::SensitivityData& d, bool multiplie
     w.u8(b.upper ? 1 : 0);
     w.f64(b.bound);
   }
+  w.size(d.activations.size());  // version 2
+  for (const sensitivity::BoundActivation& a : d.activations) {
+    w.i32(a.bound.variable);
+    w.u8(a.bound.upper ? 1 : 0);
+    w.f64(a.bound.bound);
+    w.vec(a.direction);
+  }
   w.i32(d.n_eq);
   w.vec(d.z_lower);
   w.vec(d.z_upper);

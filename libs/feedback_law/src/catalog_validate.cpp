@@ -39,6 +39,17 @@ std::string check_reference(const Catalog& c, int i, bool multipliers) {
   for (std::size_t a = 0; a < d.active_bounds.size(); ++a)
     if (d.active_bounds[a].variable < 0 || d.active_bounds[a].variable >= nz)
       return at + fmt(".active_bounds[%ld].variable = %ld outside [0, nz)", static_cast<long>(a), d.active_bounds[a].variable);
+  for (std::size_t a = 0; a < d.activations.size(); ++a) {
+    const sensitivity::BoundActivation& b = d.activations[a];
+    const std::string name = at + fmt(".activations[%ld]", static_cast<long>(a));
+    const int i = b.bound.variable;
+    if (i < 0 || i >= nz) return name + fmt(".variable = %ld outside [0, nz)", i);
+    if (b.direction.size() != nz) return name + fmt(".direction: %ld entries, nz = %ld", b.direction.size(), nz);
+    if (b.direction[i] != (b.bound.upper ? 1.0 : -1.0)) return name + ".direction: its own entry must be +1 (upper) or -1 (lower)";
+    if (b.bound.bound != (b.bound.upper ? d.z_upper[i] : d.z_lower[i])) return name + ".bound: not the variable's bound";
+    for (const sensitivity::ActiveBound& ab : d.active_bounds)
+      if (ab.variable == i) return name + ": the bound is active already";
+  }
   if (d.n_eq != c.layout.n_eq()) return at + fmt(".n_eq = %ld, layout has %ld equalities", d.n_eq, c.layout.n_eq());
   if (d.n_controls != c.layout.n_controls() || d.nx != c.layout.nx || d.defects_per_state != c.layout.arcs())
     return at + ": n_controls, nx, defects_per_state do not match the layout";

@@ -31,6 +31,14 @@ void interpolate_reference(const sensitivity::SensitivityData& a, const sensitiv
   lerp(a.dmudq, b.dmudq, s, out.dmudq);
   out.active_constraints = a.active_constraints;
   out.active_bounds = a.active_bounds;
+  out.activations.resize(a.activations.size());
+  for (std::size_t i = 0; i < a.activations.size(); ++i) {  // (5.76) where b has the same one
+    const bool same = i < b.activations.size() && b.activations[i].bound.variable == a.activations[i].bound.variable &&
+                      b.activations[i].bound.upper == a.activations[i].bound.upper;
+    out.activations[i].bound = a.activations[i].bound;
+    lerp(a.activations[i].direction, same ? b.activations[i].direction : a.activations[i].direction, s,
+         out.activations[i].direction);
+  }
   out.n_eq = a.n_eq;
   out.z_lower = a.z_lower;
   out.z_upper = a.z_upper;

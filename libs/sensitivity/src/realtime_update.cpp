@@ -19,17 +19,29 @@ const char* to_string(RealtimeStatus s) {
 
 namespace {
 
+// s (z_i - b) of the bound constraint s (z_i - b) <= 0 (sensitivity_data.hpp).
+double bound_value(const ActiveBound& b, const Eigen::VectorXd& z) {
+  return b.upper ? z[b.variable] - b.bound : b.bound - z[b.variable];
+}
+
 void active_values_into(const SensitivityData& d, const Eigen::VectorXd& z, const Eigen::VectorXd& g,
                         Eigen::VectorXd& ga) {
   ga.resize(d.na());
   int a = 0;
   for (int m : d.active_constraints) ga[a++] = g[m];
-  for (const ActiveBound& b : d.active_bounds) ga[a++] = b.upper ? z[b.variable] - b.bound : b.bound - z[b.variable];
+  for (const ActiveBound& b : d.active_bounds) ga[a++] = bound_value(b, z);
 }
 
 void defect_norms_into(const SensitivityData& d, const Eigen::VectorXd& g, Eigen::VectorXd& D) {
   D.resize(d.nx);
   for (int j = 0; j < d.nx; ++j) D[j] = g.segment(j * d.defects_per_state, d.defects_per_state).norm();  // (5.29)
+}
+
+// Index of the activation of variable i's upper (or lower) bound, -1 if the data has none.
+int activation_of(const SensitivityData& d, int i, bool upper) {
+  for (std::size_t a = 0; a < d.activations.size(); ++a)
+    if (d.activations[a].bound.variable == i && d.activations[a].bound.upper == upper) return static_cast<int>(a);
+  return -1;
 }
 
 bool has_multipliers(const SensitivityData& d) { return d.mu0.size() > 0 || d.dmudp.size() > 0 || d.dmudq.size() > 0; }
@@ -40,6 +52,8 @@ bool dimensions_ok(const SensitivityData& d, const Eigen::VectorXd& p) {
   const bool multipliers_ok = !has_multipliers(d) || (d.mu0.size() == na && d.dmudp.rows() == na &&
                                                       d.dmudp.cols() == p.size() && d.dmudq.rows() == na &&
                                                       d.dmudq.cols() == na);
+  for (const BoundActivation& a : d.activations)
+    if (a.direction.size() != nz || a.bound.variable < 0 || a.bound.variable >= nz) return false;
   return p.size() == d.dzdp.cols() && d.dzdp.rows() == nz && d.p0.size() == p.size() && d.dzdq.rows() == nz &&
          d.dzdq.cols() == na && multipliers_ok && d.z_lower.size() == nz && d.z_upper.size() == nz &&
          d.n_controls <= nz && d.nx * d.defects_per_state <= d.n_eq;
@@ -77,6 +91,7 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
   r.culprit = -1;
   r.culprit_is_variable = false;
   r.clamped.clear();
+  r.activated.clear();
   int n_history = 0;
   auto finish = [&](RealtimeStatus s) {
     r.status = s;
@@ -103,27 +118,42 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
   w.fixed.assign(static_cast<std::size_t>(nz), 0);
   for (const ActiveBound& b : d.active_bounds) w.bound_active[b.variable] = 1;
   w.constraint_active.clear();
+  w.activations.clear();
   const int n_active_eq_or_ineq = static_cast<int>(d.active_constraints.size());
 
   double prev_error = 0.0;
   int n_pairs = 0;  // Broyden pairs in use
   for (int k = 1;; ++k) {
     t0 = clock();
-    // Newly violated bounds: pure control bounds are fixed (Remark 5.30), others abort.
-    for (Eigen::Index i = 0; i < nz; ++i) {
-      if (w.bound_active[i]) continue;
-      const bool above = r.z[i] > d.z_upper[i] + opt.activity_tolerance;
-      const bool below = r.z[i] < d.z_lower[i] - opt.activity_tolerance;
-      if (!above && !below) continue;
-      if (opt.clamp_control_bounds && i < d.n_controls) {
-        r.z[i] = above ? d.z_upper[i] : d.z_lower[i];
-        if (!w.fixed[i]) r.clamped.push_back(static_cast<int>(i));
-        w.fixed[i] = 1;
-      } else {
-        r.culprit = static_cast<int>(i);
-        r.culprit_is_variable = true;
-        t.constraints += clock() - t0;
-        return finish(RealtimeStatus::ActiveSetChanged);
+    // Newly violated bounds: pure control bounds are fixed (Remark 5.30), bounds the data can
+    // activate are activated, others abort. An activation moves other variables too, so the
+    // scan restarts after one.
+    for (bool rescan = true; rescan;) {
+      rescan = false;
+      for (Eigen::Index i = 0; i < nz && !rescan; ++i) {
+        if (w.bound_active[i]) continue;
+        const bool above = r.z[i] > d.z_upper[i] + opt.activity_tolerance;
+        const bool below = r.z[i] < d.z_lower[i] - opt.activity_tolerance;
+        if (!above && !below) continue;
+        if (opt.clamp_control_bounds && i < d.n_controls) {
+          r.z[i] = above ? d.z_upper[i] : d.z_lower[i];
+          if (!w.fixed[i]) r.clamped.push_back(static_cast<int>(i));
+          w.fixed[i] = 1;
+          continue;
+        }
+        const int a = opt.activate_bounds ? activation_of(d, static_cast<int>(i), above) : -1;
+        if (a < 0) {
+          r.culprit = static_cast<int>(i);
+          r.culprit_is_variable = true;
+          t.constraints += clock() - t0;
+          return finish(RealtimeStatus::ActiveSetChanged);
+        }
+        const BoundActivation& b = d.activations[a];
+        r.z -= b.direction * bound_value(b.bound, r.z);  // onto the bound (dz/dp_aug of the Taylor step)
+        w.bound_active[i] = 1;
+        w.activations.push_back(a);
+        r.activated.push_back(static_cast<int>(i));
+        rescan = true;
       }
     }
     gf.evaluate(r.z, p, w.g);
@@ -186,6 +216,11 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
     }
     for (Eigen::Index i = 0; i < nz; ++i)
       if (w.fixed[i]) w.dz[i] = 0.0;
+    for (int a : w.activations) {  // dz/dq_aug g_aug: the activated bound stays on its bound
+      const BoundActivation& b = d.activations[a];
+      const double s = b.bound.upper ? 1.0 : -1.0;
+      w.dz -= b.direction * (s * w.dz[b.bound.variable] - bound_value(b.bound, r.z));
+    }
     if (opt.broyden && k > 1) {
       // Bad Broyden update from s = z[k] - z[k-1] = -H_{k-1} g_a[k-1] and y = g_a[k] - g_a[k-1]:
       // H_k = H_{k-1} + (s - H_{k-1} y) y^T / (y^T y), where s - H_{k-1} y = -H_{k-1} g_a[k],

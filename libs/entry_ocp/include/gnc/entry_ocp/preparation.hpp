@@ -5,7 +5,8 @@
 //     target) (5.52): because time is normalised (5.67) and the duration is free, it is the SAME
 //     NLP (same layout) at another parameter, warm-started from the nominal restricted to
 //     [tau(i), 1] and mapped onto [0, 1] (5.68, 5.69), t_d(i) = t_d (1 - tau(i)) (5.70);
-//  4. its KKT sensitivities dz/dp, dz/dq (ocp::analyse) and validity limits / weights (5.60);
+//  4. its KKT sensitivities dz/dp, dz/dq (ocp::analyse) and validity limits / weights (5.60),
+//     and the activation data of the v_f <= max_final_velocity bound (bound_activation.hpp);
 //  5. the common norm weights (5.61) and the feedback_law::Catalog.
 // Sub-problems run in `jobs` worker processes (fork: Debian's Ipopt 3.11 has no MUMPS mutex,
 // so Ipopt must not run in two threads of one process); every sub-problem depends only on the

@@ -17,7 +17,7 @@
 namespace gnc::feedback_law {
 
 constexpr std::uint32_t kCatalogMagic = 0x474E4353u;  // "GNCS" on disk
-constexpr std::uint16_t kCatalogVersion = 1;
+constexpr std::uint16_t kCatalogVersion = 2;  // 2: bound activations per reference
 
 // One reference: sub-problem i, started on the nominal at tau(i).
 struct Reference {

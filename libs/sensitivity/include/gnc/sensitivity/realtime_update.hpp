@@ -18,6 +18,9 @@ struct RealtimeOptions {
   double contraction_factor = 0.5;// r in ]0, 1[: stop when r |g_a[k+1]| >= |g_a[k]|
   bool check_defects = true;      // stop when all per-state defect norms grew (5.29) (criterion 4)
   bool clamp_control_bounds = true;  // Remark 5.30 for newly violated control bounds
+  // A newly violated bound that the data can activate (SensitivityData::activations) is made
+  // active instead of ending the corrector (docs/feedback_law.md "Bound activation").
+  bool activate_bounds = true;
   bool stop_on_deactivation = true;  // multiplier of an active inequality turned negative
   double activity_tolerance = 1e-9;  // an inactive inequality counts as violated above this
   // Corrector matrix: false = dz/dq of the reference throughout, the fixed-matrix iteration (5.17);
@@ -55,6 +58,7 @@ struct RealtimeResult {
                                  // variable index (ActiveSetChanged on a bound), else -1
   bool culprit_is_variable = false;  // culprit is a variable index (a bound), not a constraint
   std::vector<int> clamped;      // controls fixed on their bound (Remark 5.30)
+  std::vector<int> activated;    // variables whose bound was activated (SensitivityData::activations)
 };
 
 // Runs Algorithm 1 for parameter p. The Taylor step is taken as z0 + dz/dp (p - p0), equal to
@@ -83,6 +87,7 @@ struct RealtimeWorkspace {
   Eigen::VectorXd g, ga, dp, dz, prev_defects, prev_ga;
   Eigen::MatrixXd bu, by;  // Broyden pairs: columns u_i (nz) and y_i / (y_i^T y_i) (na)
   std::vector<char> bound_active, fixed, constraint_active;
+  std::vector<int> activations;  // indices into SensitivityData::activations made active
 };
 
 // In-place variant: fills `result` (its storage is reused) and, if given, `timings`.

@@ -23,6 +23,18 @@ struct ActiveBound {
   double bound = 0.0;
 };
 
+// An inactive variable bound that the corrector may make active (docs/feedback_law.md "Bound
+// activation"): direction is the column dz/dq that the bound s (z_i - b) <= 0 would have in
+// dz/dq if it were active (5.16 with the active set augmented by it; direction[i] = s). With
+// B = dz/dq of the active set, the augmented sensitivities are then, by the Schur complement
+// of the augmented KKT matrix (5.8), dz/dq_aug = [B - direction B(i,:) s, direction] and
+// dz/dp_aug = dz/dp - direction dz/dp(i,:) s: one nz vector per bound instead of a second set.
+// Remark 5.30's control clamp is the special case direction = s e_i.
+struct BoundActivation {
+  ActiveBound bound;
+  Eigen::VectorXd direction;  // nz
+};
+
 struct SensitivityData {
   Eigen::VectorXd z0;        // nominal solution z*(p0)
   Eigen::VectorXd p0;        // nominal parameter
@@ -40,6 +52,7 @@ struct SensitivityData {
   int n_controls = 0;        // z(0..n_controls-1) are controls (pure control bounds, Remark 5.30)
   int nx = 0;                // states, for the per-state defect norms (5.29)
   int defects_per_state = 0; // defect of state j at arc k is g(j * defects_per_state + k) (E.4)
+  std::vector<BoundActivation> activations;  // optional, bounds inactive here (not in active_bounds)
 
   int na() const { return static_cast<int>(active_constraints.size() + active_bounds.size()); }
 };
