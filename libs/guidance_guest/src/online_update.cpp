@@ -14,13 +14,11 @@ std::string verdict_text(const std::string& outcome, double tau) {
 }
 
 OnlineUpdate::OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
-                           const entry::TerminalTarget& target, double nominal_mass_kg,
-                           const OnlineUpdateOptions& options)
+                           const entry::TerminalTarget& target, double nominal_mass_kg)
     : catalog_(catalog),
       problem_(problem),
       target_(target),
       nominal_mass_kg_(nominal_mass_kg),
-      options_(options),
       g_(problem_, catalog_.layout),
       theta_(catalog_, g_) {}
 
@@ -44,8 +42,7 @@ msg::ReferenceTrajectory OnlineUpdate::nominal() const {
 
 msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
   Eigen::VectorXd p = entry::parameters_from_estimate(nav, target_, nominal_mass_kg_);
-  if (options_.keep_reference_crossrange)  // the reference Theta will correct (same search)
-    keep_reference_crossrange(catalog_.dense_p.col(theta_.nearest(p).dense), p);
+  keep_reference_crossrange(catalog_.dense_p.col(theta_.nearest(p).dense), p);  // the reference Theta corrects
   const feedback_law::ThetaResult& t = theta_.update(p);
   last_ = &t;
   msg::ReferenceTrajectory r;

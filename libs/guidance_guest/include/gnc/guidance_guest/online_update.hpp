@@ -5,7 +5,8 @@
 //  - nominal(): the catalog's nominal optimal trajectory (its reference at tau = 0, solved at
 //    p0), valid, reason "catalog nominal";
 //  - update(nav): p = entry::parameters_from_estimate(nav, target, m0) with the target moved
-//    by keep_reference_crossrange (online_update_target.hpp; option below), Theta(p) with the
+//    by keep_reference_crossrange (online_update_target.hpp: Theta corrects range to go, the
+//    tracker's reversals the cross-range), Theta(p) with the
 //    default options (Algorithm 3), and for a valid result the adapted trajectory
 //    (entry::reference_from_solution, times from nav.time_s on); an invalid result carries
 //    no samples. reason is the verdict text: Theta's outcome and the normalised time tau of the
@@ -29,18 +30,11 @@ namespace gnc::guidance_guest {
 constexpr const char* kVerdictTauTag = " (tau ";
 std::string verdict_text(const std::string& outcome, double tau);
 
-struct OnlineUpdateOptions {
-  // true: Theta corrects range to go only, the tracker's reversals the cross-range
-  // (online_update_target.hpp); false: p's target is the real target (Problem 6.15 as posed).
-  bool keep_reference_crossrange = true;
-};
-
 class OnlineUpdate {
  public:
   // catalog must outlive the OnlineUpdate and be one of the entry problem (compatible()).
   OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
-               const entry::TerminalTarget& target, double nominal_mass_kg,
-               const OnlineUpdateOptions& options = {});
+               const entry::TerminalTarget& target, double nominal_mass_kg);
   OnlineUpdate(const OnlineUpdate&) = delete;
   OnlineUpdate& operator=(const OnlineUpdate&) = delete;
 
@@ -57,7 +51,6 @@ class OnlineUpdate {
   entry::TimeProblem problem_;
   entry::TerminalTarget target_;
   double nominal_mass_kg_;
-  OnlineUpdateOptions options_;
   sensitivity::Transcription<entry::TimeProblem> g_;
   feedback_law::Theta theta_;  // refers to catalog_ and g_
   const feedback_law::ThetaResult* last_ = nullptr;
