@@ -7,6 +7,7 @@ add_executable(gnc_guidance_tests
   closed_loop_test.cpp
   drag_tracker_test.cpp
   drag_law_test.cpp
+  error_dynamics_test.cpp
   lateral_logic_test.cpp
   reference_profile_test.cpp
   tracking_gains_test.cpp)

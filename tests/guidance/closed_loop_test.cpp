@@ -23,6 +23,8 @@ struct Metrics {
   double miss_m = 0.0;              // distance to the reference's end point
   int reversals = 0;
   double saturated_fraction = 0.0;  // of the engaged steps
+  double dive_s = 0.0;              // time at full lift-down with 1 <= D <= 40 m/s^2 before the peak
+  double peak_overshoot = 0.0;      // max D / max D_ref - 1
 };
 
 Metrics metrics(const FlightResult& f, const msg::ReferenceTrajectory& ref) {
@@ -33,7 +35,12 @@ Metrics metrics(const FlightResult& f, const msg::ReferenceTrajectory& ref) {
   const ReferenceProfile prof(ref);
   bool first = true;
   int engaged = 0, saturated = 0;
-  for (const Sample& s : f.samples) {
+  double peak = 0.0;
+  for (size_t i = 0; i < f.samples.size(); ++i) {
+    const Sample& s = f.samples[i];
+    peak = std::fmax(peak, s.drag_mps2);
+    if (i > 0 && s.engaged && s.saturation == -1 && s.drag_mps2 <= 40.0 && s.energy_jkg > ref.energy_jkg[ipk])
+      m.dive_s += s.time_s - f.samples[i - 1].time_s;
     const double dref = prof.at(s.energy_jkg).drag_mps2;
     const double rel = (s.drag_mps2 - dref) / dref;
     if (first && s.drag_mps2 >= 10.0) {
@@ -48,6 +55,7 @@ Metrics metrics(const FlightResult& f, const msg::ReferenceTrajectory& ref) {
     }
   }
   m.saturated_fraction = engaged ? static_cast<double>(saturated) / engaged : 0.0;
+  m.peak_overshoot = peak / ref.drag_mps2[ipk] - 1.0;
   const Sample& e = f.samples.back();
   const double lon_t = ref.longitude_rad.back(), lat_t = ref.latitude_rad.back();
   m.crossrange_m = crossrange_m(0.0, 25.0 * kDeg, lon_t, lat_t, e.longitude_rad, e.latitude_rad);
@@ -57,9 +65,10 @@ Metrics metrics(const FlightResult& f, const msg::ReferenceTrajectory& ref) {
 }
 
 void print(const char* name, const Metrics& m) {
-  std::printf("%-26s engage %+.4f late max %.4f crossrange %+6.0f m miss %6.0f m reversals %d saturated %.2f\n",
+  std::printf("%-26s engage %+.4f late max %.4f crossrange %+6.0f m miss %6.0f m reversals %d saturated %.2f"
+              " dive %.1f s peak %+.3f\n",
               name, m.rel_error_at_engage, m.max_rel_error_late, m.crossrange_m, m.miss_m,
-              m.reversals, m.saturated_fraction);
+              m.reversals, m.saturated_fraction, m.dive_s, m.peak_overshoot);
 }
 
 class ClosedLoop : public ::testing::Test {
@@ -95,7 +104,7 @@ msg::ReferenceTrajectory* ClosedLoop::ref_ = nullptr;
 
 TEST_F(ClosedLoop, NominalFollowsTheReferenceWithoutChattering) {
   const Metrics m = tracked(FlightSetup{}, config(), "nominal");
-  EXPECT_LT(m.max_rel_error_late, 0.02);
+  EXPECT_LT(m.max_rel_error_late, 0.03);  // 0.006 with constant gains (no time-domain cap)
   EXPECT_LT(m.saturated_fraction, 0.05);
   EXPECT_LT(std::fabs(m.crossrange_m), 1000.0);
   EXPECT_LT(m.miss_m, 3000.0);
@@ -117,7 +126,10 @@ TEST_F(ClosedLoop, HigherDragCoefficientIsTracked) {
   const Metrics m = tracked(s, config(), "CD +5 %");
   const Metrics o = open_loop(s, "CD +5 %, open loop");
   EXPECT_GT(o.max_rel_error_late, 0.05);  // the perturbation matters
-  EXPECT_LT(m.max_rel_error_late, 0.02);
+  // The time-domain frequency cap (0.1 rad/s) softens the loop after the peak: 4.9 % late
+  // against 0.16 % with constant gains (docs/drag_tracking.md), still below open loop.
+  EXPECT_LT(m.max_rel_error_late, 0.055);
+  EXPECT_LT(m.max_rel_error_late, o.max_rel_error_late);
   EXPECT_LT(std::fabs(m.crossrange_m), 1000.0);
   EXPECT_LT(m.miss_m, 5000.0);
   EXPECT_LT(m.miss_m, o.miss_m);
@@ -143,10 +155,33 @@ TEST_F(ClosedLoop, ShallowerEntryErrorConverges) {
   const Metrics m = tracked(s, config(), "gamma +0.5 deg, CD +5 %");
   EXPECT_LT(m.rel_error_at_engage, -0.04);  // a real initial error at engagement ...
   EXPECT_GT(o.max_rel_error_late, 0.05);
-  EXPECT_LT(m.max_rel_error_late, 0.025);   // ... that the tracker removes
+  EXPECT_LT(m.max_rel_error_late, 0.055);   // ... that the tracker reduces (capped gains)
   // The range flown before engagement (open loop on u_ref) is not recovered by drag tracking
   // (3.5 covers the tracked part only); the trajectory update handles it in the full system.
-  EXPECT_LT(m.miss_m, 0.6 * o.miss_m);
+  EXPECT_LT(m.miss_m, 0.65 * o.miss_m);
+}
+
+// The dive of docs/two_dof.md: a shallower entry leaves the drag a few per cent below the
+// reference in the low-drag phase. With gains constant in energy the K_D term (|D'|/D >> omega
+// there) commands full lift-down for many seconds (27 s). The relative error alone removes
+// little of it (19 s), the time-domain cap (default) little (23 s); the relative error with
+// the feedback authority limit (options) removes it, at a cost in the campaign
+// (docs/drag_tracking.md, "Measured").
+TEST_F(ClosedLoop, FeedbackLimitPreventsTheDive) {
+  FlightSetup s;
+  s.entry_flight_path_offset_rad = 0.45 * kDeg;
+  DragTrackerConfig constant = config();
+  constant.max_time_frequency_rad_s = 1e3;  // never caps: the gains of Section 3.1.3
+  DragTrackerConfig limited = constant;
+  limited.relative_error = true;
+  limited.feedback_limit = 1.0;
+  const Metrics a = tracked(s, constant, "gamma +0.45, constant");
+  const Metrics c = tracked(s, config(), "gamma +0.45, capped");
+  const Metrics r = tracked(s, limited, "gamma +0.45, limited");
+  EXPECT_LT(a.rel_error_at_engage, -0.02);  // the deficit is there
+  EXPECT_GT(a.dive_s, 20.0);
+  EXPECT_LT(c.dive_s, a.dive_s);
+  EXPECT_LT(r.dive_s, 0.2 * a.dive_s);
 }
 
 TEST_F(ClosedLoop, ModelDragUsesTheEkfFactors) {
@@ -173,7 +208,7 @@ TEST_F(ClosedLoop, NavigationNoiseIsTolerated) {
   s.flight_path_noise_rad = 0.1 * kDeg;
   s.seed = 42;
   const Metrics m = tracked(s, config(), "CD +5 %, navigation noise");
-  EXPECT_LT(m.max_rel_error_late, 0.02);
+  EXPECT_LT(m.max_rel_error_late, 0.055);
   EXPECT_LT(m.saturated_fraction, 0.3);
   EXPECT_LT(std::fabs(m.crossrange_m), 1000.0);
   EXPECT_LT(m.miss_m, 5000.0);

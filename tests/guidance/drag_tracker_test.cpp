@@ -67,12 +67,13 @@ TEST_F(Tracker, NewReferenceResetsTheIntegralUnlessKept) {
   DragTracker tr(DragTrackerConfig{}, guidance_model());
   ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
   const size_t i0 = first_with_drag(20.0);
-  // J = integral of dD dE (trapezoidal, dE < 0 along the flight) of the reported errors.
+  // J = integral of the feedback's error (dz = ln(D/D_ref) by default) over energy
+  // (trapezoidal, dE < 0 along the flight) of the reported errors.
   double expect = 0.0, e_prev = 0.0, d_prev = 0.0;
   for (size_t i = i0; i < i0 + 20; ++i) {  // about +0.02 m/s^2 error, inside the bank limits
     tr.step(nav_at(i, 0.02));
     ASSERT_EQ(tr.last().bank.saturation, 0);
-    const double e = tr.last().energy_jkg, d = tr.last().drag_error;
+    const double e = tr.last().energy_jkg, d = tr.last().error;
     if (i > i0) expect += 0.5 * (d + d_prev) * (e - e_prev);
     e_prev = e;
     d_prev = d;
@@ -131,6 +132,57 @@ TEST_F(Tracker, SaturationFreezesTheIntegral) {
   for (size_t i = i0; i < i0 + 5; ++i) tr.step(nav_at(i, 3.0));  // far too much drag
   EXPECT_EQ(tr.last().bank.saturation, 1);
   EXPECT_EQ(tr.drag_error_integral(), 0.0);
+}
+
+// The feedback authority: |o| <= feedback_limit (L/D)_m, so that at low drag (s = 0) the command
+// stays within that distance of u_ref whatever the error; the integral is frozen while o is
+// limited and runs again once it is not.
+TEST_F(Tracker, FeedbackLimitKeepsTheReferenceAndFreezesTheIntegral) {
+  DragTrackerConfig c;
+  c.feedback_limit = 0.25;
+  c.blend.start_fraction = 0.5;  // s = 0 up to 25 % of the peak drag
+  DragTracker tr(c, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  const size_t i0 = first_with_drag(8.0);
+  for (size_t i = i0; i < i0 + 20; ++i) {
+    tr.step(nav_at(i, -0.1 * flight_->samples[i].drag_mps2));  // 10 % less drag
+    const TrackingTerms& t = tr.last();
+    ASSERT_TRUE(t.engaged);
+    ASSERT_EQ(t.blend_gain, 0.0);
+    EXPECT_TRUE(t.feedback_limited);
+    EXPECT_EQ(std::fabs(t.lod_feedback), 0.25 * t.lod_model);  // at the limit
+    EXPECT_EQ(t.lod_cmd, t.lod_feedforward + t.lod_feedback);
+    EXPECT_EQ(t.bank.saturation, 0);  // u_ref is not overridden
+    EXPECT_EQ(tr.drag_error_integral(), 0.0);
+  }
+  // Unlimited (a small error): the integral runs from the next step on.
+  for (size_t i = i0 + 20; i < i0 + 23; ++i) tr.step(nav_at(i, -0.001 * flight_->samples[i].drag_mps2));
+  EXPECT_FALSE(tr.last().feedback_limited);
+  EXPECT_GT(tr.drag_error_integral(), 0.0);  // J = integral of dz dE with dz < 0 and dE < 0
+}
+
+// Time-domain frequency cap: where omega v D exceeds the cap, the step's energy-domain omega is
+// cap / (v D) (3.40a with |E-dot| = v D, 2.21) and the gains are those of tracking_gains at it;
+// below, the configured omega.
+TEST_F(Tracker, TimeFrequencyCapLowersTheEnergyGains) {
+  DragTrackerConfig c;
+  c.max_time_frequency_rad_s = 0.1;
+  DragTracker tr(c, guidance_model());
+  ASSERT_EQ(tr.set_reference(*ref_), ReferenceError::None);
+  const msg::NavEstimate low = nav_at(first_with_drag(3.0));
+  ASSERT_LT(c.omega_per_jkg * low.velocity_mps * low.drag_mps2, 0.1);
+  tr.step(low);
+  EXPECT_EQ(tr.last().omega_per_jkg, c.omega_per_jkg);
+  EXPECT_EQ(tr.gains().kd, tracking_gains(c.omega_per_jkg, c.damping, c.integral_pole_ratio).kd);
+  const msg::NavEstimate high = nav_at(first_with_drag(50.0));
+  tr.step(high);
+  const double w = tr.last().omega_per_jkg;
+  EXPECT_LT(w, 0.5 * c.omega_per_jkg);
+  EXPECT_NEAR(w * high.velocity_mps * high.drag_mps2, 0.1, 1e-15);
+  const TrackingGains g = tracking_gains(w, c.damping, c.integral_pole_ratio);
+  EXPECT_EQ(tr.gains().kp, g.kp);
+  EXPECT_EQ(tr.gains().kd, g.kd);
+  EXPECT_EQ(tr.gains().ki, g.ki);
 }
 
 TEST_F(Tracker, BelowTheEngageDragFollowsTheFeedforward) {
@@ -210,10 +262,12 @@ TEST_F(Tracker, CommandAtATrajectorySwitch) {
   EXPECT_EQ(c_kept.bank_cmd_rad, c_none.bank_cmd_rad);
   EXPECT_EQ(kept.last().lod_cmd, none.last().lod_cmd);
   EXPECT_EQ(reset.drag_error_integral(), 0.0);
+  // o = nu / b (absolute form, default); D nu_z / b in the relative form (D: the sensed drag).
   const double b = none.last().law.b, ki = none.gains().ki;
+  const double d = none.config().relative_error ? none.last().drag_sensed_mps2 : 1.0;
   // none integrated one more trapezoid than it had at the switch; reset restarted from zero.
   const double jump = reset.last().lod_cmd - none.last().lod_cmd;
-  EXPECT_NEAR(jump, ki * none.drag_error_integral() / b, 1e-12);
+  EXPECT_NEAR(jump, d * ki * none.drag_error_integral() / b, 1e-12);
   EXPECT_NE(jump, 0.0);
 }
 
@@ -305,6 +359,12 @@ TEST(TrackerConfig, DefaultsAreValidAndBadFieldsAreNamed) {
   c = DragTrackerConfig{};
   c.omega_per_jkg = 0.0;
   EXPECT_NE(std::strstr(check_config(c), "omega_per_jkg"), nullptr);
+  c = DragTrackerConfig{};
+  c.feedback_limit = 0.0;
+  EXPECT_NE(std::strstr(check_config(c), "feedback_limit"), nullptr);
+  c = DragTrackerConfig{};
+  c.max_time_frequency_rad_s = -1.0;
+  EXPECT_NE(std::strstr(check_config(c), "max_time_frequency_rad_s"), nullptr);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@ namespace gnc::guidance {
 DragTracker::DragTracker(const DragTrackerConfig& config, const GuidanceModel& model)
     : config_(config),
       model_(model),
-      gains_(tracking_gains(config.omega_per_jkg, config.damping, config.integral_pole_ratio)) {}
+      base_gains_(tracking_gains(config.omega_per_jkg, config.damping, config.integral_pole_ratio)),
+      gains_(base_gains_) {}
 
 ReferenceError DragTracker::set_reference(const msg::ReferenceTrajectory& ref, bool keep_integral) {
   const ReferenceError err = check_reference(ref);
@@ -47,19 +48,51 @@ msg::BankCommand DragTracker::step(const msg::NavEstimate& nav) {
   }
   t.drag_error = nav.drag_mps2 - t.ref.drag_mps2;
   t.drag_error_d1 = t.law.drag_d1 - t.ref.drag_d1;
-  t.engaged = has_reference() && nav.drag_mps2 >= config_.engage_drag_mps2;
+  t.engaged = has_reference() && nav.drag_mps2 >= config_.engage_drag_mps2 && in.drag > 0.0;
+  t.blend_gain = has_reference() ? blend_gain(blend_range_, nav.drag_mps2) : 0.0;
 
-  // Integral of dD over energy (3.33), trapezoidal between calls; not accumulated while the
-  // law is disengaged or the previous command was saturated (anti-windup).
+  if (t.engaged && config_.relative_error) {
+    // Relative form of (3.31)-(3.34) on z = ln D: z' = D'/D = q, z'' = q' = D''/D - q^2, which is
+    // affine in u with slope b/D (3.30). u = l + o with l = (D (z''_ref + q^2) - a)/b and
+    // o = D nu_z / b, nu_z = -K_P dz - K_D dz' - K_I J_z (docs/drag_tracking.md).
+    const double q = t.law.drag_d1 / in.drag;
+    const double q_ref = t.ref.drag_d1 / t.ref.drag_mps2;
+    const double z2_ref = t.ref.drag_d2 / t.ref.drag_mps2 - q_ref * q_ref;
+    t.error = std::log(nav.drag_mps2 / t.ref.drag_mps2);
+    t.error_d1 = q - q_ref;
+    t.lod_linearising = (in.drag * (z2_ref + q * q) - t.law.a) / t.law.b;
+  } else {
+    t.error = t.drag_error;
+    t.error_d1 = t.drag_error_d1;
+    t.lod_linearising = (-t.law.a + t.ref.drag_d2) / t.law.b;  // l of (6.35)
+  }
+
+  // Integral of the error over energy (3.33), trapezoidal between calls; not accumulated while
+  // the law is disengaged or the previous command was saturated or its feedback limited
+  // (anti-windup).
   if (t.engaged && have_previous_ && !previous_saturated_) {
-    integral_ += 0.5 * (t.drag_error + previous_error_) * (nav.energy_jkg - previous_energy_);
+    integral_ += 0.5 * (t.error + previous_error_) * (nav.energy_jkg - previous_energy_);
   }
   t.drag_error_integral = integral_;
 
-  t.nu = -gains_.kp * t.drag_error - gains_.kd * t.drag_error_d1 - gains_.ki * integral_;  // (3.33)
-  t.lod_linearising = (-t.law.a + t.ref.drag_d2) / t.law.b;  // l of (6.35)
-  t.lod_feedback = t.nu / t.law.b;                           // o of (6.35)
-  t.blend_gain = has_reference() ? blend_gain(blend_range_, nav.drag_mps2) : 0.0;
+  // Gains constant in energy (Section 3.1.3) up to a time-domain natural frequency cap:
+  // omega_t = omega |E-dot| = omega v D (3.40a, 2.21) is limited to max_time_frequency_rad_s.
+  t.omega_per_jkg = config_.omega_per_jkg;
+  if (t.engaged) {
+    const double e_dot = nav.velocity_mps * nav.drag_mps2;
+    if (config_.omega_per_jkg * e_dot > config_.max_time_frequency_rad_s) {
+      t.omega_per_jkg = config_.max_time_frequency_rad_s / e_dot;
+      gains_ = tracking_gains(t.omega_per_jkg, config_.damping, config_.integral_pole_ratio);
+    } else {
+      gains_ = base_gains_;
+    }
+  }
+  t.nu = -gains_.kp * t.error - gains_.kd * t.error_d1 - gains_.ki * integral_;  // (3.33)
+  // o of (6.35): nu/b, or D nu_z/b in the relative form; limited to the feedback authority.
+  const double o = (config_.relative_error ? in.drag : 1.0) * t.nu / t.law.b;
+  const double o_max = config_.feedback_limit * std::fabs(t.lod_model);
+  t.feedback_limited = t.engaged && std::fabs(o) > o_max;
+  t.lod_feedback = t.feedback_limited ? std::copysign(o_max, o) : o;
   // (6.36); with s = 0 the linearising part is not used (it may be huge at low drag).
   const double u_blend = t.lod_feedforward +
                          (t.blend_gain > 0.0 ? t.blend_gain * (t.lod_linearising - t.lod_feedforward) : 0.0) +
@@ -77,8 +110,8 @@ msg::BankCommand DragTracker::step(const msg::NavEstimate& nav) {
   if (t.engaged) {
     have_previous_ = true;
     previous_energy_ = nav.energy_jkg;
-    previous_error_ = t.drag_error;
-    previous_saturated_ = t.bank.saturation != 0;
+    previous_error_ = t.error;
+    previous_saturated_ = t.bank.saturation != 0 || t.feedback_limited;
   } else {
     have_previous_ = false;
   }

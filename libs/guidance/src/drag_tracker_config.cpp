@@ -9,6 +9,8 @@ const char* check_config(const DragTrackerConfig& c) {
   if (!(c.omega_per_jkg > 0.0)) return "omega_per_jkg must be > 0";
   if (!(c.damping > 0.0)) return "damping must be > 0";
   if (!(c.integral_pole_ratio >= 0.0)) return "integral_pole_ratio must be >= 0";
+  if (!(c.feedback_limit > 0.0)) return "feedback_limit must be > 0";
+  if (!(c.max_time_frequency_rad_s > 0.0)) return "max_time_frequency_rad_s must be > 0";
   if (!(c.bank_min_rad >= 0.0 && c.bank_min_rad < c.bank_max_rad && c.bank_max_rad <= kPi))
     return "bank_min_rad, bank_max_rad must satisfy 0 <= bank_min_rad < bank_max_rad <= pi";
   if (!(c.altitude_window_m >= 0.0)) return "altitude_window_m must be >= 0";

@@ -17,6 +17,13 @@ const std::map<std::string, Setter>& setters() {
       {"omega_per_jkg", [](auto& c, double v) { c.omega_per_jkg = v; }},
       {"damping", [](auto& c, double v) { c.damping = v; }},
       {"integral_pole_ratio", [](auto& c, double v) { c.integral_pole_ratio = v; }},
+      {"relative_error",
+       [](auto& c, double v) {
+         if (v != 0.0 && v != 1.0) throw std::invalid_argument("guidance.tracking.parameters.relative_error: must be 0 or 1");
+         c.relative_error = v == 1.0;
+       }},
+      {"feedback_limit", [](auto& c, double v) { c.feedback_limit = v; }},
+      {"max_time_frequency_rad_s", [](auto& c, double v) { c.max_time_frequency_rad_s = v; }},
       {"bank_min_deg", [](auto& c, double v) { c.bank_min_rad = v * kDeg; }},
       {"bank_max_deg", [](auto& c, double v) { c.bank_max_rad = v * kDeg; }},
       {"engage_drag_mps2", [](auto& c, double v) { c.engage_drag_mps2 = v; }},

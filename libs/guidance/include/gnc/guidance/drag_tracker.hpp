@@ -42,8 +42,12 @@ struct TrackingTerms {
   DragLawTerms law;                // D'_m, a, b
   double drag_error = 0.0;         // dD
   double drag_error_d1 = 0.0;      // dD'
-  double drag_error_integral = 0.0;  // J
-  double nu = 0.0;                 // (3.33)
+  double error = 0.0;              // the feedback's error: dz = ln(D/D_ref) (relative form) or dD
+  double error_d1 = 0.0;           // its energy derivative: D'/D - D'_ref/D_ref or dD'
+  double drag_error_integral = 0.0;  // J: integral of `error` over energy
+  double omega_per_jkg = 0.0;      // natural frequency of the step (after the time-domain cap)
+  double nu = 0.0;                 // (3.33) on `error`
+  bool feedback_limited = false;   // |o| was limited to the feedback authority
   double lod_linearising = 0.0;    // l of (6.35)
   double lod_feedback = 0.0;       // o of (6.35)
   double lod_feedforward = 0.0;    // u_ref(E)
@@ -78,14 +82,15 @@ class DragTracker {
   const ReferenceProfile& reference() const { return profile_; }
   const DragTrackerConfig& config() const { return config_; }
   const BlendRange& blend_range() const { return blend_range_; }
-  const TrackingGains& gains() const { return gains_; }
+  const TrackingGains& gains() const { return gains_; }  // of the last step
   double drag_error_integral() const { return integral_; }
   int32_t reversals() const { return sign_logic_.reversals(); }
 
  private:
   DragTrackerConfig config_;
   GuidanceModel model_;
-  TrackingGains gains_;
+  TrackingGains base_gains_;  // at omega_per_jkg
+  TrackingGains gains_;       // of the last step (capped time-domain frequency)
   ReferenceProfile profile_;
   uint32_t ref_seq_ = 0;
   BlendRange blend_range_;

@@ -14,6 +14,23 @@ struct DragTrackerConfig {
   double damping = 0.7;
   double integral_pole_ratio = 0.25;
 
+  // Error variable of the feedback (3.33): the absolute error dD = D - D_ref of (3.33) as
+  // printed (false, default) or the relative error z = ln D - ln D_ref (true; dz' = D'/D -
+  // D'_ref/D_ref; docs/drag_tracking.md "Relative drag error": measured worse with the cap).
+  bool relative_error = false;
+
+  // Cap of the time-domain natural frequency omega_t = omega v D (3.40a) [rad/s]: above it the
+  // energy-domain omega is lowered to cap / (v D) (docs/drag_tracking.md "Time-domain
+  // frequency cap"; with the default omega the cap acts from D of about 10 m/s^2 on). A large
+  // value keeps the gains constant in energy, as in Section 3.1.3.
+  double max_time_frequency_rad_s = 0.1;
+
+  // Authority of the feedback part o of (6.35): |o| <= feedback_limit * (L/D)_m, so that the
+  // reference lift u_ref is never fully overridden by the feedback alone; while o is limited
+  // the integral is not accumulated (anti-windup). The default 2 never limits (a limit was
+  // measured worse, docs/drag_tracking.md).
+  double feedback_limit = 2.0;
+
   // Drag level D in a, b, D' of the law: the sensed drag (true, Appendix D lists D among the
   // measured inputs) or the model drag scaled by the EKF factors (false).
   bool law_uses_sensed_drag = true;
