@@ -131,17 +131,7 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
     const double bank = att[0];
     if (record && k % sample_every == 0 && e < last_sample_e) {
       const models::AeroState<double> a = models::aero_state(m, x, calm);
-      ref.time_s.push_back(t);
-      ref.energy_jkg.push_back(e);
-      ref.drag_mps2.push_back(a.drag);
-      ref.lod_vertical.push_back(a.lift / a.drag * std::cos(bank));
-      ref.altitude_m.push_back(x[0]);
-      ref.longitude_rad.push_back(x[1]);
-      ref.latitude_rad.push_back(x[2]);
-      ref.velocity_mps.push_back(x[3]);
-      ref.flight_path_rad.push_back(x[4]);
-      ref.heading_rad.push_back(x[5]);
-      ref.bank_rad.push_back(guidance::wrap_angle(bank));
+      append_sample(ref, t, e, a.drag, a.lift, x, bank);
       last_sample_e = e;
     }
     x_prev = x;

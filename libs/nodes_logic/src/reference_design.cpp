@@ -30,6 +30,21 @@ Eigen::Vector2d clamped(Eigen::Vector2d q, double lo, double hi) {
 }
 }  // namespace
 
+void append_sample(msg::ReferenceTrajectory& ref, double t, double e, double drag, double lift,
+                   const models::StateVector<double>& x, double bank) {
+  ref.time_s.push_back(t);
+  ref.energy_jkg.push_back(e);
+  ref.drag_mps2.push_back(drag);
+  ref.lod_vertical.push_back(lift / drag * std::cos(bank));
+  ref.altitude_m.push_back(x[0]);
+  ref.longitude_rad.push_back(x[1]);
+  ref.latitude_rad.push_back(x[2]);
+  ref.velocity_mps.push_back(x[3]);
+  ref.flight_path_rad.push_back(x[4]);
+  ref.heading_rad.push_back(x[5]);
+  ref.bank_rad.push_back(guidance::wrap_angle(bank));
+}
+
 DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
                         const guidance::DragTrackerConfig& lateral, double bank_start, double bank_end,
                         bool record) {
@@ -84,17 +99,7 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceMod
     if (record && t - last_sample_t >= kSampleEvery_s - 1e-9 && e < last_sample_e) {
       const models::StateVector<double> xs = x.head<6>();
       const models::AeroState<double> a = models::aero_state(m, xs, calm);
-      ref.time_s.push_back(t);
-      ref.energy_jkg.push_back(e);
-      ref.drag_mps2.push_back(a.drag);
-      ref.lod_vertical.push_back(a.lift / a.drag * std::cos(x[sim::kBank]));
-      ref.altitude_m.push_back(x[0]);
-      ref.longitude_rad.push_back(x[1]);
-      ref.latitude_rad.push_back(x[2]);
-      ref.velocity_mps.push_back(x[3]);
-      ref.flight_path_rad.push_back(x[4]);
-      ref.heading_rad.push_back(x[5]);
-      ref.bank_rad.push_back(guidance::wrap_angle(x[sim::kBank]));
+      append_sample(ref, t, e, a.drag, a.lift, xs, x[sim::kBank]);
       last_sample_t = t;
       last_sample_e = e;
     }

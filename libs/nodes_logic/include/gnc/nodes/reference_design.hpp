@@ -20,6 +20,7 @@
 
 #include "gnc/guidance/drag_tracker_config.hpp"
 #include "gnc/guidance/guidance_model.hpp"
+#include "gnc/models/state.hpp"
 #include "gnc/msg/messages.hpp"
 #include "gnc/nodes/miss_distance.hpp"
 #include "gnc/scenario/scenario.hpp"
@@ -42,6 +43,11 @@ struct DesignFlight {
   bool reached_energy = false;
   msg::ReferenceTrajectory samples;
 };
+
+// Appends one sample to a reference: time, energy, drag, vertical L/D = (L/D) cos(bank), the six
+// states of x and the bank wrapped to (-pi, pi].
+void append_sample(msg::ReferenceTrajectory& ref, double time_s, double energy_jkg, double drag_mps2,
+                   double lift_mps2, const models::StateVector<double>& x, double bank_rad);
 
 // One flight of the design model with the linear bank profile; g is the scenario's on-board
 // model (make_guidance_model), built once by the caller for all flights of a design.
