@@ -97,6 +97,23 @@ TEST(CatalogErrors, InconsistentSizesNameTheField) {
   EXPECT_NE(r.message.find("field 'problem' at byte 24"), std::string::npos) << r.message;
 }
 
+TEST(CatalogErrors, BadBoundActivationsNameTheField) {
+  Catalog bad = test::small_catalog();
+  bad.references[1].data.activations[0].direction[4] = 0.5;  // must be +1 for an upper bound
+  EXPECT_NE(validate(bad).find("references[1].activations[0].direction"), std::string::npos) << validate(bad);
+  bad = test::small_catalog();
+  bad.references[0].data.activations[0].direction.resize(3);
+  EXPECT_NE(validate(bad).find("references[0].activations[0].direction: 3 entries"), std::string::npos) << validate(bad);
+  bad = test::small_catalog();
+  bad.references[0].data.activations[0].bound = {1, true, 0.5};  // bound 1 is active already
+  bad.references[0].data.activations[0].direction[1] = 1.0;
+  EXPECT_NE(validate(bad).find("references[0].activations[0]: the bound is active already"), std::string::npos)
+      << validate(bad);
+  bad = test::small_catalog();
+  bad.references[0].data.activations[0].bound.bound = 9.0;
+  EXPECT_NE(validate(bad).find("references[0].activations[0].bound"), std::string::npos) << validate(bad);
+}
+
 TEST(CatalogErrors, FileHelpersNameTheFile) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gnc_feedback_law_catalog_test";
   std::filesystem::create_directories(dir);
