@@ -88,7 +88,7 @@ TEST(BadInputText, IntegersWhereIntegersAreRequired) {
 
 TEST(BadInputText, ChoiceWithSuggestion) {
   expect_error("guidance:\n  trajectory_update:\n    mode: fixd\n", 3, 11, "guidance.trajectory_update.mode",
-               "must be one of fixed, open_loop, sensitivity; got 'fixd' (did you mean 'fixed'?)");
+               "must be one of fixed, open_loop, sensitivity, predictor_corrector; got 'fixd' (did you mean 'fixed'?)");
 }
 
 TEST(BadInputText, ClosedRanges) {

@@ -29,10 +29,10 @@ msg::ReferenceTrajectory sample_reference() {
 }
 }  // namespace
 
-// The set-up carries every field of the tracker configuration: 15 doubles and one bool. A new
+// The set-up carries every field of the tracker configuration: 17 doubles and two bools. A new
 // field changes the size; then add it to setup_fields (libs/wire/src/guest_messages.cpp) and here.
 TEST(GuestMessages, SetupCoversTheWholeTrackerConfig) {
-  EXPECT_EQ(sizeof(guidance::DragTrackerConfig), 16u * sizeof(double))
+  EXPECT_EQ(sizeof(guidance::DragTrackerConfig), 19u * sizeof(double))
       << "DragTrackerConfig changed: update setup_fields in libs/wire/src/guest_messages.cpp";
   EXPECT_EQ(sizeof(models::Planet), 5u * sizeof(double));
   EXPECT_EQ(sizeof(models::Vehicle), 4u * sizeof(double));
@@ -43,6 +43,9 @@ TEST(GuestMessages, SetupRoundTrip) {
   s.config.blend.start_fraction = 0.25;
   s.config.omega_per_jkg = 3e-6;
   s.config.law_uses_sensed_drag = false;
+  s.config.relative_error = true;
+  s.config.max_time_frequency_rad_s = 0.07;
+  s.config.feedback_limit = 0.5;
   s.config.deadband.velocity_low_mps = 1234.5;
   s.planet = models::Planet::guidance();
   s.vehicle.mass = 999.0;
@@ -57,6 +60,9 @@ TEST(GuestMessages, SetupRoundTrip) {
   ASSERT_TRUE(decode(encode(s), b));
   EXPECT_EQ(b.config.omega_per_jkg, 3e-6);
   EXPECT_FALSE(b.config.law_uses_sensed_drag);
+  EXPECT_TRUE(b.config.relative_error);
+  EXPECT_EQ(b.config.max_time_frequency_rad_s, 0.07);
+  EXPECT_EQ(b.config.feedback_limit, 0.5);
   EXPECT_EQ(b.config.deadband.velocity_low_mps, 1234.5);
   EXPECT_EQ(b.config.blend.start_fraction, 0.25);
   EXPECT_EQ(b.config.target_latitude_rad, s.config.target_latitude_rad);

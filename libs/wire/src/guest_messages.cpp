@@ -61,9 +61,10 @@ void setup_fields(IO& io, S& s) {
                   &c.bank_max_rad, &c.engage_drag_mps2, &c.blend.full_fraction, &c.blend.start_fraction,
                   &c.deadband.width_high_rad, &c.deadband.width_low_rad,
                   &c.deadband.velocity_high_mps, &c.deadband.velocity_low_mps, &c.target_longitude_rad,
-                  &c.target_latitude_rad})
+                  &c.target_latitude_rad, &c.max_time_frequency_rad_s, &c.feedback_limit})
     io.f64(*d);
   io.b(c.law_uses_sensed_drag);
+  io.b(c.relative_error);
   auto& p = s.planet;
   for (auto* d : {&p.radius, &p.mu, &p.omega, &p.j2}) io.f64(*d);
   io.b(p.rotation);

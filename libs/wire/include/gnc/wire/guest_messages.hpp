@@ -27,7 +27,7 @@
 
 namespace gnc::wire {
 
-constexpr std::uint32_t kProtocolVersion = 2;
+constexpr std::uint32_t kProtocolVersion = 3;
 
 enum class MsgType : std::uint8_t {
   Ready = 0x01,      // guest -> host
