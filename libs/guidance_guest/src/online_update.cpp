@@ -13,14 +13,26 @@ std::string verdict_text(const std::string& outcome, double tau) {
   return outcome + kVerdictTauTag + buf;
 }
 
+namespace {
+
+feedback_law::ThetaOptions theta_options(const OnlineUpdateOptions& o) {
+  feedback_law::ThetaOptions t;
+  t.realtime.activate_bounds = o.activate_bounds;
+  return t;
+}
+
+}  // namespace
+
 OnlineUpdate::OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
-                           const entry::TerminalTarget& target, double nominal_mass_kg)
+                           const entry::TerminalTarget& target, double nominal_mass_kg,
+                           const OnlineUpdateOptions& options)
     : catalog_(catalog),
       problem_(problem),
       target_(target),
       nominal_mass_kg_(nominal_mass_kg),
+      options_(options),
       g_(problem_, catalog_.layout),
-      theta_(catalog_, g_) {}
+      theta_(catalog_, g_, theta_options(options)) {}
 
 const char* OnlineUpdate::compatible(const feedback_law::Catalog& c, const entry::TimeProblem& pb) {
   if (c.np != entry::kNumParams) return "the catalog does not have the entry problem's 12 parameters";
@@ -42,7 +54,8 @@ msg::ReferenceTrajectory OnlineUpdate::nominal() const {
 
 msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
   Eigen::VectorXd p = entry::parameters_from_estimate(nav, target_, nominal_mass_kg_);
-  keep_reference_crossrange(catalog_.dense_p.col(theta_.nearest(p).dense), p);  // the reference Theta corrects
+  if (options_.keep_reference_crossrange)  // the reference Theta corrects (same search)
+    keep_reference_crossrange(catalog_.dense_p.col(theta_.nearest(p).dense), p);
   const feedback_law::ThetaResult& t = theta_.update(p);
   last_ = &t;
   msg::ReferenceTrajectory r;

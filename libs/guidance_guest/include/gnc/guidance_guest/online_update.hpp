@@ -5,8 +5,7 @@
 //  - nominal(): the catalog's nominal optimal trajectory (its reference at tau = 0, solved at
 //    p0), valid, reason "catalog nominal";
 //  - update(nav): p = entry::parameters_from_estimate(nav, target, m0) with the target moved
-//    by keep_reference_crossrange (online_update_target.hpp: Theta corrects range to go, the
-//    tracker's reversals the cross-range), Theta(p) with the
+//    by keep_reference_crossrange if enabled (options below), Theta(p) with the
 //    default options (Algorithm 3), and for a valid result the adapted trajectory
 //    (entry::reference_from_solution, times from nav.time_s on); an invalid result carries
 //    no samples. reason is the verdict text: Theta's outcome and the normalised time tau of the
@@ -30,11 +29,21 @@ namespace gnc::guidance_guest {
 constexpr const char* kVerdictTauTag = " (tau ";
 std::string verdict_text(const std::string& outcome, double tau);
 
+// Session 4 changes, measured (docs/two_dof.md) but off by default: on 100 Monte Carlo cases
+// both on lower the two_dof mean miss 49.9 -> 47.4 km (with the folded mass factor), but in
+// the TwoDof.PerturbedEntryBeatsTheFixedReference case the lateral target gives 9.4 km (tracker:
+// one reversal) and the activation a chute q of 551.5 Pa (> 550); the lead decides.
+struct OnlineUpdateOptions {
+  bool keep_reference_crossrange = false;  // online_update_target.hpp: Theta corrects range only
+  bool activate_bounds = false;            // RealtimeOptions::activate_bounds (v_f <= 450 active)
+};
+
 class OnlineUpdate {
  public:
   // catalog must outlive the OnlineUpdate and be one of the entry problem (compatible()).
   OnlineUpdate(const feedback_law::Catalog& catalog, const entry::TimeProblem& problem,
-               const entry::TerminalTarget& target, double nominal_mass_kg);
+               const entry::TerminalTarget& target, double nominal_mass_kg,
+               const OnlineUpdateOptions& options = {});
   OnlineUpdate(const OnlineUpdate&) = delete;
   OnlineUpdate& operator=(const OnlineUpdate&) = delete;
 
@@ -51,6 +60,7 @@ class OnlineUpdate {
   entry::TimeProblem problem_;
   entry::TerminalTarget target_;
   double nominal_mass_kg_;
+  OnlineUpdateOptions options_;
   sensitivity::Transcription<entry::TimeProblem> g_;
   feedback_law::Theta theta_;  // refers to catalog_ and g_
   const feedback_law::ThetaResult* last_ = nullptr;
