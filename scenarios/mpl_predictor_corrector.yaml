@@ -2,8 +2,9 @@
 # predictor-corrector of Section 3.2.2 (docs/predictor_corrector.md): every 10 s the
 # trajectory-update node re-plans the bank profile, linear in energy from the current energy to
 # the stop energy, on the on-board model scaled by the EKF factors so that the predicted flight
-# reaches the target, and the drag tracker follows the newest plan, blending its vertical L/D
-# with the feedback linearisation (6.36). Keys not written here take their defaults
+# reaches the target, and the vehicle flies the newest plan's vertical L/D directly (the drag
+# tracker's reversal logic, its drag feedback never engaged: Section 3.2.2 commands the
+# corrected control itself). Keys not written here take their defaults
 # (docs/scenario.md).
 name: mpl_predictor_corrector
 seed: 1
@@ -19,3 +20,5 @@ guidance:
       tolerance_km: 0.05
   tracking:
     rate_hz: 10          # Section 6.5.1
+    parameters:
+      engage_drag_mps2: 1.0e9   # the plan is flown directly (u_ref), as the NPC of Section 3.2.2

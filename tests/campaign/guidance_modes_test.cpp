@@ -1,4 +1,4 @@
-// The guidance modes: two_dof, fixed_reference, open_loop and fixed_design configure the scenario as
+// The guidance modes: two_dof, fixed_reference, open_loop, predictor_corrector and fixed_design configure the scenario as
 // documented (one catalog file for both catalog modes), and the nominal bank profile flown open
 // loop on the undispersed entry reaches the target about as well as the drag tracker does.
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include "gnc/campaign/guidance_modes.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "gnc/nodes/tracker_config_factory.hpp"
 
 namespace gc = gnc::campaign;
 
@@ -54,6 +55,21 @@ TEST(CampaignModes, FixedDesignTracksTheClassicalReference) {
   const gnc::nodes::RunSummary r = gnc::launch::run_in_process(s).summary;
   ASSERT_EQ(r.result.status, gnc::msg::RunStatus::Completed);
   EXPECT_LT(r.miss.horizontal_km, 0.5);  // the README's nominal run: 0.28 km
+}
+
+// predictor_corrector flies its plans directly: the tracker's drag feedback never engages, so the
+// command is the plan's u_ref(E) (docs/predictor_corrector.md), and the nominal entry ends at the
+// target (measured 0.21 km).
+TEST(CampaignModes, PredictorCorrectorFliesThePlanDirectly) {
+  const gnc::scenario::Scenario nominal = gnc::nodes::load_run_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_nominal.yaml");
+  gnc::scenario::Scenario s = nominal;
+  gc::make_modes({"predictor_corrector"}, nominal).at(0).configure(s);
+  EXPECT_EQ(s.guidance.trajectory_update.mode, gnc::scenario::UpdateMode::PredictorCorrector);
+  EXPECT_GT(gnc::nodes::make_tracker_config(s).engage_drag_mps2, 1e6);
+  EXPECT_LT(gnc::nodes::make_tracker_config(nominal).engage_drag_mps2, 10.0);
+  const gnc::nodes::RunSummary r = gnc::launch::run_in_process(s).summary;
+  ASSERT_EQ(r.result.status, gnc::msg::RunStatus::Completed);
+  EXPECT_LT(r.miss.horizontal_km, 1.0);
 }
 
 TEST(CampaignModes, UnknownOrRepeatedModesAreRefused) {

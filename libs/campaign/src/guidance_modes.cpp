@@ -11,6 +11,8 @@
 namespace gnc::campaign {
 
 namespace {
+constexpr double kNeverEngage_mps2 = 1.0e9;  // above any drag: the tracker flies u_ref(E)
+
 constexpr double kDeg = 57.295779513082320876798;
 }
 
@@ -75,6 +77,11 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
     } else if (n == "predictor_corrector") {
       modes.push_back({n, [](scenario::Scenario& s) {
                          s.guidance.trajectory_update.mode = scenario::UpdateMode::PredictorCorrector;
+                         // The plan's bank profile is flown directly, as the NPC of Section 3.2.2
+                         // commands its corrected control: the tracker's drag feedback never
+                         // engages (measured: 11.1 km mean against 18.8 with the feedback, 100
+                         // cases, docs/predictor_corrector.md).
+                         s.guidance.tracking.parameters["engage_drag_mps2"] = kNeverEngage_mps2;
                        }});
     } else if (n == "open_loop") {
       if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));
