@@ -29,19 +29,6 @@ scenario::Scenario pc_scenario() {
   return scenario::load_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_predictor_corrector.yaml");
 }
 
-nodes::PredictorStart start_of(const msg::TruthState& t) {
-  nodes::PredictorStart x;
-  x.time_s = t.time_s;
-  x.altitude_m = t.altitude_m;
-  x.longitude_rad = t.longitude_rad;
-  x.latitude_rad = t.latitude_rad;
-  x.velocity_mps = t.velocity_mps;
-  x.flight_path_rad = t.flight_path_rad;
-  x.heading_rad = t.heading_rad;
-  x.bank_rad = t.bank_rad;
-  return x;
-}
-
 struct TruthEnd {
   msg::TruthState mid;  // the state at t_mid
   nodes::Miss miss;     // at the stop energy, interpolated linearly in energy
@@ -91,10 +78,10 @@ TEST(PredictorCorrector, PredictorAgreesWithTruthSimulation) {
   const TruthEnd truth = fly_truth(s, c, 30 * kDeg, 100.0);
   ASSERT_NEAR(truth.mid.time_s, 100.0, 1e-9);
   const nodes::Predictor p1(s, c);
-  const nodes::DesignFlight f1 = p1.fly(start_of(truth.mid), 30 * kDeg, 30 * kDeg, false);
+  const nodes::DesignFlight f1 = p1.fly(nodes::kinematic_start(truth.mid), 30 * kDeg, 30 * kDeg, false);
   scenario::Scenario fine = s;
   fine.guidance.trajectory_update.predictor_corrector.step_s = 0.1;
-  const nodes::DesignFlight f01 = nodes::Predictor(fine, c).fly(start_of(truth.mid), 30 * kDeg, 30 * kDeg, false);
+  const nodes::DesignFlight f01 = nodes::Predictor(fine, c).fly(nodes::kinematic_start(truth.mid), 30 * kDeg, 30 * kDeg, false);
   std::printf("downrange / crossrange / altitude: truth %.4f / %.4f / %.4f km; predicted (1 s) %.4f / %.4f / %.4f km, "
               "(0.1 s) %.4f / %.4f / %.4f km\n",
               truth.miss.downrange_km, truth.miss.crossrange_km, truth.miss.altitude_km, f1.miss.downrange_km,
@@ -117,7 +104,7 @@ TEST(PredictorCorrector, PredictorWithReversalsAgreesWithTruthSimulation) {
   const scenario::Scenario s = pc_scenario();
   const guidance::DragTrackerConfig c = nodes::make_tracker_config(s);
   const TruthEnd truth = fly_truth(s, c, 60 * kDeg, 40.0);
-  const nodes::DesignFlight f = nodes::Predictor(s, c).fly(start_of(truth.mid), 60 * kDeg, 60 * kDeg, false);
+  const nodes::DesignFlight f = nodes::Predictor(s, c).fly(nodes::kinematic_start(truth.mid), 60 * kDeg, 60 * kDeg, false);
   std::printf("with reversals: downrange / crossrange / altitude: truth %.3f / %.3f / %.3f km; predicted %.3f / %.3f / %.3f km\n",
               truth.miss.downrange_km, truth.miss.crossrange_km, truth.miss.altitude_km, f.miss.downrange_km,
               f.miss.crossrange_km, f.miss.altitude_km);

@@ -34,15 +34,7 @@ std::string format(const char* fmt, double a, double b, int n) {
 }  // namespace
 
 PredictorStart predictor_start(const msg::NavEstimate& n) {
-  PredictorStart x;
-  x.time_s = n.time_s;
-  x.altitude_m = n.altitude_m;
-  x.longitude_rad = n.longitude_rad;
-  x.latitude_rad = n.latitude_rad;
-  x.velocity_mps = n.velocity_mps;
-  x.flight_path_rad = n.flight_path_rad;
-  x.heading_rad = n.heading_rad;
-  x.bank_rad = n.bank_rad;
+  PredictorStart x = kinematic_start(n);
   x.lift_factor = n.lift_factor;
   x.drag_factor = n.drag_factor;
   x.mass_factor = n.mass_factor;

@@ -39,6 +39,22 @@ struct PredictorStart {
   double bank_rad = 0.0;
   double lift_factor = 1.0, drag_factor = 1.0, mass_factor = 1.0;
 };
+// The time, state and bank of a message with the fields of msg::NavEstimate / msg::TruthState,
+// factors 1.
+template <class StateMessage>
+PredictorStart kinematic_start(const StateMessage& m) {
+  PredictorStart x;
+  x.time_s = m.time_s;
+  x.altitude_m = m.altitude_m;
+  x.longitude_rad = m.longitude_rad;
+  x.latitude_rad = m.latitude_rad;
+  x.velocity_mps = m.velocity_mps;
+  x.flight_path_rad = m.flight_path_rad;
+  x.heading_rad = m.heading_rad;
+  x.bank_rad = m.bank_rad;
+  return x;
+}
+// The navigation estimate with its EKF factors.
 PredictorStart predictor_start(const msg::NavEstimate& n);
 // The scenario's unperturbed entry with factors 1 and the attitude loop's initial bank.
 PredictorStart nominal_start(const scenario::Scenario& s);
