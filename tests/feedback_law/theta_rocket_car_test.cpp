@@ -142,5 +142,7 @@ TEST(ThetaRocketCar, TimingBreakdownAddsUp) {
   EXPECT_GT(t.constraints, 0.0);
   const double parts = t.nearest_search + t.interpolation + t.p_step + t.q_step + t.constraints;
   EXPECT_LE(parts, t.total * (1 + 1e-9));
-  EXPECT_GT(parts, 0.5 * t.total);
+  // No lower bound on parts / total: the rest is host time between the parts, and a preempted
+  // process (a loaded CI machine: 2.8e-5 of 3.8e-5 s measured once) makes any fraction flaky.
+  for (double part : {t.nearest_search, t.interpolation, t.p_step, t.q_step, t.constraints}) EXPECT_GE(part, 0.0);
 }

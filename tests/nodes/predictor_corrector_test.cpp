@@ -117,7 +117,8 @@ TEST(PredictorCorrector, PredictorWithReversalsAgreesWithTruthSimulation) {
 // than the model): the uncorrected profile misses by more than 10 km, the corrected one by less
 // than the tolerance, and an independent re-flight of the returned profile reproduces the miss.
 TEST(PredictorCorrector, CorrectorDrivesThePredictedMissToZero) {
-  const scenario::Scenario s = pc_scenario();
+  scenario::Scenario s = pc_scenario();
+  s.guidance.trajectory_update.predictor_corrector.factor_gain = 1.0;  // the predictor flies this estimate's factors
   nodes::PredictorCorrector pc(s, nodes::make_tracker_config(s));
   const nodes::PredictorPlan& first = pc.initial();
   ASSERT_TRUE(first.reference.valid) << first.reference.reason;
@@ -155,6 +156,52 @@ TEST(PredictorCorrector, CorrectorDrivesThePredictedMissToZero) {
   // Its drag is the sensed drag the model predicts: 5 % above the nominal model's.
   EXPECT_GT(plan.reference.drag_mps2.front(), 0.0);
   EXPECT_NE(plan.reference.reason.find("converged"), std::string::npos);
+}
+
+// The fading memory of the EKF ratios (factor_gain g): each update flies r <- r + g (kD/km - r)
+// from r = 1, with km = 1. A planner with g = 0.1 fed factors (kL, kD, km) publishes exactly the
+// plans of a planner with g = 1 (no memory) fed the filtered ratios computed here by hand, update
+// after update; and the ratio, not the factors, is what counts (km scales both).
+TEST(PredictorCorrector, FadingMemoryOfTheEkfRatios) {
+  scenario::Scenario s = pc_scenario();
+  s.guidance.trajectory_update.predictor_corrector.factor_gain = 0.1;
+  scenario::Scenario raw = s;
+  raw.guidance.trajectory_update.predictor_corrector.factor_gain = 1.0;
+  nodes::PredictorCorrector filtered(s, nodes::make_tracker_config(s)), by_hand(raw, nodes::make_tracker_config(raw));
+  const msg::ReferenceTrajectory r = filtered.initial().reference;
+  by_hand.initial();
+  double rd = 1.0, rl = 1.0;
+  const double kd[3] = {1.30, 0.90, 1.20}, kl[3] = {1.10, 0.95, 1.25}, km[3] = {0.80, 1.10, 0.70};
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t i = 40 + 10 * k;
+    msg::NavEstimate n;
+    n.time_s = r.time_s[i];
+    n.altitude_m = r.altitude_m[i];
+    n.longitude_rad = r.longitude_rad[i];
+    n.latitude_rad = r.latitude_rad[i];
+    n.velocity_mps = r.velocity_mps[i];
+    n.flight_path_rad = r.flight_path_rad[i];
+    n.heading_rad = r.heading_rad[i];
+    n.bank_rad = r.bank_rad[i];
+    n.drag_factor = kd[k];
+    n.lift_factor = kl[k];
+    n.mass_factor = km[k];
+    rd += 0.1 * (kd[k] / km[k] - rd);
+    rl += 0.1 * (kl[k] / km[k] - rl);
+    msg::NavEstimate h = n;
+    h.drag_factor = rd;
+    h.lift_factor = rl;
+    h.mass_factor = 1.0;
+    const nodes::PredictorPlan a = filtered.update(n), b = by_hand.update(h);
+    ASSERT_TRUE(a.reference.valid) << a.reference.reason;
+    EXPECT_EQ(a.bank_start_rad, b.bank_start_rad) << "update " << k;
+    EXPECT_EQ(a.bank_end_rad, b.bank_end_rad) << "update " << k;
+    EXPECT_EQ(a.miss.downrange_km, b.miss.downrange_km) << "update " << k;
+    EXPECT_EQ(a.reference.drag_mps2, b.reference.drag_mps2) << "update " << k;
+  }
+  // After three updates: 1 + 0.081 (1.625 - 1) + 0.09 (0.818 - 1) + 0.1 (1.714 - 1) = 1.106, far
+  // from the last ratio 1.714.
+  EXPECT_NEAR(rd, 1.0 + 0.1 * 0.9 * 0.9 * (1.625 - 1.0) + 0.1 * 0.9 * (0.9 / 1.1 - 1.0) + 0.1 * (1.2 / 0.7 - 1.0), 1e-12);
 }
 
 // An unreachable target (the state 60 s in, 3 deg of longitude, about 180 km, short) gives the least-squares
@@ -238,11 +285,12 @@ TEST(PredictorCorrector, ScenarioKeys) {
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.step_s, 1.0);
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.max_iterations, 6u);
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.tolerance_km, 0.05);
+  EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.factor_gain, 0.1);
   EXPECT_FALSE(scenario::uses_catalog(s.guidance.trajectory_update));
   const scenario::Scenario d = scenario::parse_scenario("name: t\n", "t.yaml", ".");
   EXPECT_EQ(d.guidance.trajectory_update.predictor_corrector.step_s, 1.0);
   scenario::Scenario m = s;
-  m.guidance.trajectory_update.predictor_corrector = {0.5, 9, 0.02};
+  m.guidance.trajectory_update.predictor_corrector = {0.5, 9, 0.02, 0.3};
   EXPECT_EQ(scenario::parse_scenario(scenario::dump_scenario(m), "dump.yaml", "."), m);
   auto error_of = [](const std::string& text) -> std::string {
     try {
@@ -256,6 +304,8 @@ TEST(PredictorCorrector, ScenarioKeys) {
             "t.yaml:3:35: guidance.trajectory_update.predictor_corrector.step_s: must be > 0 and <= 10, got 0");
   EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector:\n      max_iterations: 0\n"),
             "t.yaml:4:23: guidance.trajectory_update.predictor_corrector.max_iterations: must be an integer in [1, 100], got 0");
+  EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {factor_gain: 0}\n"),
+            "t.yaml:3:40: guidance.trajectory_update.predictor_corrector.factor_gain: must be > 0 and <= 1, got 0");
   EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {tolerance_km: -1}\n"),
             "t.yaml:3:41: guidance.trajectory_update.predictor_corrector.tolerance_km: must be > 0, got -1");
 }

@@ -36,6 +36,11 @@ TEST(BadInputText, TrajectoryUpdateKeys) {
                "guidance.trajectory_update.asynchronous.enabld", "unknown key (did you mean 'enabled'?)");
 }
 
+TEST(BadInputText, AttitudeReversal) {
+  expect_error("attitude:\n  reversal: liftup\n", 2, 13, "attitude.reversal",
+               "must be one of lift_up, shortest; got 'liftup' (did you mean 'lift_up'?)");
+}
+
 TEST(BadInputText, UnknownNestedKeySuggestion) {
   expect_error("guidance:\n  trajectory_update:\n    perod_s: 10\n", 3, 5, "guidance.trajectory_update.perod_s",
                "unknown key (did you mean 'period_s'?)");

@@ -57,6 +57,7 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.attitude.max_rate_deg_s, 15.0);
   EXPECT_EQ(s.attitude.max_accel_deg_s2, 5.0);
   EXPECT_EQ(s.attitude.initial_bank_deg, 0.0);
+  EXPECT_EQ(s.attitude.reversal, ReversalPath::LiftUp);
   EXPECT_EQ(s.guidance.target, GuidanceTarget::Native);
   EXPECT_EQ(s.guidance.trajectory_update.mode, UpdateMode::Fixed);
   EXPECT_EQ(s.guidance.trajectory_update.period_s, 10.0);

@@ -38,3 +38,50 @@ TEST(AttitudeLoop, StepResponseRespectsLimitsAndSettles) {
   EXPECT_LE(max_rate, c.max_rate * 1.001);
   EXPECT_NEAR(s, cmd, 1e-6);
 }
+
+namespace {
+// The most extreme |bank| met on a reversal from +sigma to -sigma (fine explicit Euler, 60 s), and
+// the bank at the end.
+struct Reversal {
+  double min_abs_deg = 1e9, max_abs_deg = 0.0, end_deg = 0.0;
+};
+Reversal reverse(const AttitudeLoopConfig& c, double sigma_deg) {
+  const double k = M_PI / 180.0, dt = 1e-3;
+  double s = sigma_deg * k, sd = 0, ie = 0;
+  Reversal out;
+  for (int i = 0; i < 60000; ++i) {
+    const AttitudeRates r = attitude_rates(c, -sigma_deg * k, s, sd, ie);
+    s += dt * r.bank_rate;
+    sd += dt * r.bank_accel;
+    ie += dt * r.error;
+    const double a = std::fabs(std::remainder(s, 2 * M_PI)) / k;
+    out.min_abs_deg = std::min(out.min_abs_deg, a);
+    out.max_abs_deg = std::max(out.max_abs_deg, a);
+  }
+  out.end_deg = std::remainder(s, 2 * M_PI) / k;
+  return out;
+}
+}  // namespace
+
+// A reversal from +120 to -120 deg: through lift-up (|sigma| passes 0, never near 180 deg) by
+// default; the shortest way passes 180 deg (lift-down). Both settle on the command.
+TEST(AttitudeLoop, ReversalPathThroughLiftUpOrShortest) {
+  AttitudeLoopConfig lift_up;
+  const Reversal a = reverse(lift_up, 120.0);
+  EXPECT_LT(a.min_abs_deg, 0.5);
+  EXPECT_LT(a.max_abs_deg, 125.0);  // the overshoot of the saturated 240 deg roll: 1.8 deg
+  EXPECT_NEAR(a.end_deg, -120.0, 1e-4);
+
+  AttitudeLoopConfig shortest;
+  shortest.through_lift_up = false;
+  const Reversal b = reverse(shortest, 120.0);
+  EXPECT_GT(b.max_abs_deg, 179.5);
+  EXPECT_GT(b.min_abs_deg, 115.0);
+  EXPECT_NEAR(b.end_deg, -120.0, 1e-4);
+
+  // Below 90 deg both ways are the same roll.
+  shortest.through_lift_up = false;
+  const Reversal c = reverse(lift_up, 60.0), d = reverse(shortest, 60.0);
+  EXPECT_NEAR(c.min_abs_deg, d.min_abs_deg, 1e-12);
+  EXPECT_NEAR(c.end_deg, d.end_deg, 1e-12);
+}

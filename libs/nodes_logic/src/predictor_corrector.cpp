@@ -198,7 +198,15 @@ const PredictorPlan& PredictorCorrector::initial() {
 }
 
 PredictorPlan PredictorCorrector::update(const msg::NavEstimate& n) {
-  const PredictorStart x0 = predictor_start(n);
+  PredictorStart x0 = predictor_start(n);
+  // Fading memory on the observable ratios, from the model's 1: r <- r + g (kD/km - r). The
+  // current ratio is the local one of a perturbed atmosphere (sines of 10-40 km wavelength, up to
+  // 50 %); held for the rest of the flight it over-corrects (docs/predictor_corrector.md).
+  drag_ratio_ += options_.factor_gain * (x0.drag_factor / x0.mass_factor - drag_ratio_);
+  lift_ratio_ += options_.factor_gain * (x0.lift_factor / x0.mass_factor - lift_ratio_);
+  x0.drag_factor = drag_ratio_;
+  x0.lift_factor = lift_ratio_;
+  x0.mass_factor = 1.0;
   // Warm start: the previous plan's profile evaluated at E_now, its end value kept.
   const double e_now = predictor_.energy_jkg(x0), ef = predictor_.stop_energy_jkg();
   const double span = plan_.start_energy_jkg - ef;

@@ -31,10 +31,12 @@ auto tie(const Navigation& n) {
       std::tie(n.altitude_noise_m, n.position_noise_deg, n.velocity_noise_mps, n.angle_noise_deg), tie(n.ekf));
 }
 auto tie(const Attitude& a) {
-  return std::tie(a.kp, a.ki, a.kd, a.max_rate_deg_s, a.max_accel_deg_s2, a.initial_bank_deg);
+  return std::tie(a.kp, a.ki, a.kd, a.max_rate_deg_s, a.max_accel_deg_s2, a.initial_bank_deg, a.reversal);
 }
 auto tie(const Asynchronous& a) { return std::tie(a.enabled, a.position_error_km, a.drag_error_fraction); }
-auto tie(const PredictorCorrector& p) { return std::tie(p.step_s, p.max_iterations, p.tolerance_km); }
+auto tie(const PredictorCorrector& p) {
+  return std::tie(p.step_s, p.max_iterations, p.tolerance_km, p.factor_gain);
+}
 auto tie(const TrajectoryUpdate& t) {
   return std::tuple_cat(std::tie(t.mode, t.period_s, t.latency_s, t.catalog, t.fixed_reference), tie(t.asynchronous),
                         tie(t.predictor_corrector));

@@ -80,6 +80,7 @@ void guidance(Writer& w, const Guidance& g) {
   w.kv("step_s", g.trajectory_update.predictor_corrector.step_s);
   w.kv("max_iterations", std::to_string(g.trajectory_update.predictor_corrector.max_iterations));
   w.kv("tolerance_km", g.trajectory_update.predictor_corrector.tolerance_km);
+  w.kv("factor_gain", g.trajectory_update.predictor_corrector.factor_gain);
   w.close();
   w.close();
   w.open("open_loop");
@@ -202,6 +203,7 @@ std::string dump_scenario(const Scenario& s) {
   w.kv("max_rate_deg_s", s.attitude.max_rate_deg_s);
   w.kv("max_accel_deg_s2", s.attitude.max_accel_deg_s2);
   w.kv("initial_bank_deg", s.attitude.initial_bank_deg);
+  w.kv("reversal", to_string(s.attitude.reversal));
   w.close();
   guidance(w, s.guidance);
   w.open("simulation");

@@ -43,6 +43,12 @@ const std::vector<std::pair<std::string, FixedReference>>& fixed_reference_names
   return n;
 }
 
+const std::vector<std::pair<std::string, ReversalPath>>& reversal_path_names() {
+  static const std::vector<std::pair<std::string, ReversalPath>> n{
+      {"lift_up", ReversalPath::LiftUp}, {"shortest", ReversalPath::Shortest}};
+  return n;
+}
+
 namespace {
 template <class E>
 const char* name_of(const std::vector<std::pair<std::string, E>>& names, E v) {
@@ -58,5 +64,6 @@ const char* to_string(GuidanceTarget t) { return name_of(guidance_target_names()
 const char* to_string(GuestLoss l) { return name_of(guest_loss_names(), l); }
 const char* to_string(UpdateMode m) { return name_of(update_mode_names(), m); }
 const char* to_string(FixedReference r) { return name_of(fixed_reference_names(), r); }
+const char* to_string(ReversalPath r) { return name_of(reversal_path_names(), r); }
 
 }  // namespace gnc::scenario

@@ -15,5 +15,6 @@ const std::vector<std::pair<std::string, GuidanceTarget>>& guidance_target_names
 const std::vector<std::pair<std::string, GuestLoss>>& guest_loss_names();
 const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names();
 const std::vector<std::pair<std::string, FixedReference>>& fixed_reference_names();
+const std::vector<std::pair<std::string, ReversalPath>>& reversal_path_names();
 
 }  // namespace gnc::scenario

@@ -185,6 +185,7 @@ void read_attitude(Section s, Attitude& a) {
   s.number("max_rate_deg_s", a.max_rate_deg_s, greater_than(0.0));
   s.number("max_accel_deg_s2", a.max_accel_deg_s2, greater_than(0.0));
   s.number("initial_bank_deg", a.initial_bank_deg, kBank);
+  s.choice("reversal", a.reversal, reversal_path_names());
 }
 
 // bank_deg: a number, or a list of [time_s, bank_deg] pairs with increasing times.
@@ -245,10 +246,12 @@ void read_guidance(Section s, Guidance& g) {
   a.boolean("enabled", t.asynchronous.enabled);
   a.number("position_error_km", t.asynchronous.position_error_km, greater_than(0.0));
   a.number("drag_error_fraction", t.asynchronous.drag_error_fraction, greater_than(0.0));
-  Section p = u.section("predictor_corrector", {"step_s", "max_iterations", "tolerance_km"});
+  Section p = u.section("predictor_corrector",
+                        {"step_s", "max_iterations", "tolerance_km", "factor_gain"});
   p.number("step_s", t.predictor_corrector.step_s, above_up_to(0.0, 10.0));
   p.unsigned_integer("max_iterations", t.predictor_corrector.max_iterations, 1, 100);
   p.number("tolerance_km", t.predictor_corrector.tolerance_km, greater_than(0.0));
+  p.number("factor_gain", t.predictor_corrector.factor_gain, above_up_to(0.0, 1.0));
   read_open_loop(s.section("open_loop", {"bank_deg"}), g.open_loop);
   read_tracking(s.section("tracking", {"rate_hz", "parameters"}), g.tracking);
 }
@@ -320,7 +323,8 @@ Scenario read_sections(Context& ctx, const YAML::Node& root, const std::string& 
   read_navigation(top.section("navigation", {"altitude_noise_m", "position_noise_deg", "velocity_noise_mps",
                                              "angle_noise_deg", "ekf"}),
                   s.navigation);
-  read_attitude(top.section("attitude", {"kp", "ki", "kd", "max_rate_deg_s", "max_accel_deg_s2", "initial_bank_deg"}),
+  read_attitude(top.section("attitude", {"kp", "ki", "kd", "max_rate_deg_s", "max_accel_deg_s2", "initial_bank_deg",
+                                         "reversal"}),
                 s.attitude);
   read_guidance(top.section("guidance", {"target", "leon2", "trajectory_update", "open_loop", "tracking"}), s.guidance);
   read_simulation(top.section("simulation", {"rate_hz", "rtol", "atol", "realtime_factor"}), s.simulation);

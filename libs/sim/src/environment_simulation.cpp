@@ -86,6 +86,7 @@ AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a) {
   c.kd = a.kd;
   c.max_rate = a.max_rate_deg_s * kDeg;
   c.max_accel = a.max_accel_deg_s2 * kDeg;
+  c.through_lift_up = a.reversal == scenario::ReversalPath::LiftUp;
   return c;
 }
 

@@ -3,7 +3,8 @@
 //
 // Predictor: the on-board model (make_guidance_model: nominal tables) with the navigation's EKF
 // factors applied as the entry problem applies them (C_D x drag_factor / mass_factor, C_L x
-// lift_factor / mass_factor, entry/model_adapters.hpp), over the scenario's planet (rotation,
+// lift_factor / mass_factor, entry/model_adapters.hpp; the node passes fading-memory averages
+// of the two ratios, predictor_corrector.factor_gain per update), over the scenario's planet (rotation,
 // J2) as the fixed design flies, no wind, integrated by RK4 with step_s from the estimated
 // state down to the stop energy E_f (energy (2.20) as the navigation computes it). The bank
 // magnitude is linear in energy from the start energy E_now,
@@ -101,7 +102,7 @@ class PredictorCorrector {
   // with up to 30 iterations (as design_fixed_reference).
   const PredictorPlan& initial();
   // From the navigation estimate, warm-started from the last valid plan; a valid result becomes
-  // the last plan.
+  // the last plan. The predictor flies with the fading-memory ratios (factor_gain), km = 1.
   PredictorPlan update(const msg::NavEstimate& n);
   const PredictorPlan& last() const { return plan_; }
   const Predictor& predictor() const { return predictor_; }
@@ -113,6 +114,7 @@ class PredictorCorrector {
   scenario::PredictorCorrector options_;
   PredictorStart nominal_;
   PredictorPlan plan_;
+  double drag_ratio_ = 1.0, lift_ratio_ = 1.0;  // fading memory of kD/km and kL/km
 };
 
 }  // namespace gnc::nodes

@@ -123,6 +123,10 @@ struct Navigation {
   Ekf ekf;
 };
 
+// Which way the bank loop rolls to a command of the other sign: through lift-up (|sigma| passes 0,
+// never 180 deg) or the shortest way (through 180 deg when |sigma| > 90 deg).
+enum class ReversalPath { LiftUp, Shortest };
+
 // Bank-angle loop (gnc/sim/attitude_loop.hpp): rate demand from kp e + ki int(e), bank
 // acceleration kd (rate demand - rate), both smoothly limited.
 struct Attitude {
@@ -132,6 +136,7 @@ struct Attitude {
   double max_rate_deg_s = 15.0;
   double max_accel_deg_s2 = 5.0;
   double initial_bank_deg = 0.0;
+  ReversalPath reversal = ReversalPath::LiftUp;
 };
 
 enum class GuidanceTarget { Native, Leon2Qemu };
@@ -157,6 +162,7 @@ struct PredictorCorrector {
   double step_s = 1.0;          // RK4 step of the predictor
   uint64_t max_iterations = 6;  // Levenberg-Marquardt iterations per update
   double tolerance_km = 0.05;   // stop when the residual (downrange, altitude) is below
+  double factor_gain = 0.1;     // fading-memory gain per update on the EKF ratios kD/km, kL/km (1: no memory)
 };
 
 struct TrajectoryUpdate {
@@ -255,5 +261,6 @@ const char* to_string(GuidanceTarget t);
 const char* to_string(GuestLoss l);
 const char* to_string(UpdateMode m);
 const char* to_string(FixedReference r);
+const char* to_string(ReversalPath r);
 
 }  // namespace gnc::scenario
