@@ -50,7 +50,7 @@ TEST(OnlineUpdateTarget, DestinationInvertsRangeAndBearing) {
     for (double d : {1e-4, 0.01, 0.2}) {
       double lon = 0.0, lat = 0.0;
       guidance_guest::destination(0.2, 0.4, b * kDeg, d, lon, lat);
-      EXPECT_NEAR(guidance_guest::central_angle(0.2, 0.4, lon, lat), d, 1e-13);
+      EXPECT_NEAR(guidance::central_angle(0.2, 0.4, lon, lat), d, 1e-13);
       EXPECT_NEAR(guidance::wrap_angle(guidance::bearing_to(0.2, 0.4, lon, lat) - b * kDeg), 0.0, 1e-9) << b << " " << d;
       EXPECT_NEAR(std::acos(unit(0.2, 0.4).dot(unit(lon, lat))), d, 1e-7);  // independent of haversine
     }
@@ -110,7 +110,7 @@ TEST(OnlineUpdateTarget, CrossrangeFollowsTheStartDownrangeDoesNot) {
   p[entry::kLats] = lat_of(s);
   p[entry::kChis] = heading_of(s, rot * tangent(n, pr[entry::kChis]));
   guidance_guest::keep_reference_crossrange(pr, p);
-  const double moved = guidance_guest::central_angle(pr[entry::kLonf], pr[entry::kLatf], p[entry::kLonf], p[entry::kLatf]);
+  const double moved = guidance::central_angle(pr[entry::kLonf], pr[entry::kLatf], p[entry::kLonf], p[entry::kLatf]);
   EXPECT_NEAR(moved / offset, 1.0, 0.05);
 
   Eigen::VectorXd q = pr;  // 30 km closer along the great circle to the target
@@ -121,7 +121,7 @@ TEST(OnlineUpdateTarget, CrossrangeFollowsTheStartDownrangeDoesNot) {
   q[entry::kLats] = lat_of(s2);
   q[entry::kChis] = heading_of(s2, rot2 * tangent(n, pr[entry::kChis]));
   guidance_guest::keep_reference_crossrange(pr, q);
-  EXPECT_LT(guidance_guest::central_angle(pr[entry::kLonf], pr[entry::kLatf], q[entry::kLonf], q[entry::kLatf]), 1e-9);
+  EXPECT_LT(guidance::central_angle(pr[entry::kLonf], pr[entry::kLatf], q[entry::kLonf], q[entry::kLatf]), 1e-9);
 }
 
 }  // namespace

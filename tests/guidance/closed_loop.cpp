@@ -130,13 +130,6 @@ msg::ReferenceTrajectory reference_from(const FlightResult& f, int stride, uint3
   return r;
 }
 
-namespace {
-double central_angle(double lon1, double lat1, double lon2, double lat2) {
-  const double a = std::sin(0.5 * (lat2 - lat1)), b = std::sin(0.5 * (lon2 - lon1));
-  return 2.0 * std::asin(std::sqrt(a * a + std::cos(lat1) * std::cos(lat2) * b * b));
-}
-}  // namespace
-
 double distance_m(double lon_t, double lat_t, double lon, double lat) {
   return models::kMarsRadius * central_angle(lon_t, lat_t, lon, lat);
 }

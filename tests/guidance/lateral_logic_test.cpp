@@ -1,6 +1,7 @@
 // Deadband, bearing and the bank-reversal state machine (Section 3.1.4).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "gnc/guidance/lateral_logic.hpp"
@@ -26,6 +27,25 @@ TEST(Bearing, KnownDirections) {
   EXPECT_NEAR(std::fabs(bearing_to(0, 20 * kDeg, 0, 10 * kDeg)), kPi, 1e-12);
   // From 25 N the great circle to a point due east starts north of east.
   EXPECT_LT(bearing_to(0, 25 * kDeg, 11.3 * kDeg, 25 * kDeg), 90 * kDeg);
+}
+
+// The haversine central angle against the angle between the two unit vectors (acos of their dot
+// product, an independent formula, accurate away from 0 and pi), and exact cases: a quarter
+// meridian, a point with itself, antipodes (clamped: pi, not NaN).
+TEST(CentralAngle, AgreesWithTheUnitVectorAngle) {
+  auto unit = [](double lon, double lat) {
+    return std::array<double, 3>{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+  };
+  for (double lon : {-2.0, 0.0, 0.3, 1.7})
+    for (double lat : {-1.2, 0.0, 0.4}) {
+      const auto a = unit(0.2, 0.4), b = unit(lon, lat);
+      const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      EXPECT_NEAR(central_angle(0.2, 0.4, lon, lat), std::acos(dot), 1e-7) << lon << " " << lat;
+      EXPECT_NEAR(central_angle(0.2, 0.4, lon, lat), central_angle(lon, lat, 0.2, 0.4), 1e-15);
+    }
+  EXPECT_NEAR(central_angle(0.5, 0.0, 0.5, kPi / 2), kPi / 2, 1e-15);
+  EXPECT_EQ(central_angle(0.5, 0.3, 0.5, 0.3), 0.0);
+  EXPECT_NEAR(central_angle(0.0, 0.0, kPi, 0.0), kPi, 1e-7);
 }
 
 TEST(WrapAngle, IntoHalfOpenInterval) {

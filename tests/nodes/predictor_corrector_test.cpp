@@ -25,6 +25,21 @@ using namespace gnc;
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
+// The estimate at sample i of a plan: its time, state and bank (factors 1).
+msg::NavEstimate estimate_at(const msg::ReferenceTrajectory& r, std::size_t i) {
+  msg::NavEstimate n;
+  n.time_s = r.time_s[i];
+  n.altitude_m = r.altitude_m[i];
+  n.longitude_rad = r.longitude_rad[i];
+  n.latitude_rad = r.latitude_rad[i];
+  n.velocity_mps = r.velocity_mps[i];
+  n.flight_path_rad = r.flight_path_rad[i];
+  n.heading_rad = r.heading_rad[i];
+  n.bank_rad = r.bank_rad[i];
+  n.energy_jkg = r.energy_jkg[i];
+  return n;
+}
+
 scenario::Scenario pc_scenario() {
   return scenario::load_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_predictor_corrector.yaml");
 }
@@ -124,16 +139,9 @@ TEST(PredictorCorrector, CorrectorDrivesThePredictedMissToZero) {
   ASSERT_TRUE(first.reference.valid) << first.reference.reason;
   EXPECT_LT(std::hypot(first.miss.downrange_km, first.miss.altitude_km), s.guidance.trajectory_update.predictor_corrector.tolerance_km);
   const msg::ReferenceTrajectory& r = first.reference;
-  const std::size_t i = 60;  // 60 s after entry
-  msg::NavEstimate n;
-  n.time_s = r.time_s[i];
-  n.altitude_m = r.altitude_m[i];
-  n.longitude_rad = r.longitude_rad[i] - 0.2 * kDeg;
-  n.latitude_rad = r.latitude_rad[i];
-  n.velocity_mps = r.velocity_mps[i] - 100.0;
-  n.flight_path_rad = r.flight_path_rad[i];
-  n.heading_rad = r.heading_rad[i];
-  n.bank_rad = r.bank_rad[i];
+  msg::NavEstimate n = estimate_at(r, 60);  // 60 s after entry
+  n.longitude_rad -= 0.2 * kDeg;
+  n.velocity_mps -= 100.0;
   n.drag_factor = 1.05;
   const nodes::PredictorStart x0 = nodes::predictor_start(n);
   const double e_now = pc.predictor().energy_jkg(x0);
@@ -173,16 +181,7 @@ TEST(PredictorCorrector, FadingMemoryOfTheEkfRatios) {
   double rd = 1.0, rl = 1.0;
   const double kd[3] = {1.30, 0.90, 1.20}, kl[3] = {1.10, 0.95, 1.25}, km[3] = {0.80, 1.10, 0.70};
   for (int k = 0; k < 3; ++k) {
-    const std::size_t i = 40 + 10 * k;
-    msg::NavEstimate n;
-    n.time_s = r.time_s[i];
-    n.altitude_m = r.altitude_m[i];
-    n.longitude_rad = r.longitude_rad[i];
-    n.latitude_rad = r.latitude_rad[i];
-    n.velocity_mps = r.velocity_mps[i];
-    n.flight_path_rad = r.flight_path_rad[i];
-    n.heading_rad = r.heading_rad[i];
-    n.bank_rad = r.bank_rad[i];
+    msg::NavEstimate n = estimate_at(r, 40 + 10 * k);
     n.drag_factor = kd[k];
     n.lift_factor = kl[k];
     n.mass_factor = km[k];
@@ -210,15 +209,8 @@ TEST(PredictorCorrector, UnreachableTargetIsTheLeastSquaresCompromise) {
   const scenario::Scenario s = pc_scenario();
   nodes::PredictorCorrector pc(s, nodes::make_tracker_config(s));
   const msg::ReferenceTrajectory& r = pc.initial().reference;
-  msg::NavEstimate n;
-  n.time_s = r.time_s[60];
-  n.altitude_m = r.altitude_m[60];
-  n.longitude_rad = r.longitude_rad[60] - 3.0 * kDeg;
-  n.latitude_rad = r.latitude_rad[60];
-  n.velocity_mps = r.velocity_mps[60];
-  n.flight_path_rad = r.flight_path_rad[60];
-  n.heading_rad = r.heading_rad[60];
-  n.bank_rad = r.bank_rad[60];
+  msg::NavEstimate n = estimate_at(r, 60);
+  n.longitude_rad -= 3.0 * kDeg;
   const nodes::PredictorPlan plan = pc.update(n);
   std::printf("%s\n", plan.reference.reason.c_str());
   ASSERT_TRUE(plan.reference.valid) << plan.reference.reason;
@@ -247,18 +239,8 @@ TEST(PredictorCorrector, NodePublishesOnUpdateSlots) {
   ASSERT_TRUE(refs[0].valid) << refs[0].reason;
   const msg::ReferenceTrajectory first = refs[0];
   for (uint32_t k = 0; k <= 200; ++k) {  // the nominal flight's own states (sampled at 1 s)
-    const std::size_t i = k / 10;
-    msg::NavEstimate n;
+    msg::NavEstimate n = estimate_at(first, k / 10);
     n.tick = k;
-    n.time_s = first.time_s[i];
-    n.altitude_m = first.altitude_m[i];
-    n.longitude_rad = first.longitude_rad[i];
-    n.latitude_rad = first.latitude_rad[i];
-    n.velocity_mps = first.velocity_mps[i];
-    n.flight_path_rad = first.flight_path_rad[i];
-    n.heading_rad = first.heading_rad[i];
-    n.bank_rad = first.bank_rad[i];
-    n.energy_jkg = first.energy_jkg[i];
     bus.publish(n);
     bus.run();
   }

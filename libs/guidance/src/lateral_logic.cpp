@@ -22,6 +22,13 @@ double bearing_to(double lon, double lat, double lon_t, double lat_t) {
   return std::atan2(y, x);
 }
 
+double central_angle(double lon, double lat, double lon_t, double lat_t) {
+  const double s_lat = std::sin(0.5 * (lat_t - lat));
+  const double s_lon = std::sin(0.5 * (lon_t - lon));
+  const double h = s_lat * s_lat + std::cos(lat) * std::cos(lat_t) * s_lon * s_lon;
+  return 2.0 * std::asin(std::sqrt(h < 1.0 ? h : 1.0));
+}
+
 double wrap_angle(double a) {
   if (a > -kPi && a <= kPi) return a;  // exact inside the range (no a + pi - pi rounding)
   double w = std::fmod(a, 2.0 * kPi);  // exact, in (-2 pi, 2 pi)

@@ -7,13 +7,6 @@
 
 namespace gnc::guidance_guest {
 
-double central_angle(double lon_a, double lat_a, double lon_b, double lat_b) {
-  const double s_lat = std::sin(0.5 * (lat_b - lat_a));
-  const double s_lon = std::sin(0.5 * (lon_b - lon_a));
-  const double h = s_lat * s_lat + std::cos(lat_a) * std::cos(lat_b) * s_lon * s_lon;
-  return 2.0 * std::asin(std::sqrt(h < 1.0 ? h : 1.0));
-}
-
 void destination(double lon, double lat, double bearing, double d, double& lon_out, double& lat_out) {
   const double sl = std::sin(lat), cl = std::cos(lat), sd = std::sin(d), cd = std::cos(d);
   const double s2 = sl * cd + cl * sd * std::cos(bearing);
@@ -24,7 +17,7 @@ void destination(double lon, double lat, double bearing, double d, double& lon_o
 void keep_reference_crossrange(const Eigen::VectorXd& pr, Eigen::VectorXd& p) {
   using namespace entry;
   const double lon_t = p[kLonf], lat_t = p[kLatf];
-  const double rho = central_angle(p[kLons], p[kLats], lon_t, lat_t);
+  const double rho = guidance::central_angle(p[kLons], p[kLats], lon_t, lat_t);
   const double beta = guidance::bearing_to(pr[kLons], pr[kLats], lon_t, lat_t) - pr[kChis];
   destination(p[kLons], p[kLats], p[kChis] + beta, rho, p[kLonf], p[kLatf]);
 }

@@ -8,11 +8,7 @@
 namespace gnc::nodes {
 
 double great_circle_distance(GeoPoint a, GeoPoint b, double r) {
-  const double dlat = b.latitude_rad - a.latitude_rad;
-  const double dlon = b.longitude_rad - a.longitude_rad;
-  const double s = std::sin(dlat / 2) * std::sin(dlat / 2) +
-                   std::cos(a.latitude_rad) * std::cos(b.latitude_rad) * std::sin(dlon / 2) * std::sin(dlon / 2);
-  return 2.0 * r * std::asin(std::sqrt(std::fmin(1.0, s)));
+  return r * guidance::central_angle(a.longitude_rad, a.latitude_rad, b.longitude_rad, b.latitude_rad);
 }
 
 Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, GeoPoint terminal,

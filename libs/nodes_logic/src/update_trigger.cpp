@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/models/constants.hpp"
 
 namespace gnc::nodes {
@@ -24,11 +25,6 @@ double at_energy(const std::vector<double>& energy, const std::vector<double>& y
   return y[lo] + w * (y[hi] - y[lo]);
 }
 
-double central_angle(double lon1, double lat1, double lon2, double lat2) {
-  const double a = std::sin(0.5 * (lat2 - lat1)), b = std::sin(0.5 * (lon2 - lon1));
-  return 2.0 * std::asin(std::sqrt(a * a + std::cos(lat1) * std::cos(lat2) * b * b));
-}
-
 }  // namespace
 
 void UpdateTrigger::track(const msg::ReferenceTrajectory& ref) {
@@ -45,7 +41,7 @@ void UpdateTrigger::observe(const msg::NavEstimate& nav) {
   const double e = nav.energy_jkg;
   const double lon = at_energy(ref_.energy_jkg, ref_.longitude_rad, e);
   const double lat = at_energy(ref_.energy_jkg, ref_.latitude_rad, e);
-  errors_.position_km = central_angle(lon, lat, nav.longitude_rad, nav.latitude_rad) * models::kMarsRadius * 1e-3;
+  errors_.position_km = guidance::central_angle(lon, lat, nav.longitude_rad, nav.latitude_rad) * models::kMarsRadius * 1e-3;
   const double d_ref = at_energy(ref_.energy_jkg, ref_.drag_mps2, e);
   const double err = nav.drag_mps2 - d_ref;
   if (have_previous_) {

@@ -24,6 +24,10 @@ double deadband_half_width(const DeadbandConfig& c, double v);
 // Initial great-circle bearing from (lon, lat) to (lon_t, lat_t), clockwise from north, (-pi, pi].
 double bearing_to(double lon, double lat, double lon_t, double lat_t);
 
+// Central angle between (lon, lat) and (lon_t, lat_t) on the sphere (haversine form) [rad]; the
+// great-circle distance is the radius times it.
+double central_angle(double lon, double lat, double lon_t, double lat_t);
+
 // Angle wrapped to (-pi, pi].
 double wrap_angle(double a);
 

@@ -25,9 +25,6 @@ namespace gnc::guidance_guest {
 // When p's start is p_ref's, T' = T up to rounding.
 void keep_reference_crossrange(const Eigen::VectorXd& p_ref, Eigen::VectorXd& p);
 
-// Central angle between two points on the sphere (haversine form) [rad].
-double central_angle(double lon_a, double lat_a, double lon_b, double lat_b);
-
 // The point at central angle d from (lon, lat) in the initial direction bearing (clockwise
 // from north): (lon, lat) of the destination [rad].
 void destination(double lon, double lat, double bearing, double d, double& lon_out, double& lat_out);
