@@ -21,5 +21,4 @@ guidance:
       factor_gain: 0.1   # fading memory of the EKF ratios kD/km, kL/km per update
   tracking:
     rate_hz: 10          # Section 6.5.1
-    parameters:
-      engage_drag_mps2: 1.0e9   # the plan is flown directly (u_ref), as the NPC of Section 3.2.2
+    drag_feedback: false # the plan is flown directly (u_ref), as the NPC of Section 3.2.2

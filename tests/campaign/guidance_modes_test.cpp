@@ -3,6 +3,8 @@
 // loop on the undispersed entry reaches the target about as well as the drag tracker does.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -65,7 +67,8 @@ TEST(CampaignModes, PredictorCorrectorFliesThePlanDirectly) {
   gnc::scenario::Scenario s = nominal;
   gc::make_modes({"predictor_corrector"}, nominal).at(0).configure(s);
   EXPECT_EQ(s.guidance.trajectory_update.mode, gnc::scenario::UpdateMode::PredictorCorrector);
-  EXPECT_GT(gnc::nodes::make_tracker_config(s).engage_drag_mps2, 1e6);
+  EXPECT_FALSE(s.guidance.tracking.drag_feedback);
+  EXPECT_EQ(gnc::nodes::make_tracker_config(s).engage_drag_mps2, std::numeric_limits<double>::infinity());
   EXPECT_LT(gnc::nodes::make_tracker_config(nominal).engage_drag_mps2, 10.0);
   const gnc::nodes::RunSummary r = gnc::launch::run_in_process(s).summary;
   ASSERT_EQ(r.result.status, gnc::msg::RunStatus::Completed);

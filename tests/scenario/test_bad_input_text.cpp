@@ -36,6 +36,12 @@ TEST(BadInputText, TrajectoryUpdateKeys) {
                "guidance.trajectory_update.asynchronous.enabld", "unknown key (did you mean 'enabled'?)");
 }
 
+TEST(BadInputText, DragFeedbackOffWithAnEngageDrag) {
+  expect_error("guidance:\n  tracking:\n    drag_feedback: false\n    parameters: {engage_drag_mps2: 2}\n", 3, 20,
+               "guidance.tracking.drag_feedback",
+               "false never engages the feedback; parameters.engage_drag_mps2 would be ignored, remove one of them");
+}
+
 TEST(BadInputText, AttitudeReversal) {
   expect_error("attitude:\n  reversal: liftup\n", 2, 13, "attitude.reversal",
                "must be one of lift_up, shortest; got 'liftup' (did you mean 'lift_up'?)");

@@ -11,8 +11,6 @@
 namespace gnc::campaign {
 
 namespace {
-constexpr double kNeverEngage_mps2 = 1.0e9;  // above any drag: the tracker flies u_ref(E)
-
 constexpr double kDeg = 57.295779513082320876798;
 }
 
@@ -81,7 +79,7 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
                          // commands its corrected control: the tracker's drag feedback never
                          // engages (measured: 11.1 km mean against 18.8 with the feedback, 100
                          // cases, docs/predictor_corrector.md).
-                         s.guidance.tracking.parameters["engage_drag_mps2"] = kNeverEngage_mps2;
+                         s.guidance.tracking.drag_feedback = false;
                        }});
     } else if (n == "open_loop") {
       if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));

@@ -1,6 +1,7 @@
 #include "gnc/nodes/tracker_config_factory.hpp"
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -56,6 +57,7 @@ guidance::DragTrackerConfig make_tracker_config(const scenario::Scenario& s) {
     if (it == setters().end()) throw std::invalid_argument("guidance.tracking.parameters." + name + ": unknown drag-tracker parameter");
     it->second(c, value);
   }
+  if (!s.guidance.tracking.drag_feedback) c.engage_drag_mps2 = std::numeric_limits<double>::infinity();  // never
   const char* bad = guidance::check_config(c);
   if (bad && *bad) throw std::invalid_argument(std::string("guidance.tracking: invalid drag-tracker configuration (") + bad + ")");
   return c;

@@ -48,7 +48,7 @@ bool same(const OpenLoop& a, const OpenLoop& b) {
       return false;
   return true;
 }
-auto tie(const Tracking& t) { return std::tie(t.rate_hz, t.parameters); }
+auto tie(const Tracking& t) { return std::tie(t.rate_hz, t.drag_feedback, t.parameters); }
 bool same(const Guidance& a, const Guidance& b) {
   return a.target == b.target && a.leon2.on_guest_loss == b.leon2.on_guest_loss && tie(a.trajectory_update) == tie(b.trajectory_update) &&
          same(a.open_loop, b.open_loop) && tie(a.tracking) == tie(b.tracking);

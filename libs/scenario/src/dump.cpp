@@ -96,6 +96,7 @@ void guidance(Writer& w, const Guidance& g) {
   w.close();
   w.open("tracking");
   w.kv("rate_hz", g.tracking.rate_hz);
+  w.kv("drag_feedback", g.tracking.drag_feedback ? "true" : "false");
   if (g.tracking.parameters.empty()) {
     w.kv("parameters", "{}");
   } else {

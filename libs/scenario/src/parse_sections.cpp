@@ -219,6 +219,7 @@ void read_open_loop(Section s, OpenLoop& o) {
 
 void read_tracking(Section s, Tracking& t) {
   s.number("rate_hz", t.rate_hz, greater_than(0.0));
+  s.boolean("drag_feedback", t.drag_feedback);
   // The allowed names come from the drag tracker (docs/drag_tracking.md) through LoadOptions.
   const std::vector<std::string>& names = s.context().tracking_names();
   Section p = names.empty() ? s.free_section("parameters") : s.section("parameters", names);
@@ -228,6 +229,8 @@ void read_tracking(Section s, Tracking& t) {
     p.number(k, v, any_value());
     t.parameters[k] = v;
   }
+  if (!t.drag_feedback && t.parameters.count("engage_drag_mps2"))
+    s.fail("drag_feedback", "false never engages the feedback; parameters.engage_drag_mps2 would be ignored, remove one of them");
 }
 
 void read_guidance(Section s, Guidance& g) {
@@ -253,7 +256,7 @@ void read_guidance(Section s, Guidance& g) {
   p.number("tolerance_km", t.predictor_corrector.tolerance_km, greater_than(0.0));
   p.number("factor_gain", t.predictor_corrector.factor_gain, above_up_to(0.0, 1.0));
   read_open_loop(s.section("open_loop", {"bank_deg"}), g.open_loop);
-  read_tracking(s.section("tracking", {"rate_hz", "parameters"}), g.tracking);
+  read_tracking(s.section("tracking", {"rate_hz", "drag_feedback", "parameters"}), g.tracking);
 }
 
 void read_simulation(Section s, Simulation& m) {

@@ -9,7 +9,7 @@
 //   the bank profile re-planned every period on the on-board model with the EKF factors and
 //   flown directly: the plan's vertical L/D u_ref(E) with the tracker's reversal logic, its
 //   drag feedback never engaged (trajectory_update.mode predictor_corrector, its
-//   predictor_corrector keys from the base scenario, tracking.parameters.engage_drag_mps2 1e9);
+//   predictor_corrector keys from the base scenario, tracking.drag_feedback false);
 // - fixed_design (opt-in, not in the default --modes): drag tracking of the classical reference
 //   designed on the truth model (rotation and J2, docs/reference_design.md) without updates, the
 //   guidance of scenarios/mpl_nominal.yaml (trajectory_update.mode fixed, fixed_reference design).

@@ -191,6 +191,9 @@ struct OpenLoop {
 
 struct Tracking {
   double rate_hz = 10.0;
+  // false: the drag feedback never engages and the tracker flies the reference's vertical L/D
+  // u_ref(E) with its bank law and reversal logic (the plan flown directly, predictor_corrector).
+  bool drag_feedback = true;
   std::map<std::string, double> parameters;  // drag-tracker parameters (docs/drag_tracking.md)
 };
 
