@@ -79,10 +79,10 @@ TEST(TwoDof, PerturbedEntryBeatsTheFixedReference) {
   EXPECT_EQ(fixed.summary.references, 1u);
   EXPECT_GE(updated.summary.references_flown, 3u);
   EXPECT_LT(updated.summary.miss.horizontal_km, fixed.summary.miss.horizontal_km);
-  // Chute dynamic pressure: 546 Pa in session 3, 564 Pa since the capped tracker together with
-  // the folded mass factor (session 4). The 550 Pa limit is an open item of issue 5, counted per
-  // campaign (chute_q_over_limit, docs/montecarlo.md); here the run must stay near it.
-  EXPECT_LE(updated.summary.result.dynamic_pressure_pa, 575.0);
+  // Chute dynamic pressure: 546 Pa in session 3, 564 Pa with the capped tracker and the folded
+  // mass factor (session 4), 529 Pa since the lateral target and the v_f bound activation are on
+  // (session 5; miss 1.46 km, the fixed reference 39.9 km).
+  EXPECT_LE(updated.summary.result.dynamic_pressure_pa, 550.0);
 }
 
 TEST(TwoDof, DistributedEqualsInProcess) {

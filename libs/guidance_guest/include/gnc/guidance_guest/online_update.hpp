@@ -29,13 +29,14 @@ namespace gnc::guidance_guest {
 constexpr const char* kVerdictTauTag = " (tau ";
 std::string verdict_text(const std::string& outcome, double tau);
 
-// Session 4 changes, measured (docs/two_dof.md) but off by default: on 100 Monte Carlo cases
-// both on lower the two_dof mean miss 49.9 -> 47.4 km (with the folded mass factor), but in
-// the TwoDof.PerturbedEntryBeatsTheFixedReference case the lateral target gives 9.4 km (tracker:
-// one reversal) and the activation a chute q of 551.5 Pa (> 550); the lead decides.
+// Session 4 changes, on since session 5 (docs/two_dof.md): with the capped tracker and reversals
+// through lift-up, on Monte Carlo cases 100-299 both on lower the two_dof mean miss 26.1 ->
+// 22.8 km (p95 73.3 -> 71.4, chute q > 550 Pa in 142 -> 121 runs, 2.19 -> 3.77 updates accepted
+// per run); either alone does less (cases 0-99: lateral target 28.2, activation 30.6, both
+// 27.3 km, neither 31.8).
 struct OnlineUpdateOptions {
-  bool keep_reference_crossrange = false;  // online_update_target.hpp: Theta corrects range only
-  bool activate_bounds = false;            // RealtimeOptions::activate_bounds (v_f <= 450 active)
+  bool keep_reference_crossrange = true;  // online_update_target.hpp: Theta corrects range only
+  bool activate_bounds = true;             // RealtimeOptions::activate_bounds (v_f <= 450 active)
 };
 
 class OnlineUpdate {
