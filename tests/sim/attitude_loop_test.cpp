@@ -85,3 +85,24 @@ TEST(AttitudeLoop, ReversalPathThroughLiftUpOrShortest) {
   EXPECT_NEAR(c.min_abs_deg, d.min_abs_deg, 1e-12);
   EXPECT_NEAR(c.end_deg, d.end_deg, 1e-12);
 }
+
+// A command of 180 deg (full lift-down, as an open-loop schedule may ask) reached from 150 deg
+// through lift-up settles there: across the wrap the error is the short one near the command, so
+// an overshoot past 180 deg does not start a full roll back through 0.
+TEST(AttitudeLoop, LiftUpPathHoldsACommandAtOneEighty) {
+  AttitudeLoopConfig c;
+  const double k = M_PI / 180.0, dt = 1e-3;
+  double s = 150.0 * k, sd = 0.2, ie = 0;  // rolling towards 180 deg at 11 deg/s: it overshoots
+  double min_abs = 1e9, max_abs = 0.0;
+  for (int i = 0; i < 60000; ++i) {
+    const AttitudeRates r = attitude_rates(c, M_PI, s, sd, ie);
+    s += dt * r.bank_rate;
+    sd += dt * r.bank_accel;
+    ie += dt * r.error;
+    min_abs = std::min(min_abs, std::fabs(std::remainder(s, 2 * M_PI)));
+    max_abs = std::max(max_abs, std::fabs(s));
+  }
+  EXPECT_GT(max_abs, M_PI);              // it did pass 180 deg
+  EXPECT_GT(min_abs, 140.0 * k);         // and never rolled back towards lift-up
+  EXPECT_NEAR(std::fabs(std::remainder(s, 2 * M_PI)), M_PI, 1e-6);
+}

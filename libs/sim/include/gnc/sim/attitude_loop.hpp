@@ -10,8 +10,9 @@
 // with natural frequency sqrt(kd kp) and damping kd / (2 sqrt(kd kp)) for ki = 0.
 // The error: through lift-up (default), e = sigma_cmd - wrap(sigma), both in (-pi, pi], so the bank
 // moves between them without passing |sigma| = pi: a reversal from +100 to -100 deg rolls through
-// 0 (lift-up), not through 180 deg (lift-down, a dive at peak dynamic pressure). Commands stay within
-// the tracker's +-170 deg, so the jump of wrap at pi is never reached. Shortest: e =
+// 0 (lift-up), not through 180 deg (lift-down, a dive at peak dynamic pressure). Within 10 deg of
+// the command the error is the short one, so that a command at or near +-180 deg (an open-loop
+// schedule may ask for it) is held across the wrap instead of starting a full roll. Shortest: e =
 // wrap(sigma_cmd - sigma), the smaller roll, through 180 deg when |sigma| > 90 deg.
 #pragma once
 
