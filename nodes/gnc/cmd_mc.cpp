@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "gnc/campaign/campaign_cli.hpp"
+#include "gnc/campaign/guidance_modes.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -21,7 +22,9 @@ gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
   c->add_option("--jobs", o->jobs, "Parallel runs (default: hardware concurrency)");
   c->add_option("--out", o->out_dir, "Output folder (default out/mc)");
   CLI::Option* case_opt = c->add_option("--case", *case_k, "Run case K alone (same seed and row as in the campaign)");
-  c->add_option("--modes", o->modes, "Guidance modes, comma separated: two_dof, fixed_reference, open_loop, predictor_corrector, fixed_design (default two_dof,fixed_reference,open_loop,predictor_corrector)");
+  std::string known;  // the help lists the campaign's own names and default, so it cannot drift
+  for (const std::string& n : gnc::campaign::known_mode_names()) known += (known.empty() ? "" : ", ") + n;
+  c->add_option("--modes", o->modes, "Guidance modes, comma separated: " + known + " (default " + o->modes + ")");
   c->add_option("--transport", o->transport, "in-process (default) or dds (the distributed nodes)");
   c->add_option("--shard", o->shard, "Run only cases k with k % N == I");
   CLI::Option* seed_opt = c->add_option("--seed", *seed, "Campaign seed (default: the scenario's seed)");

@@ -96,7 +96,7 @@ void guidance(Writer& w, const Guidance& g) {
   w.close();
   w.open("tracking");
   w.kv("rate_hz", g.tracking.rate_hz);
-  w.kv("drag_feedback", g.tracking.drag_feedback ? "true" : "false");
+  w.kv("drag_feedback", boolean(g.tracking.drag_feedback));
   if (g.tracking.parameters.empty()) {
     w.kv("parameters", "{}");
   } else {
