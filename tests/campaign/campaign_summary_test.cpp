@@ -62,7 +62,7 @@ TEST(CampaignSummary, StatisticsCountsAndRatios) {
 TEST(CampaignSummary, CsvRowRoundTripAndBadInput) {
   gc::CaseRow r = row(7, "open_loop", 1.0 / 3.0, 512.25, 9.0);
   r.message = "say \"hi\", twice";
-  r.dispersion.wind_east_mps = -0.1;
+  r.dispersion.wind_sine.phase_deg = -0.1;
   r.ticks = 2334;
   r.reversals = -1;
   r.updates_accepted = 5;
@@ -72,7 +72,7 @@ TEST(CampaignSummary, CsvRowRoundTripAndBadInput) {
   const std::vector<gc::CaseRow> back = gc::parse_cases_csv(text, "x.csv");
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].miss.horizontal_km, 1.0 / 3.0);
-  EXPECT_EQ(back[0].dispersion.wind_east_mps, -0.1);
+  EXPECT_EQ(back[0].dispersion.wind_sine.phase_deg, -0.1);
   EXPECT_EQ(back[0].message, r.message);
   EXPECT_EQ(back[0].reversals, -1);
   EXPECT_EQ(back[0].updates_accepted, 5u);

@@ -35,8 +35,16 @@ TEST(CampaignDispersion, InsideTable64Bounds) {
       ASSERT_GE(m->wavelength_mach, 2.0);
       ASSERT_LE(m->wavelength_mach, 20.0);
     }
-    const double wind = std::hypot(d.wind_north_mps, d.wind_east_mps);
-    ASSERT_LE(wind, 200.0 + 1e-9);
+    const gnc::scenario::WindSine& w = d.wind_sine;
+    const double wind = w.amplitude_entry_mps;
+    ASSERT_GE(wind, 0.0);
+    ASSERT_LE(wind, 200.0);
+    ASSERT_GE(w.amplitude_chute_mps, 0.0);
+    ASSERT_LE(w.amplitude_chute_mps, 40.0);
+    ASSERT_GE(w.wavelength_m, 10000.0);
+    ASSERT_LE(w.wavelength_m, 40000.0);
+    ASSERT_GE(w.direction_deg, 0.0);
+    ASSERT_LT(w.direction_deg, 360.0);
     max_alt = std::max(max_alt, std::fabs(p.altitude_m));
     max_wind = std::max(max_wind, wind);
     min_blend = std::min(min_blend, d.atmosphere_blend);
@@ -54,7 +62,7 @@ TEST(CampaignDispersion, ReproducibleFromTheSeed) {
   const gc::Dispersion b = gc::draw_dispersion(123456789);
   const gc::Dispersion c = gc::draw_dispersion(123456790);
   EXPECT_EQ(a.perturbations.altitude_m, b.perturbations.altitude_m);
-  EXPECT_EQ(a.wind_east_mps, b.wind_east_mps);
+  EXPECT_EQ(a.wind_sine.direction_deg, b.wind_sine.direction_deg);
   EXPECT_EQ(a.cl_sine.phase_deg, b.cl_sine.phase_deg);
   EXPECT_NE(a.perturbations.altitude_m, c.perturbations.altitude_m);
   // The first draw is the first uniform of the dispersion stream, scaled to +-3000 m.
@@ -77,8 +85,9 @@ TEST(CampaignDispersion, AppliedToTheScenario) {
   EXPECT_EQ(s.atmosphere.blend, d.atmosphere_blend);
   EXPECT_EQ(s.atmosphere.density_sine.wavelength_m, d.density_sine.wavelength_m);
   EXPECT_EQ(s.aerodynamics.cd_sine.amplitude, d.cd_sine.amplitude);
-  EXPECT_EQ(s.wind.model, gnc::scenario::WindModel::Constant);
-  EXPECT_EQ(s.wind.north_mps, d.wind_north_mps);
+  EXPECT_EQ(s.wind.model, gnc::scenario::WindModel::Sine);
+  EXPECT_EQ(s.wind.sine.amplitude_entry_mps, d.wind_sine.amplitude_entry_mps);
+  EXPECT_EQ(s.wind.sine.direction_deg, d.wind_sine.direction_deg);
   EXPECT_EQ(s.navigation.altitude_noise_m, 10.0);  // the base's noise settings are kept
 }
 

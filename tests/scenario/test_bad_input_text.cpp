@@ -138,6 +138,12 @@ TEST(BadInputText, WindKeysMustMatchTheModel) {
                "is used with wind.model: constant only (model is none)");
   expect_error("wind:\n  model: table\n", 2, 10, "wind.model",
                "table needs wind.table: a CSV file (altitude_m, north_mps, east_mps)");
+  expect_error("wind:\n  model: constant\n  sine:\n    phase_deg: 3\n", 4, 5, "wind.sine",
+               "is used with wind.model: sine only (model is constant)");
+  expect_error("wind:\n  model: sine\n  sine:\n    amplitude_entry_mps: -1\n", 4, 26,
+               "wind.sine.amplitude_entry_mps", "must be >= 0, got -1");
+  expect_error("wind:\n  model: sine\n  sine: {wavelength_m: 0}\n", 3, 24, "wind.sine.wavelength_m",
+               "must be > 0, got 0");
 }
 
 TEST(BadInputText, LatencyBelowOneStepNamesTheGivenKey) {

@@ -38,6 +38,8 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.atmosphere.density_sine.phase_deg, 0.0);
   EXPECT_EQ(s.wind.model, WindModel::None);
   EXPECT_EQ(s.wind.table, "");
+  EXPECT_EQ(s.wind.sine.amplitude_entry_mps, 0.0);
+  EXPECT_EQ(s.wind.sine.wavelength_m, 20000.0);
   EXPECT_EQ(s.aerodynamics.table, "builtin");
   EXPECT_EQ(s.aerodynamics.cd_scale, 1.0);
   EXPECT_EQ(s.aerodynamics.cl_scale, 1.0);

@@ -60,6 +60,16 @@ TEST(Dump, VariantAndConstantWindRoundTrip) {
   EXPECT_EQ(round_trip(s), s) << dump_scenario(s);
 }
 
+TEST(Dump, SineWindRoundTrip) {
+  Scenario s = parse_text(
+      "wind: {model: sine, sine: {amplitude_entry_mps: 187.5, amplitude_chute_mps: 0.1, wavelength_m: 12345.6,"
+      " phase_deg: -30, direction_deg: 271}}\n");
+  const Scenario back = round_trip(s);
+  EXPECT_EQ(back, s) << dump_scenario(s);
+  EXPECT_EQ(back.wind.sine.amplitude_chute_mps, 0.1);
+  EXPECT_EQ(back.wind.sine.direction_deg, 271.0);
+}
+
 TEST(Dump, ShortestNumbersReadBackExactly) {
   Scenario s = parse_text("entry: {velocity_mps: 5440.800000000001}\nvehicle: {mass_kg: 0.1}\n");
   EXPECT_NE(s.entry.velocity_mps, 5440.8);

@@ -1,14 +1,8 @@
 #include "gnc/campaign/dispersion.hpp"
 
-#include <cmath>
-
 #include "gnc/random/random_source.hpp"
 
 namespace gnc::campaign {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 Dispersion draw_dispersion(uint64_t case_seed, const DispersionBounds& b) {
   random::RandomSource r(random::derive_seed(case_seed, kDispersionStream));
@@ -32,10 +26,12 @@ Dispersion draw_dispersion(uint64_t case_seed, const DispersionBounds& b) {
     m->wavelength_mach = r.uniform(b.aero_wavelength_min_mach, b.aero_wavelength_max_mach);
     m->phase_deg = r.uniform(0.0, 360.0);
   }
-  const double speed = r.uniform(0.0, b.wind_speed_mps);
-  const double direction = r.uniform(0.0, 2.0 * kPi);  // towards which the air moves, from north
-  d.wind_north_mps = speed * std::cos(direction);
-  d.wind_east_mps = speed * std::sin(direction);
+  scenario::WindSine& w = d.wind_sine;
+  w.amplitude_entry_mps = r.uniform(0.0, b.wind_amplitude_entry_mps);
+  w.amplitude_chute_mps = r.uniform(0.0, b.wind_amplitude_chute_mps);
+  w.wavelength_m = r.uniform(b.wind_wavelength_min_m, b.wind_wavelength_max_m);
+  w.phase_deg = r.uniform(0.0, 360.0);
+  w.direction_deg = r.uniform(0.0, 360.0);  // towards which the air moves, from north
   return d;
 }
 
@@ -48,10 +44,9 @@ scenario::Scenario apply_dispersion(const scenario::Scenario& base, const Disper
   s.atmosphere.density_sine = d.density_sine;
   s.aerodynamics.cd_sine = d.cd_sine;
   s.aerodynamics.cl_sine = d.cl_sine;
-  s.wind.model = scenario::WindModel::Constant;
-  s.wind.table.clear();
-  s.wind.north_mps = d.wind_north_mps;
-  s.wind.east_mps = d.wind_east_mps;
+  s.wind = scenario::Wind{};
+  s.wind.model = scenario::WindModel::Sine;
+  s.wind.sine = d.wind_sine;
   return s;
 }
 

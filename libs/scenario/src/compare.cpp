@@ -15,7 +15,10 @@ auto tie(const Planet& p) { return std::tie(p.rotation, p.j2); }
 auto tie(const Vehicle& v) { return std::tie(v.mass_kg, v.reference_area_m2, v.nose_radius_m); }
 auto tie(const DensitySine& d) { return std::tie(d.amplitude_entry, d.amplitude_chute, d.wavelength_m, d.phase_deg); }
 auto tie(const Atmosphere& a) { return std::tuple_cat(std::tie(a.table, a.variant, a.blend), tie(a.density_sine)); }
-auto tie(const Wind& w) { return std::tie(w.model, w.north_mps, w.east_mps, w.table); }
+auto tie(const WindSine& w) {
+  return std::tie(w.amplitude_entry_mps, w.amplitude_chute_mps, w.wavelength_m, w.phase_deg, w.direction_deg);
+}
+auto tie(const Wind& w) { return std::tuple_cat(std::tie(w.model, w.north_mps, w.east_mps, w.table), tie(w.sine)); }
 auto tie(const MachSine& m) { return std::tie(m.amplitude, m.wavelength_mach, m.phase_deg); }
 auto tie(const Aerodynamics& a) {
   return std::tuple_cat(std::tie(a.table, a.cd_scale, a.cl_scale), tie(a.cd_sine), tie(a.cl_sine));

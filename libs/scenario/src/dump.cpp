@@ -164,6 +164,15 @@ std::string dump_scenario(const Scenario& s) {
     w.kv("east_mps", s.wind.east_mps);
   }
   if (s.wind.model == WindModel::Table) w.kv("table", quoted(s.wind.table));
+  if (s.wind.model == WindModel::Sine) {
+    w.open("sine");
+    w.kv("amplitude_entry_mps", s.wind.sine.amplitude_entry_mps);
+    w.kv("amplitude_chute_mps", s.wind.sine.amplitude_chute_mps);
+    w.kv("wavelength_m", s.wind.sine.wavelength_m);
+    w.kv("phase_deg", s.wind.sine.phase_deg);
+    w.kv("direction_deg", s.wind.sine.direction_deg);
+    w.close();
+  }
   w.close();
   w.open("aerodynamics");
   w.kv("table", quoted(s.aerodynamics.table));

@@ -140,6 +140,15 @@ void read_wind(Section s, Wind& w) {
   if (w.model != WindModel::Table && !w.table.empty())
     s.fail("table", std::string("is used with wind.model: table only (model is ") + to_string(w.model) + ")");
   if (w.table == "builtin") s.fail("table", "must be a CSV file path (there is no builtin wind table)");
+  if (w.model != WindModel::Sine && s.value("sine"))
+    s.fail("sine", std::string("is used with wind.model: sine only (model is ") + to_string(w.model) + ")");
+  Section n = s.section("sine", {"amplitude_entry_mps", "amplitude_chute_mps", "wavelength_m", "phase_deg",
+                                 "direction_deg"});
+  n.number("amplitude_entry_mps", w.sine.amplitude_entry_mps, at_least(0.0));
+  n.number("amplitude_chute_mps", w.sine.amplitude_chute_mps, at_least(0.0));
+  n.number("wavelength_m", w.sine.wavelength_m, greater_than(0.0));
+  n.number("phase_deg", w.sine.phase_deg, any_value());
+  n.number("direction_deg", w.sine.direction_deg, any_value());
 }
 
 void read_mach_sine(Section s, MachSine& m) {
@@ -314,7 +323,7 @@ Scenario read_sections(Context& ctx, const YAML::Node& root, const std::string& 
   vehicle.number("reference_area_m2", s.vehicle.reference_area_m2, greater_than(0.0));
   vehicle.number("nose_radius_m", s.vehicle.nose_radius_m, greater_than(0.0));
   read_atmosphere(top.section("atmosphere", {"table", "variant", "blend", "density_sine"}), s.atmosphere);
-  read_wind(top.section("wind", {"model", "north_mps", "east_mps", "table"}), s.wind);
+  read_wind(top.section("wind", {"model", "north_mps", "east_mps", "table", "sine"}), s.wind);
   read_aerodynamics(top.section("aerodynamics", {"table", "cd_scale", "cl_scale", "cd_sine", "cl_sine"}),
                     s.aerodynamics);
   read_perturbations(top.section("perturbations", {"altitude_m", "longitude_deg", "latitude_deg", "velocity_mps",

@@ -75,6 +75,17 @@ WindProfile make_wind(const scenario::Scenario& s) {
     case scenario::WindModel::None: return WindProfile();
     case scenario::WindModel::Constant: return WindProfile::constant(s.wind.north_mps, s.wind.east_mps);
     case scenario::WindModel::Table: return WindProfile::load_csv(s.wind.table);
+    case scenario::WindModel::Sine: {
+      WindSineProfile p;
+      p.amplitude_entry_mps = s.wind.sine.amplitude_entry_mps;
+      p.amplitude_chute_mps = s.wind.sine.amplitude_chute_mps;
+      p.altitude_entry_m = s.entry.altitude_m;
+      p.altitude_chute_m = s.target.altitude_m;
+      p.wavelength_m = s.wind.sine.wavelength_m;
+      p.phase_rad = s.wind.sine.phase_deg * kDeg;
+      p.direction_rad = s.wind.sine.direction_deg * kDeg;
+      return WindProfile::sine(p);
+    }
   }
   return WindProfile();
 }

@@ -1,5 +1,9 @@
 #include "gnc/sim/wind_profile.hpp"
 
+#include "gnc/models/altitude_taper.hpp"
+#include "gnc/models/constants.hpp"
+
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -17,7 +21,26 @@ WindProfile WindProfile::constant(double north_mps, double east_mps) {
   return WindProfile({{0.0, north_mps, east_mps}});
 }
 
+WindProfile WindProfile::sine(const WindSineProfile& p) {
+  if (!(p.wavelength_m > 0.0)) throw std::invalid_argument("wind sine: wavelength must be > 0");
+  WindProfile w;
+  w.sine_ = true;
+  w.sine_profile_ = p;
+  return w;
+}
+
 models::Vector3<double> WindProfile::at(double h) const {
+  if (!sine_) return table_at(h);
+  const WindSineProfile& p = sine_profile_;
+  const double a = models::altitude_taper(h, p.altitude_chute_m, p.amplitude_chute_mps, p.altitude_entry_m,
+                                          p.amplitude_entry_mps);
+  const double speed = a * std::sin(2.0 * models::kPi * h / p.wavelength_m + p.phase_rad);
+  models::Vector3<double> w;
+  w << speed * std::cos(p.direction_rad), speed * std::sin(p.direction_rad), 0.0;
+  return w;
+}
+
+models::Vector3<double> WindProfile::table_at(double h) const {
   models::Vector3<double> w = models::Vector3<double>::Zero();
   if (table_.empty()) return w;
   if (h <= table_.front().altitude_m) {

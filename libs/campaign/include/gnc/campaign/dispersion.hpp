@@ -4,8 +4,9 @@
 // +-0.1632 deg, velocity +-200 m/s, flight-path and heading angles +-1 deg, mass +-20 kg;
 // atmosphere blend [-1, 1] (cold-clear .. warm-dusty), density sine amplitude [0, 0.5] at entry
 // and [0, 0.1] at parachute altitude, wavelength [10, 40] km, phase [0, 360) deg; CD and CL
-// sines amplitude [0, 0.1], wavelength [2, 20] Mach, phase [0, 360) deg; constant wind of speed
-// [0, 200] m/s from a direction [0, 360) deg.
+// sines amplitude [0, 0.1], wavelength [2, 20] Mach, phase [0, 360) deg; a sinusoidal wind in
+// altitude (Figure 6.15) of amplitude [0, 200] m/s at entry and [0, 40] m/s at parachute altitude
+// (the density's 5:1 taper), wavelength [10, 40] km, phase and direction [0, 360) deg.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,10 @@ struct DispersionBounds {
   double aero_amplitude = 0.1;
   double aero_wavelength_min_mach = 2.0;
   double aero_wavelength_max_mach = 20.0;
-  double wind_speed_mps = 200.0;
+  double wind_amplitude_entry_mps = 200.0;
+  double wind_amplitude_chute_mps = 40.0;
+  double wind_wavelength_min_m = 10000.0;
+  double wind_wavelength_max_m = 40000.0;
 };
 
 struct Dispersion {
@@ -38,8 +42,7 @@ struct Dispersion {
   scenario::DensitySine density_sine;
   scenario::MachSine cd_sine;
   scenario::MachSine cl_sine;
-  double wind_north_mps = 0.0;
-  double wind_east_mps = 0.0;
+  scenario::WindSine wind_sine;
 };
 
 // Draws every dispersion from gnc::random::RandomSource(derive_seed(case_seed, kDispersionStream))

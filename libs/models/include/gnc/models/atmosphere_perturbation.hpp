@@ -11,6 +11,7 @@
 #include <cmath>
 #include <string>
 
+#include "gnc/models/altitude_taper.hpp"
 #include "gnc/models/atmosphere.hpp"
 #include "gnc/models/constants.hpp"
 
@@ -67,11 +68,7 @@ class PerturbedAtmosphere {
 };
 
 inline double PerturbedAtmosphere::amplitude(double h) const {
-  const double h0 = p_.altitude_chute, h1 = p_.altitude_entry;
-  if (h1 == h0) return p_.amplitude_entry;
-  double t = (h - h0) / (h1 - h0);
-  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-  return p_.amplitude_chute + t * (p_.amplitude_entry - p_.amplitude_chute);
+  return altitude_taper(h, p_.altitude_chute, p_.amplitude_chute, p_.altitude_entry, p_.amplitude_entry);
 }
 
 template <class S>

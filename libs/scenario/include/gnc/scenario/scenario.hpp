@@ -66,13 +66,26 @@ struct Atmosphere {
   DensitySine density_sine;
 };
 
-enum class WindModel { None, Constant, Table };
+enum class WindModel { None, Constant, Table, Sine };
+
+// Sinusoidal wind along one horizontal direction (thesis Section 6.5.1, Figure 6.15, Table 6.4):
+// w(h) = a(h) sin(2 pi h / wavelength + phase) (cos direction, sin direction) in (north, east),
+// a(h) linear in altitude from amplitude_entry_mps (at entry.altitude_m) to amplitude_chute_mps
+// (at target.altitude_m), held outside; direction is where the air moves to, from north.
+struct WindSine {
+  double amplitude_entry_mps = 0.0;
+  double amplitude_chute_mps = 0.0;
+  double wavelength_m = 20000.0;
+  double phase_deg = 0.0;
+  double direction_deg = 0.0;
+};
 
 struct Wind {
   WindModel model = WindModel::None;
   double north_mps = 0.0;  // constant model only
   double east_mps = 0.0;   // constant model only
   std::string table;       // table model only: absolute CSV path (altitude_m, north_mps, east_mps)
+  WindSine sine;           // sine model only
 };
 
 // Coefficient factor 1 + amplitude sin(2 pi M / wavelength_mach + phase).
