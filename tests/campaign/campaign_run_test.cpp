@@ -99,6 +99,7 @@ TEST_F(Campaign, FourCasesBothModesComplete) {
       for (const char* k : {"mean", "std", "p50", "p95", "p99", "p997", "max"}) EXPECT_TRUE(mj.at(q).contains(k));
     EXPECT_TRUE(mj.contains("constraint_violations"));
     EXPECT_TRUE(mj.contains("chute_q_over_limit"));
+    EXPECT_TRUE(mj.contains("chute_q_target_over_limit"));
   }
   EXPECT_TRUE(s.at("ratios").contains("fixed_reference/two_dof"));
   EXPECT_TRUE(s.at("ratios").contains("open_loop/two_dof"));

@@ -12,7 +12,8 @@
 namespace gc = gnc::campaign;
 
 namespace {
-gc::CaseRow row(uint64_t k, const std::string& mode, double horizontal, double q_pa, double peak_q_kpa, bool ok = true) {
+gc::CaseRow row(uint64_t k, const std::string& mode, double horizontal, double q_pa, double peak_q_kpa, bool ok = true,
+               double target_q_pa = 500.0) {
   gc::CaseRow r;
   r.index = k;
   r.mode = mode;
@@ -21,6 +22,7 @@ gc::CaseRow row(uint64_t k, const std::string& mode, double horizontal, double q
   r.miss.horizontal_km = horizontal;
   r.miss.downrange_km = -horizontal;
   r.chute_q_pa = q_pa;
+  r.chute_q_target_pa = target_q_pa;
   r.peaks.dynamic_pressure_kpa = peak_q_kpa;
   r.message = ok ? "target energy reached" : "integration failed";
   return r;
@@ -30,7 +32,7 @@ gc::CaseRow row(uint64_t k, const std::string& mode, double horizontal, double q
 TEST(CampaignSummary, StatisticsCountsAndRatios) {
   const std::vector<gc::CaseRow> rows = {
       row(0, "a", 1.0, 500.0, 10.0), row(0, "b", 2.0, 560.0, 10.0),
-      row(1, "a", 3.0, 551.0, 17.5), row(1, "b", 6.0, 400.0, 10.0),
+      row(1, "a", 3.0, 551.0, 17.5), row(1, "b", 6.0, 400.0, 10.0, true, 600.0),
       row(2, "a", 99.0, 900.0, 30.0, false), row(2, "b", 4.0, 550.0, 16.9)};
   const nlohmann::json j = nlohmann::json::parse(gc::campaign_summary_json(rows, {"a", "b"}, 12.5));
   EXPECT_EQ(j.at("cases"), 3);
@@ -44,10 +46,12 @@ TEST(CampaignSummary, StatisticsCountsAndRatios) {
   EXPECT_DOUBLE_EQ(a.at("downrange_km").at("max").get<double>(), 3.0);  // of |x|
   EXPECT_EQ(a.at("constraint_violations"), 1);  // 17.5 kPa > 17
   EXPECT_EQ(a.at("chute_q_over_limit"), 1);     // 551 Pa
+  EXPECT_EQ(a.at("chute_q_target_over_limit"), 0);
   const auto& b = j.at("modes").at("b");
   EXPECT_EQ(b.at("completed"), 3);
   EXPECT_EQ(b.at("constraint_violations"), 0);
   EXPECT_EQ(b.at("chute_q_over_limit"), 1);  // 560 Pa; 550 exactly is not over
+  EXPECT_EQ(b.at("chute_q_target_over_limit"), 1);  // case 1's target state, 600 Pa
   // b: horizontal 2 4 6, p50 4; a: 1 3, p50 2 -> ratio 2; max 6 / 3 = 2.
   const auto& r = j.at("ratios").at("b/a").at("horizontal_km");
   EXPECT_DOUBLE_EQ(r.at("p50").get<double>(), 2.0);

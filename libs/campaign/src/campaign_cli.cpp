@@ -113,7 +113,7 @@ void print_table(std::ostream& out, const std::string& summary_json, const std::
     }
     out << "  " << m << ": " << mj.at("completed") << " completed, " << mj.at("failed") << " failed, "
         << mj.at("constraint_violations") << " constraint violations, " << mj.at("chute_q_over_limit")
-        << " chute q > 550 Pa\n";
+        << " chute q > 550 Pa (" << mj.at("chute_q_target_over_limit") << " at the target state itself)\n";
   }
 }
 

@@ -68,7 +68,7 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   for (const std::string& m : modes) {
     std::vector<std::vector<double>> x(5);
-    int n_failed = 0, violations = 0, chute = 0;
+    int n_failed = 0, violations = 0, chute = 0, chute_target = 0;
     for (const CaseRow& r : rows) {
       if (r.mode != m) continue;
       if (!r.completed) {
@@ -79,6 +79,7 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
       for (int q = 0; q < 5; ++q) x[q].push_back(quantity(r, q));
       violations += r.constraint_violated();
       chute += r.chute_q_over_limit();
+      chute_target += r.chute_q_target_over_limit();
     }
     nlohmann::ordered_json mj;
     mj["completed"] = x[0].size();
@@ -91,6 +92,7 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
     mj["ellipse_km"] = ellipse_json(x[1], x[2]);
     mj["constraint_violations"] = violations;
     mj["chute_q_over_limit"] = chute;
+    mj["chute_q_target_over_limit"] = chute_target;
     j["modes"][m] = mj;
     all.push_back(st);
   }

@@ -18,7 +18,7 @@ const char* const kNumberColumns[] = {
     "wind_amplitude_chute_mps", "wind_wavelength_m", "wind_phase_deg", "wind_direction_deg",
     "horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_error_mps", "terminal_course_deg",
     "time_s",
-    "chute_q_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g", "ticks",
+    "chute_q_pa", "chute_q_target_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g", "ticks",
     "reversals", "references", "references_flown", "updates_accepted", "updates_rejected", "tau_last_accepted"};
 constexpr size_t kNumbers = sizeof(kNumberColumns) / sizeof(kNumberColumns[0]);
 
@@ -49,7 +49,8 @@ std::vector<double*> number_fields(CaseRow& r, Counts& n) {
           &d.wind_sine.amplitude_chute_mps, &d.wind_sine.wavelength_m, &d.wind_sine.phase_deg,
           &d.wind_sine.direction_deg,
           &r.miss.horizontal_km, &r.miss.downrange_km, &r.miss.crossrange_km, &r.miss.altitude_km,
-          &r.velocity_error_mps, &r.terminal_course_deg, &r.time_s, &r.chute_q_pa, &r.peaks.heat_flux_kw_m2,
+          &r.velocity_error_mps, &r.terminal_course_deg, &r.time_s, &r.chute_q_pa, &r.chute_q_target_pa,
+          &r.peaks.heat_flux_kw_m2,
           &r.peaks.dynamic_pressure_kpa, &r.peaks.load_factor_g, &n.ticks, &n.reversals, &n.references, &n.flown,
           &n.accepted, &n.rejected, &r.tau_last_accepted};
 }

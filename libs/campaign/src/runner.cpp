@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "gnc/campaign/target_dynamic_pressure.hpp"
 #include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
@@ -105,6 +106,7 @@ CampaignRuns run_campaign(const scenario::Scenario& base, const std::vector<Guid
         if (o.case_hook) o.case_hook(k, mode.name, s);
         const Flown r = o.transport == Transport::Dds ? run_dds(s, o.bin_dir, k, mode.name) : run_local(s);
         set_outcome(row, r.summary, s.target.velocity_mps);
+        row.chute_q_target_pa = target_dynamic_pressure_pa(s);
         row.terminal_course_deg = guidance::wrap_angle(terminal_heading_deg(r.trajectory_csv) * models::kPi / 180.0 -
                                                        approach_course_rad(s)) * 180.0 / models::kPi;
         if (k < o.histories && row.completed) {

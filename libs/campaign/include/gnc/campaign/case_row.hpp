@@ -31,6 +31,7 @@ struct CaseRow {
   double terminal_course_deg = 0.0;
   double time_s = 0.0;
   double chute_q_pa = 0.0;  // dynamic pressure at the terminal point
+  double chute_q_target_pa = 0.0;  // the case's dynamic pressure at the target state (target_dynamic_pressure.hpp)
   nodes::Peaks peaks;
   uint32_t ticks = 0;
   int32_t reversals = 0;
@@ -45,6 +46,7 @@ struct CaseRow {
 
   bool constraint_violated() const;
   bool chute_q_over_limit() const { return completed && chute_q_pa > kChuteDynamicPressureLimitPa; }
+  bool chute_q_target_over_limit() const { return completed && chute_q_target_pa > kChuteDynamicPressureLimitPa; }
 };
 
 // Fills the outcome fields of row from a run summary (target velocity of the scenario flown).
