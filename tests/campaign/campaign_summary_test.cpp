@@ -90,4 +90,17 @@ TEST(CampaignSummary, CsvRowRoundTripAndBadInput) {
     EXPECT_NE(std::string(e.what()).find("x.csv:2:"), std::string::npos) << e.what();
   }
   EXPECT_THROW(gc::parse_cases_csv("nope\n", "x.csv"), std::invalid_argument);
+  // A header of another version names the first column that differs.
+  std::string old_header = gc::csv_header();
+  old_header.replace(old_header.find("wind_amplitude_entry_mps"), 24, "wind_north_mps");
+  try {
+    gc::parse_cases_csv(old_header, "old.csv");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("old.csv:1: not a cases.csv header of this version: column 23 is "
+                                         "'wind_north_mps', expected 'wind_amplitude_entry_mps'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NE(std::string(gc::csv_header()).find(",chute_q_pa,chute_q_target_pa,"), std::string::npos);
 }

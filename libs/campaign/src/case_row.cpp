@@ -72,6 +72,24 @@ std::string quote(const std::string& m) {
   return q + "\"";
 }
 
+// Names the first column that differs from this version's header (e.g. a campaign written by an
+// older version with other dispersion columns).
+std::string header_mismatch(const std::string& line) {
+  std::istringstream got(line), want(csv_header());
+  std::string g, w;
+  for (int column = 1;; ++column) {
+    const bool more_g = static_cast<bool>(std::getline(got, g, ','));
+    const bool more_w = static_cast<bool>(std::getline(want, w, ','));
+    if (!more_w) w.clear();
+    if (!w.empty() && w.back() == '\n') w.pop_back();
+    if (!more_g && !more_w) break;
+    if (!more_g || !more_w || g != w)
+      return "not a cases.csv header of this version: column " + std::to_string(column) + " is '" +
+             (more_g ? g : "") + "', expected '" + w + "'";
+  }
+  return "not a cases.csv header";
+}
+
 }  // namespace
 
 bool CaseRow::constraint_violated() const {
@@ -114,8 +132,8 @@ std::string csv_row(const CaseRow& r) {
 std::vector<CaseRow> parse_cases_csv(const std::string& text, const std::string& file_name) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line + "\n" != csv_header())
-    throw std::invalid_argument(file_name + ":1: not a cases.csv header");
+  if (!std::getline(in, line)) throw std::invalid_argument(file_name + ":1: not a cases.csv header (empty file)");
+  if (line + "\n" != csv_header()) throw std::invalid_argument(file_name + ":1: " + header_mismatch(line));
   std::vector<CaseRow> rows;
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
