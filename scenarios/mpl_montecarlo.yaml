@@ -2,10 +2,10 @@
 # docs/montecarlo.md): the nominal ESA Mars Precision Lander entry of Table 6.1 plus the noise
 # of the performance navigation (Section 6.5.1). Every case replaces `seed` (by its case seed),
 # the entry and mass `perturbations`, the atmosphere blend and density sine, the CD/CL sines
-# and the wind (a sinusoid in altitude, wind.model: sine) by its Table 6.4 draw; the guidance mode sets guidance.trajectory_update.mode
-# (two_dof: sensitivity; fixed_reference: fixed with fixed_reference catalog; open_loop: the
-# bank schedule) and, for the two catalog modes, the catalog file resolved once per campaign
-# from `catalog` below. Keys not written here take their defaults (docs/scenario.md).
+# and the wind (a sinusoid in altitude, wind.model: sine) by its Table 6.4 draw; the guidance
+# mode sets guidance.trajectory_update.mode (two_dof: sensitivity; fixed_reference: fixed with
+# fixed_reference catalog; open_loop: the bank schedule) and, for the two catalog modes, the
+# catalog file resolved once per campaign from `catalog` below. Keys not written here take their defaults (docs/scenario.md).
 name: mpl_montecarlo
 seed: 2026                 # campaign seed: case k flies with seed derive_seed(2026, k)
 
