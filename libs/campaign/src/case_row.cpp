@@ -18,7 +18,8 @@ const char* const kNumberColumns[] = {
     "wind_amplitude_chute_mps", "wind_wavelength_m", "wind_phase_deg", "wind_direction_deg",
     "horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_error_mps", "terminal_course_deg",
     "time_s",
-    "chute_q_pa", "chute_q_target_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g", "ticks",
+    "chute_q_pa", "chute_q_target_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g",
+    "ticks",
     "reversals", "references", "references_flown", "updates_accepted", "updates_rejected", "tau_last_accepted"};
 constexpr size_t kNumbers = sizeof(kNumberColumns) / sizeof(kNumberColumns[0]);
 

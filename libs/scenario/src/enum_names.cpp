@@ -12,7 +12,10 @@ const std::vector<std::pair<std::string, AtmosphereVariant>>& variant_names() {
 
 const std::vector<std::pair<std::string, WindModel>>& wind_model_names() {
   static const std::vector<std::pair<std::string, WindModel>> n{
-      {"none", WindModel::None}, {"constant", WindModel::Constant}, {"table", WindModel::Table}, {"sine", WindModel::Sine}};
+      {"none", WindModel::None},
+      {"constant", WindModel::Constant},
+      {"table", WindModel::Table},
+      {"sine", WindModel::Sine}};
   return n;
 }
 
