@@ -1,4 +1,4 @@
-// gnc mc SCENARIO [--cases N] [--jobs J] [--out DIR] [--case K] [--modes a,b]
+// gnc mc SCENARIO [--cases N] [--jobs J] [--out DIR] [--case K] [--modes a,b] [--scenarios]
 //        [--transport in-process|dds] [--shard I/N] [--seed S] [--histories H] [--no-plots]
 // gnc mc merge DIR1 DIR2 ... --out DIR
 // gnc mc plot DIR [--out DIR2]
@@ -30,6 +30,8 @@ gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
   CLI::Option* seed_opt = c->add_option("--seed", *seed, "Campaign seed (default: the scenario's seed)");
   c->add_option("--histories", o->histories, "Keep the 1 Hz state histories of the first H cases (default 20)");
   CLI::Option* no_plots = c->add_flag("--no-plots", "Do not write the PNG figures");
+  c->add_flag("--scenarios", o->write_scenarios,
+              "Write every run's scenario to OUT/scenarios/case_K_MODE.yaml (fly one with gnc launch)");
   auto merge_dirs = std::make_shared<std::vector<std::string>>();
   auto merge_out = std::make_shared<std::string>("out/mc");
   CLI::App* m = c->add_subcommand("merge", "Merge the cases.csv of shards and recompute summary.json");

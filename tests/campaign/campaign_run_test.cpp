@@ -19,6 +19,7 @@
 #include "gnc/campaign/campaign_cli.hpp"
 #include "gnc/campaign/case_row.hpp"
 #include "gnc/campaign/history.hpp"
+#include "gnc/launch/in_process.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -165,6 +166,27 @@ TEST_F(Campaign, CaseKReproducesItsRowBitIdentically) {
   const std::vector<std::string> two = lines(slurp(one / "cases.csv"));
   ASSERT_EQ(two.size(), 5u);
   for (size_t i = 1; i < 5; ++i) EXPECT_EQ(two[i], all[8 + i]);  // header, case 0 (4 rows), case 1 (4 rows), case 2
+  fs::remove_all(one);
+}
+
+// --scenarios writes what each run flew: launched alone, the file gives the row's outcome.
+TEST_F(Campaign, WrittenScenariosFlyTheirRows) {
+  ASSERT_EQ(rc_, 0);
+  const fs::path one = dir("scenarios");
+  fs::remove_all(one);
+  ASSERT_EQ(run("mc " + base_scenario() + " --case 1 --modes open_loop,two_dof --scenarios --no-plots --out " +
+                one.string()),
+            0);
+  const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(one / "cases.csv"), "cases.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const gc::CaseRow& r : rows) {
+    const fs::path yaml = one / "scenarios" / ("case_1_" + r.mode + ".yaml");
+    ASSERT_TRUE(fs::exists(yaml)) << yaml;
+    const gnc::launch::InProcessRun run = gnc::launch::run_in_process(gnc::nodes::load_run_scenario(yaml.string()));
+    EXPECT_EQ(run.summary.miss.horizontal_km, r.miss.horizontal_km) << r.mode;
+    EXPECT_EQ(run.summary.result.dynamic_pressure_pa, r.chute_q_pa) << r.mode;
+    EXPECT_EQ(run.summary.updates.accepted, r.updates_accepted) << r.mode;
+  }
   fs::remove_all(one);
 }
 

@@ -18,6 +18,7 @@
 #include "gnc/campaign/campaign_plots.hpp"
 #include "gnc/campaign/campaign_summary.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
 namespace gnc::campaign {
@@ -193,6 +194,19 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   c.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   c.bin_dir = o.bin_dir;
   c.case_hook = o.case_hook;
+  if (o.write_scenarios) {
+    const fs::path scenarios = fs::path(o.out_dir) / "scenarios";
+    try {
+      fs::create_directories(scenarios);
+    } catch (const std::exception& e) {
+      err << scenarios.string() << ": " << e.what() << "\n";
+      return 2;
+    }
+    c.case_hook = [hook = o.case_hook, scenarios](uint64_t k, const std::string& mode, scenario::Scenario& s) {
+      if (hook) hook(k, mode, s);
+      write_text(scenarios / ("case_" + std::to_string(k) + "_" + mode + ".yaml"), scenario::dump_scenario(s));
+    };
+  }
   c.histories = o.histories;
   Progress progress(err);
   c.progress = [&progress](size_t done, size_t total, const CaseRow& r) {

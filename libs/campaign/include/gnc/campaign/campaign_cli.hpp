@@ -1,7 +1,7 @@
 // `gnc mc` (docs/montecarlo.md):
 //   gnc mc SCENARIO [--cases N] [--jobs J] [--out DIR] [--case K] [--modes a,b] [--transport
 //          in-process|dds] [--shard I/N] [--seed S]
-//          [--histories H] [--no-plots]
+//          [--histories H] [--no-plots] [--scenarios]
 //   gnc mc merge DIR1 DIR2 ... --out DIR
 //   gnc mc plot DIR [--out DIR2]
 // write DIR/cases.csv, DIR/summary.json, DIR/histories.csv (the first H cases' state histories at
@@ -32,6 +32,9 @@ struct McOptions {
   std::string bin_dir;
   uint64_t histories = 20;  // cases k < histories keep their state histories
   bool plots = true;
+  // --scenarios: every run's scenario as DIR/scenarios/case_K_MODE.yaml, which `gnc launch`
+  // flies to the same row (the scenario the campaign ran, seed and catalog included).
+  bool write_scenarios = false;
   // Test hook, passed to CampaignOptions::case_hook.
   std::function<void(uint64_t, const std::string&, scenario::Scenario&)> case_hook;
 };
