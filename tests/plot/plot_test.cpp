@@ -1,5 +1,7 @@
 #include "gnc/plot/plot.hpp"
 
+#include "gnuplot_script.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 namespace {
@@ -106,6 +109,20 @@ TEST(Plot, MissingGnuplotNamesThePackage) {
     ::setenv("PATH", saved.c_str(), 1);
     EXPECT_NE(std::string(e.what()).find("apt-get install gnuplot-nox"), std::string::npos) << e.what();
   }
+}
+
+// Equal axes: a square panel with x and y ranges of one length, centred on the data (a footprint
+// 200 km tall and 20 km wide gets +-105 km on both axes, not a sliver).
+TEST(Plot, EqualAxesPanelIsSquareAroundTheData) {
+  Figure f;
+  f.title = "footprint";
+  Panel p{"tall", "x", "y", {}, true, false};
+  p.series.push_back({"points", {-10.0, 10.0, NAN}, {-150.0, 50.0, 7.0}, "points"});
+  f.panels.push_back(p);
+  const std::string script = gnc::plot::gnuplot_script(f, "x.png");
+  EXPECT_NE(script.find("set size square\nset xrange [-105:105]\nset yrange [-155:55]\n"), std::string::npos)
+      << script;
+  EXPECT_EQ(script.find("ratio -1"), std::string::npos);
 }
 
 }  // namespace

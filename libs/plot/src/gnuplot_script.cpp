@@ -1,5 +1,6 @@
 #include "gnuplot_script.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -60,6 +61,26 @@ bool has_points(const Series& s) {
   return false;
 }
 
+// Equal axes: a square panel whose x and y ranges have the same length, centred on the data, so a
+// tall footprint keeps a readable width (gnuplot's "size ratio -1" would make the panel narrow).
+void equal_axes(std::ostringstream& o, const Panel& p) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Series& s : p.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        x0 = std::min(x0, s.x[i]);
+        x1 = std::max(x1, s.x[i]);
+        y0 = std::min(y0, s.y[i]);
+        y1 = std::max(y1, s.y[i]);
+      }
+  if (!(x1 >= x0)) return;  // no finite point: the empty frame below
+  double half = 0.525 * std::max(x1 - x0, y1 - y0);
+  if (!(half > 0.0)) half = 1.0;
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+  o << "set size square\nset xrange [" << cx - half << ':' << cx + half << "]\nset yrange [" << cy - half << ':'
+    << cy + half << "]\n";
+}
+
 }  // namespace
 
 std::string gnuplot_script(const Figure& f, const std::filesystem::path& png) {
@@ -81,7 +102,8 @@ std::string gnuplot_script(const Figure& f, const std::filesystem::path& png) {
   for (std::size_t pi = 0; pi < f.panels.size(); ++pi) {
     const Panel& p = f.panels[pi];
     o << "unset logscale\nset autoscale\nset grid\nset key top right\n";
-    o << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n");
+    if (p.equal_axes) equal_axes(o, p);
+    else o << "set size noratio\n";
     if (p.log_y) o << "set logscale y\n";
     o << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel "
       << quoted(p.ylabel) << '\n';
@@ -94,7 +116,7 @@ std::string gnuplot_script(const Figure& f, const std::filesystem::path& png) {
                (s.label.empty() ? std::string(" notitle") : " title " + quoted(s.label));
     }
     if (plots.empty())  // nothing to draw: an empty frame, so the layout keeps its place
-      o << "set xrange [0:1]\nset yrange [0:1]\nplot 2 notitle\nset autoscale\n";
+      o << "unset logscale\nset xrange [0:1]\nset yrange [0:1]\nplot 2 notitle\nset autoscale\n";
     else
       o << "plot " << plots << '\n';
   }
