@@ -118,6 +118,39 @@ TEST_F(SensitivityReferenceTest, StateOutsideTheCorrectionSpaceIsRejected) {
   EXPECT_EQ(guidance::check_reference(r), guidance::ReferenceError::NotValid);
 }
 
+// Partial steps (OnlineUpdateOptions): an entry error whose full step Theta rejects is corrected
+// part of the way; the published trajectory starts at p_r + a (p - p_r) (here p_r is the nominal
+// entry, so its initial speed is v0 + a dv), and the verdict names the fraction.
+TEST_F(SensitivityReferenceTest, RejectedFullStepIsTakenPartOfTheWay) {
+  guidance_guest::OnlineUpdateOptions full_only;
+  full_only.partial_steps = false;
+  SensitivityReference whole(*scenario_, catalog_, full_only);
+  SensitivityReference partial(*scenario_, catalog_);
+  bool seen = false;
+  for (double dv : {-100.0, -200.0, -300.0, -400.0, -600.0, -800.0}) {
+    msg::NavEstimate n = entry_nav();
+    n.velocity_mps += dv;
+    const msg::ReferenceTrajectory w = whole.update(n);
+    if (w.valid) continue;
+    const msg::ReferenceTrajectory r = partial.update(n);
+    const Verdict v = parse_verdict(r.reason);
+    if (!r.valid) {  // every fraction rejected too: the full step's verdict is reported
+      EXPECT_EQ(r.reason, w.reason);
+      continue;
+    }
+    const std::string tag = " of the step";
+    ASSERT_GT(v.outcome.size(), tag.size()) << r.reason;
+    EXPECT_EQ(v.outcome.substr(v.outcome.size() - tag.size()), tag) << r.reason;
+    const double a = std::stod(v.outcome.substr(v.outcome.find(" at ") + 4));
+    EXPECT_TRUE(a == 0.8 || a == 0.6 || a == 0.4 || a == 0.2) << r.reason;
+    EXPECT_NEAR(r.velocity_mps.front(), scenario_->entry.velocity_mps + a * dv, 1e-6) << r.reason;
+    EXPECT_NEAR(r.altitude_m.back(), scenario_->target.altitude_m, 1.0);
+    seen = true;
+    break;
+  }
+  EXPECT_TRUE(seen) << "no entry error of the sweep had a rejected full step and an accepted partial one";
+}
+
 TEST_F(SensitivityReferenceTest, CatalogOfAnotherScenarioIsRefused) {
   scenario::Scenario other = *scenario_;
   other.target.longitude_deg = 11.0;

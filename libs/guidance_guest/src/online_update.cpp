@@ -56,14 +56,32 @@ msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
   Eigen::VectorXd p = entry::parameters_from_estimate(nav, target_, nominal_mass_kg_);
   if (options_.keep_reference_crossrange)  // the reference Theta corrects (same search)
     keep_reference_crossrange(catalog_.dense_p.col(theta_.nearest(p).dense), p);
-  const feedback_law::ThetaResult& t = theta_.update(p);
+  const feedback_law::ThetaResult& t = theta_.update(p);  // Theta's result object, reused by every call
+  const std::string full_reason = t.reason;
+  const double full_tau = t.reference.tau;
+  const int full_iterations = t.iterations;
+  std::string outcome = t.reason;
+  if (!t.valid && options_.partial_steps) {  // towards p_r + a (p - p_r), OnlineUpdateOptions
+    const Eigen::VectorXd p_r = catalog_.dense_p.col(theta_.nearest(p).dense);
+    const Eigen::VectorXd step = p - p_r;
+    for (double a : kPartialStepFractions) {
+      const Eigen::VectorXd p_a = p_r + a * step;
+      if (!theta_.update(p_a).valid) continue;
+      p = p_a;
+      char buf[24];
+      std::snprintf(buf, sizeof buf, " at %.1f of the step", a);
+      outcome = std::string(t.reason) + buf;
+      break;
+    }
+  }
   last_ = &t;
   msg::ReferenceTrajectory r;
   if (t.valid) r = entry::reference_from_solution(problem_, catalog_.layout, t.z(), p, nav.time_s);
   r.valid = t.valid;
   r.source = msg::ReferenceSource::Sensitivity;
-  r.reason = verdict_text(t.reason, t.reference.tau);
-  r.iterations = t.iterations;
+  // A rejected update reports the full step's verdict.
+  r.reason = t.valid ? verdict_text(outcome, t.reference.tau) : verdict_text(full_reason, full_tau);
+  r.iterations = t.valid ? t.iterations : full_iterations;
   return r;
 }
 

@@ -34,8 +34,9 @@ std::shared_ptr<const feedback_law::Catalog> checked(std::shared_ptr<const feedb
 }  // namespace
 
 SensitivityReference::SensitivityReference(const scenario::Scenario& s,
-                                           std::shared_ptr<const feedback_law::Catalog> catalog)
+                                           std::shared_ptr<const feedback_law::Catalog> catalog,
+                                           const guidance_guest::OnlineUpdateOptions& options)
     : catalog_(checked(std::move(catalog), s)),
-      update_(*catalog_, make_entry_problem(s), entry_target(s), s.vehicle.mass_kg) {}
+      update_(*catalog_, make_entry_problem(s), entry_target(s), s.vehicle.mass_kg, options) {}
 
 }  // namespace gnc::nodes

@@ -6,7 +6,7 @@
 //    p0), valid, reason "catalog nominal";
 //  - update(nav): p = entry::parameters_from_estimate(nav, target, m0) with the target moved
 //    by keep_reference_crossrange if enabled (options below), Theta(p) with the
-//    default options (Algorithm 3), and for a valid result the adapted trajectory
+//    default options (Algorithm 3; partial steps below), and for a valid result the adapted trajectory
 //    (entry::reference_from_solution, times from nav.time_s on); an invalid result carries
 //    no samples. reason is the verdict text: Theta's outcome and the normalised time tau of the
 //    nearest reference, "iteration limit (tau 0.3120)" (verdict_text).
@@ -34,10 +34,22 @@ std::string verdict_text(const std::string& outcome, double tau);
 // 22.8 km (p95 73.3 -> 71.4, chute q > 550 Pa in 142 -> 121 runs, 2.19 -> 3.77 updates accepted
 // per run); either alone does less (cases 0-99: lateral target 28.2, activation 30.6, both
 // 27.3 km, neither 31.8).
+//
+// Partial steps (session 6, a decision beyond Algorithm 3; docs/two_dof.md): when Theta rejects
+// the step from the nearest reference's parameter p_r to p, it is tried again towards
+// p_r + a (p - p_r) for a = 0.8, 0.6, 0.4, 0.2 in turn, and the first valid result is published
+// (reason "OUTCOME at A of the step (tau X)"). The tracker then flies a trajectory corrected
+// part of the way instead of keeping an older one; the next update starts again from the full
+// p. Monte Carlo cases 0-299, two_dof: mean / p95 miss 20.6 / 72.9 -> 17.4 / 60.6 km, terminal
+// velocity error p95 32.6 -> 15.9 m/s, chute q > 550 Pa 169 -> 140 runs.
 struct OnlineUpdateOptions {
   bool keep_reference_crossrange = true;  // online_update_target.hpp: Theta corrects range only
   bool activate_bounds = true;             // RealtimeOptions::activate_bounds (v_f <= 450 active)
+  bool partial_steps = true;               // above
 };
+
+// The fractions a of the partial steps, largest first.
+inline constexpr double kPartialStepFractions[] = {0.8, 0.6, 0.4, 0.2};
 
 class OnlineUpdate {
  public:
@@ -54,6 +66,7 @@ class OnlineUpdate {
 
   msg::ReferenceTrajectory nominal() const;
   msg::ReferenceTrajectory update(const msg::NavEstimate& nav);
+  // The result of the last Theta call (with partial steps, the last fraction tried).
   const feedback_law::ThetaResult* last() const { return last_; }
 
  private:
