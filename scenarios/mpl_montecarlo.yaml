@@ -27,6 +27,8 @@ guidance:
   trajectory_update:
     mode: fixed            # replaced per guidance mode by the campaign
     catalog: auto          # prepared once (gnc prepare's Algorithm 2) and cached, docs/two_dof.md
+    # two_dof flies the online update's defaults; sensitivity: {keep_reference_crossrange: false,
+    # activate_bounds: false, partial_steps: false} flies Algorithm 3 as the thesis states it.
 
 output:
   dir: out/mc

@@ -126,6 +126,22 @@ TEST(GuestUpdate, NativeGuestIsBitIdenticalToTheNativeNodes) {
   EXPECT_EQ(r.link["update_slot_misses"].get<int>(), 0);
 }
 
+// guidance.trajectory_update.sensitivity reaches the guest (UpdateSetup): with all three keys
+// false the native guest is bit-identical to the native nodes with them false, and both differ
+// from the run with the defaults.
+TEST(GuestUpdate, SensitivityKeysReachTheGuest) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  scenario::Scenario s = leon2_two_dof();
+  s.guidance.trajectory_update.sensitivity = {false, false, false};
+  scenario::Scenario native = s;
+  native.guidance.target = scenario::GuidanceTarget::Native;
+  const LoopRun r = run(s);
+  const LoopRun n = run(native);
+  expect_same_sequence(r.references, n.references);
+  EXPECT_EQ(r.csv, n.csv);
+  EXPECT_NE(r.csv, native_run().csv);
+}
+
 TEST(GuestUpdate, UserModeAgreesWithTheNativeRun) {
   if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
   if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";

@@ -118,13 +118,14 @@ TEST_F(SensitivityReferenceTest, StateOutsideTheCorrectionSpaceIsRejected) {
   EXPECT_EQ(guidance::check_reference(r), guidance::ReferenceError::NotValid);
 }
 
-// Partial steps (OnlineUpdateOptions): an entry error whose full step Theta rejects is corrected
-// part of the way; the published trajectory starts at p_r + a (p - p_r) (here p_r is the nominal
-// entry, so its initial speed is v0 + a dv), and the verdict names the fraction.
+// Partial steps (trajectory_update.sensitivity.partial_steps): an entry error whose full step
+// Theta rejects is corrected part of the way; the published trajectory starts at p_r + a (p - p_r)
+// (here p_r is the nominal entry, so its initial speed is v0 + a dv), and the verdict names the
+// fraction. With the key false the update is Theta's full step alone.
 TEST_F(SensitivityReferenceTest, RejectedFullStepIsTakenPartOfTheWay) {
-  guidance_guest::OnlineUpdateOptions full_only;
-  full_only.partial_steps = false;
-  SensitivityReference whole(*scenario_, catalog_, full_only);
+  scenario::Scenario full_only = *scenario_;
+  full_only.guidance.trajectory_update.sensitivity.partial_steps = false;
+  SensitivityReference whole(full_only, catalog_);
   SensitivityReference partial(*scenario_, catalog_);
   bool seen = false;
   for (double dv : {-100.0, -200.0, -300.0, -400.0, -600.0, -800.0}) {

@@ -34,6 +34,10 @@ TEST(BadInputText, TrajectoryUpdateKeys) {
                "must be one of design, catalog; got 'catalogue' (did you mean 'catalog'?)");
   expect_error("guidance:\n  trajectory_update:\n    asynchronous: {enabld: true}\n", 3, 20,
                "guidance.trajectory_update.asynchronous.enabld", "unknown key (did you mean 'enabled'?)");
+  expect_error("guidance:\n  trajectory_update:\n    sensitivity: {partial_step: false}\n", 3, 19,
+               "guidance.trajectory_update.sensitivity.partial_step", "unknown key (did you mean 'partial_steps'?)");
+  expect_error("guidance:\n  trajectory_update:\n    sensitivity:\n      activate_bounds: no\n", 4, 24,
+               "guidance.trajectory_update.sensitivity.activate_bounds", "expected true or false, got no");
 }
 
 TEST(BadInputText, DragFeedbackOffWithAnEngageDrag) {

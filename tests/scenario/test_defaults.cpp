@@ -69,6 +69,9 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_FALSE(s.guidance.trajectory_update.asynchronous.enabled);
   EXPECT_EQ(s.guidance.trajectory_update.asynchronous.position_error_km, 2.0);
   EXPECT_EQ(s.guidance.trajectory_update.asynchronous.drag_error_fraction, 0.02);
+  EXPECT_TRUE(s.guidance.trajectory_update.sensitivity.keep_reference_crossrange);
+  EXPECT_TRUE(s.guidance.trajectory_update.sensitivity.activate_bounds);
+  EXPECT_TRUE(s.guidance.trajectory_update.sensitivity.partial_steps);
   EXPECT_EQ(s.guidance.open_loop.constant_bank_deg, 0.0);
   EXPECT_TRUE(s.guidance.open_loop.schedule.empty());
   EXPECT_EQ(s.guidance.tracking.rate_hz, 10.0);

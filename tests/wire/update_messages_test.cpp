@@ -25,6 +25,8 @@ TEST(UpdateMessages, SetupRoundTripAndRefusals) {
   s.catalog_address = 0x44000000u;
   s.catalog_bytes = 29800000u;
   s.p0 = {0, 0, 0, 1.2e5, 0, 0.43, 5440.8, -0.25, 1.7, 1e4, 0.2, 0.4};
+  s.activate_bounds = false;
+  s.partial_steps = false;
   UpdateSetup b;
   ASSERT_TRUE(decode(encode(s), b));
   EXPECT_EQ(b.target_velocity_mps, 430.0);
@@ -36,6 +38,9 @@ TEST(UpdateMessages, SetupRoundTripAndRefusals) {
   EXPECT_EQ(b.catalog_address, 0x44000000u);
   EXPECT_EQ(b.catalog_bytes, 29800000u);
   EXPECT_EQ(b.p0, s.p0);
+  EXPECT_TRUE(b.keep_reference_crossrange);
+  EXPECT_FALSE(b.activate_bounds);
+  EXPECT_FALSE(b.partial_steps);
   expect_size_checked(s);
   std::vector<std::uint8_t> p = encode(s);
   p[5 * 8 + 8] = 2;  // the catalog source after 5 doubles and 2 u32: unknown

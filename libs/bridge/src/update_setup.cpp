@@ -28,6 +28,10 @@ wire::UpdateSetup make_update_setup(const scenario::Scenario& s, const std::stri
   u.catalog_bytes = static_cast<std::uint32_t>(bytes);
   const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
   u.p0.assign(p0.data(), p0.data() + p0.size());
+  const guidance_guest::OnlineUpdateOptions o = nodes::online_update_options(s);
+  u.keep_reference_crossrange = o.keep_reference_crossrange;
+  u.activate_bounds = o.activate_bounds;
+  u.partial_steps = o.partial_steps;
   return u;
 }
 

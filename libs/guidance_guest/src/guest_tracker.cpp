@@ -214,7 +214,11 @@ wire::UpdateAck GuestTracker::load_update(const wire::UpdateSetup& s) {
   target.h = s.target_altitude_m;
   target.lon = s.target_longitude_rad;
   target.lat = s.target_latitude_rad;
-  update_ = std::make_unique<OnlineUpdate>(*catalog_, problem, target, s.nominal_mass_kg);
+  OnlineUpdateOptions options;
+  options.keep_reference_crossrange = s.keep_reference_crossrange;
+  options.activate_bounds = s.activate_bounds;
+  options.partial_steps = s.partial_steps;
+  update_ = std::make_unique<OnlineUpdate>(*catalog_, problem, target, s.nominal_mass_kg, options);
   update_period_ = s.period_ticks;
   update_latency_ = s.latency_ticks;
   next_update_tick_ = s.period_ticks;

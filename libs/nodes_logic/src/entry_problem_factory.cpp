@@ -31,4 +31,13 @@ Eigen::VectorXd nominal_entry_parameters(const scenario::Scenario& s) {
   return entry::nominal_parameters(e, entry_target(s));
 }
 
+guidance_guest::OnlineUpdateOptions online_update_options(const scenario::Scenario& s) {
+  const scenario::SensitivityUpdate& k = s.guidance.trajectory_update.sensitivity;
+  guidance_guest::OnlineUpdateOptions o;
+  o.keep_reference_crossrange = k.keep_reference_crossrange;
+  o.activate_bounds = k.activate_bounds;
+  o.partial_steps = k.partial_steps;
+  return o;
+}
+
 }  // namespace gnc::nodes

@@ -34,9 +34,8 @@ std::shared_ptr<const feedback_law::Catalog> checked(std::shared_ptr<const feedb
 }  // namespace
 
 SensitivityReference::SensitivityReference(const scenario::Scenario& s,
-                                           std::shared_ptr<const feedback_law::Catalog> catalog,
-                                           const guidance_guest::OnlineUpdateOptions& options)
+                                           std::shared_ptr<const feedback_law::Catalog> catalog)
     : catalog_(checked(std::move(catalog), s)),
-      update_(*catalog_, make_entry_problem(s), entry_target(s), s.vehicle.mass_kg, options) {}
+      update_(*catalog_, make_entry_problem(s), entry_target(s), s.vehicle.mass_kg, online_update_options(s)) {}
 
 }  // namespace gnc::nodes

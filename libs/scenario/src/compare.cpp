@@ -37,12 +37,15 @@ auto tie(const Attitude& a) {
   return std::tie(a.kp, a.ki, a.kd, a.max_rate_deg_s, a.max_accel_deg_s2, a.initial_bank_deg, a.reversal);
 }
 auto tie(const Asynchronous& a) { return std::tie(a.enabled, a.position_error_km, a.drag_error_fraction); }
+auto tie(const SensitivityUpdate& s) {
+  return std::tie(s.keep_reference_crossrange, s.activate_bounds, s.partial_steps);
+}
 auto tie(const PredictorCorrector& p) {
   return std::tie(p.step_s, p.max_iterations, p.tolerance_km, p.factor_gain);
 }
 auto tie(const TrajectoryUpdate& t) {
   return std::tuple_cat(std::tie(t.mode, t.period_s, t.latency_s, t.catalog, t.fixed_reference), tie(t.asynchronous),
-                        tie(t.predictor_corrector));
+                        tie(t.sensitivity), tie(t.predictor_corrector));
 }
 bool same(const OpenLoop& a, const OpenLoop& b) {
   if (a.constant_bank_deg != b.constant_bank_deg || a.schedule.size() != b.schedule.size()) return false;

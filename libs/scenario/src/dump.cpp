@@ -76,6 +76,11 @@ void guidance(Writer& w, const Guidance& g) {
   w.kv("position_error_km", g.trajectory_update.asynchronous.position_error_km);
   w.kv("drag_error_fraction", g.trajectory_update.asynchronous.drag_error_fraction);
   w.close();
+  w.open("sensitivity");
+  w.kv("keep_reference_crossrange", boolean(g.trajectory_update.sensitivity.keep_reference_crossrange));
+  w.kv("activate_bounds", boolean(g.trajectory_update.sensitivity.activate_bounds));
+  w.kv("partial_steps", boolean(g.trajectory_update.sensitivity.partial_steps));
+  w.close();
   w.open("predictor_corrector");
   w.kv("step_s", g.trajectory_update.predictor_corrector.step_s);
   w.kv("max_iterations", std::to_string(g.trajectory_update.predictor_corrector.max_iterations));

@@ -247,7 +247,7 @@ void read_guidance(Section s, Guidance& g) {
   s.section("leon2", {"on_guest_loss"}).choice("on_guest_loss", g.leon2.on_guest_loss, guest_loss_names());
   Section u = s.section("trajectory_update",
                         {"mode", "period_s", "latency_s", "catalog", "fixed_reference", "asynchronous",
-                         "predictor_corrector"});
+                         "sensitivity", "predictor_corrector"});
   TrajectoryUpdate& t = g.trajectory_update;
   u.choice("mode", t.mode, update_mode_names());
   u.number("period_s", t.period_s, greater_than(0.0));
@@ -258,6 +258,10 @@ void read_guidance(Section s, Guidance& g) {
   a.boolean("enabled", t.asynchronous.enabled);
   a.number("position_error_km", t.asynchronous.position_error_km, greater_than(0.0));
   a.number("drag_error_fraction", t.asynchronous.drag_error_fraction, greater_than(0.0));
+  Section o = u.section("sensitivity", {"keep_reference_crossrange", "activate_bounds", "partial_steps"});
+  o.boolean("keep_reference_crossrange", t.sensitivity.keep_reference_crossrange);
+  o.boolean("activate_bounds", t.sensitivity.activate_bounds);
+  o.boolean("partial_steps", t.sensitivity.partial_steps);
   Section p = u.section("predictor_corrector",
                         {"step_s", "max_iterations", "tolerance_km", "factor_gain"});
   p.number("step_s", t.predictor_corrector.step_s, above_up_to(0.0, 10.0));

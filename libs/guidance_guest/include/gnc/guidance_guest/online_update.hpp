@@ -42,6 +42,7 @@ std::string verdict_text(const std::string& outcome, double tau);
 // part of the way instead of keeping an older one; the next update starts again from the full
 // p. Monte Carlo cases 0-299, two_dof: mean / p95 miss 20.6 / 72.9 -> 17.4 / 60.6 km, terminal
 // velocity error p95 32.6 -> 15.9 m/s, chute q > 550 Pa 169 -> 140 runs.
+// Scenario keys guidance.trajectory_update.sensitivity.* (nodes::online_update_options).
 struct OnlineUpdateOptions {
   bool keep_reference_crossrange = true;  // online_update_target.hpp: Theta corrects range only
   bool activate_bounds = true;             // RealtimeOptions::activate_bounds (v_f <= 450 active)

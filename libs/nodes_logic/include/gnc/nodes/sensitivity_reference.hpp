@@ -28,8 +28,8 @@ class SensitivityReference {
  public:
   // Throws std::invalid_argument when the catalog does not fit the scenario's problem (number of
   // parameters, layout, or a nominal parameter p0 other than the scenario's entry and target).
-  SensitivityReference(const scenario::Scenario& s, std::shared_ptr<const feedback_law::Catalog> catalog,
-                       const guidance_guest::OnlineUpdateOptions& options = {});
+  // The online update's options are the scenario's (online_update_options).
+  SensitivityReference(const scenario::Scenario& s, std::shared_ptr<const feedback_law::Catalog> catalog);
   SensitivityReference(const SensitivityReference&) = delete;
   SensitivityReference& operator=(const SensitivityReference&) = delete;
 

@@ -168,6 +168,14 @@ struct Asynchronous {
   double drag_error_fraction = 0.02;
 };
 
+// Mode sensitivity: the online update's choices beyond Algorithm 3 (docs/two_dof.md,
+// "Decisions"; guidance_guest::OnlineUpdateOptions). All false flies Theta as the thesis states it.
+struct SensitivityUpdate {
+  bool keep_reference_crossrange = true;  // Theta corrects range only, the tracker cross-range
+  bool activate_bounds = true;            // v_f <= 450 m/s may become active in the corrector
+  bool partial_steps = true;              // a rejected step retried at 0.8, 0.6, 0.4, 0.2 of it
+};
+
 // Mode predictor_corrector (Section 3.2.2, docs/predictor_corrector.md): on every update slot
 // the bank profile, linear in energy from the current to the stop energy, is re-solved on the
 // on-board model so that the predicted flight reaches the target.
@@ -187,6 +195,7 @@ struct TrajectoryUpdate {
   std::string catalog = "auto";
   FixedReference fixed_reference = FixedReference::Design;  // mode fixed only
   Asynchronous asynchronous;                                // mode sensitivity only
+  SensitivityUpdate sensitivity;                            // mode sensitivity only
   PredictorCorrector predictor_corrector;                   // mode predictor_corrector only
 };
 

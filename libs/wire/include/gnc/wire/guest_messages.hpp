@@ -108,6 +108,8 @@ struct UpdateSetup {
   std::uint32_t catalog_bytes = 0;               // size of the catalog file
   std::vector<double> p0;                        // the scenario's nominal parameter (6.12a): the
                                                  // catalog's first reference must have been solved at it
+  // guidance_guest::OnlineUpdateOptions (scenario guidance.trajectory_update.sensitivity).
+  bool keep_reference_crossrange = true, activate_bounds = true, partial_steps = true;
 };
 
 enum class UpdateStatus : std::uint8_t {
