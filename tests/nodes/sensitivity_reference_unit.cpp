@@ -15,6 +15,7 @@
 #include "gnc/entry_ocp/preparation.hpp"
 #include "gnc/guidance/reference_profile.hpp"
 #include "gnc/models/constants.hpp"
+#include "gnc/models/energy.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/nodes/update_verdict.hpp"
 #include "gnc/scenario/load.hpp"
@@ -121,7 +122,8 @@ TEST_F(SensitivityReferenceTest, StateOutsideTheCorrectionSpaceIsRejected) {
 // Partial steps (trajectory_update.sensitivity.partial_steps): an entry error whose full step
 // Theta rejects is corrected part of the way; the published trajectory starts at p_r + a (p - p_r)
 // (here p_r is the nominal entry, so its initial speed is v0 + a dv), and the verdict names the
-// fraction. With the key false the update is Theta's full step alone.
+// fraction; its energy axis starts at the estimate's energy and ends at the target energy as
+// before (energy_anchor.hpp). With the key false the update is Theta's full step alone.
 TEST_F(SensitivityReferenceTest, RejectedFullStepIsTakenPartOfTheWay) {
   scenario::Scenario full_only = *scenario_;
   full_only.guidance.trajectory_update.sensitivity.partial_steps = false;
@@ -131,6 +133,7 @@ TEST_F(SensitivityReferenceTest, RejectedFullStepIsTakenPartOfTheWay) {
   for (double dv : {-100.0, -200.0, -300.0, -400.0, -600.0, -800.0}) {
     msg::NavEstimate n = entry_nav();
     n.velocity_mps += dv;
+    n.energy_jkg = models::specific_energy(make_entry_problem(*scenario_).model().planet, n.altitude_m, n.velocity_mps);
     const msg::ReferenceTrajectory w = whole.update(n);
     if (w.valid) continue;
     const msg::ReferenceTrajectory r = partial.update(n);
@@ -146,6 +149,10 @@ TEST_F(SensitivityReferenceTest, RejectedFullStepIsTakenPartOfTheWay) {
     EXPECT_TRUE(a == 0.8 || a == 0.6 || a == 0.4 || a == 0.2) << r.reason;
     EXPECT_NEAR(r.velocity_mps.front(), scenario_->entry.velocity_mps + a * dv, 1e-6) << r.reason;
     EXPECT_NEAR(r.altitude_m.back(), scenario_->target.altitude_m, 1.0);
+    EXPECT_EQ(r.energy_jkg.front(), n.energy_jkg);
+    const double v_end = r.velocity_mps.back(), h_end = r.altitude_m.back();
+    EXPECT_NEAR(r.energy_jkg.back(), models::specific_energy(make_entry_problem(*scenario_).model().planet, h_end, v_end),
+                1e-9 * std::fabs(r.energy_jkg.back()));
     seen = true;
     break;
   }

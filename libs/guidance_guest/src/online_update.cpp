@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "gnc/entry/reference_output.hpp"
+#include "gnc/guidance_guest/energy_anchor.hpp"
 #include "gnc/guidance_guest/online_update_target.hpp"
 
 namespace gnc::guidance_guest {
@@ -61,6 +62,7 @@ msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
   const double full_tau = t.reference.tau;
   const int full_iterations = t.iterations;
   std::string outcome = t.reason;
+  bool partial = false;
   if (!t.valid && options_.partial_steps) {  // towards p_r + a (p - p_r), OnlineUpdateOptions
     const Eigen::VectorXd p_r = catalog_.dense_p.col(theta_.nearest(p).dense);
     const Eigen::VectorXd step = p - p_r;
@@ -68,6 +70,7 @@ msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
       const Eigen::VectorXd p_a = p_r + a * step;
       if (!theta_.update(p_a).valid) continue;
       p = p_a;
+      partial = true;
       char buf[24];
       std::snprintf(buf, sizeof buf, " at %.1f of the step", a);
       outcome = std::string(t.reason) + buf;
@@ -77,6 +80,7 @@ msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
   last_ = &t;
   msg::ReferenceTrajectory r;
   if (t.valid) r = entry::reference_from_solution(problem_, catalog_.layout, t.z(), p, nav.time_s);
+  if (partial) anchor_energy(r, nav.energy_jkg);  // energy_anchor.hpp
   r.valid = t.valid;
   r.source = msg::ReferenceSource::Sensitivity;
   // A rejected update reports the full step's verdict.

@@ -38,10 +38,11 @@ std::string verdict_text(const std::string& outcome, double tau);
 // Partial steps (session 6, a decision beyond Algorithm 3; docs/two_dof.md): when Theta rejects
 // the step from the nearest reference's parameter p_r to p, it is tried again towards
 // p_r + a (p - p_r) for a = 0.8, 0.6, 0.4, 0.2 in turn, and the first valid result is published
-// (reason "OUTCOME at A of the step (tau X)"). The tracker then flies a trajectory corrected
-// part of the way instead of keeping an older one; the next update starts again from the full
-// p. Monte Carlo cases 0-299, two_dof: mean / p95 miss 20.6 / 72.9 -> 17.4 / 60.6 km, terminal
-// velocity error p95 32.6 -> 15.9 m/s, chute q > 550 Pa 169 -> 140 runs.
+// (reason "OUTCOME at A of the step (tau X)"), its energy axis re-anchored at the estimate's
+// energy (energy_anchor.hpp). The tracker then flies a trajectory corrected part of the way
+// instead of keeping an older one; the next update starts again from the full p. Monte Carlo,
+// 2000 cases, two_dof, mean / p95 miss: 19.3 / 71.0 km without, 16.7 / 64.0 with partial steps
+// alone, 13.8 / 47.4 with the re-anchoring (docs/two_dof.md, "Session 7").
 // Scenario keys guidance.trajectory_update.sensitivity.* (nodes::online_update_options).
 struct OnlineUpdateOptions {
   bool keep_reference_crossrange = true;  // online_update_target.hpp: Theta corrects range only

@@ -173,7 +173,7 @@ struct Asynchronous {
 struct SensitivityUpdate {
   bool keep_reference_crossrange = true;  // Theta corrects range only, the tracker cross-range
   bool activate_bounds = true;            // v_f <= 450 m/s may become active in the corrector
-  bool partial_steps = true;              // a rejected step retried at 0.8, 0.6, 0.4, 0.2 of it
+  bool partial_steps = true;              // a rejected step retried part of the way, re-anchored
 };
 
 // Mode predictor_corrector (Section 3.2.2, docs/predictor_corrector.md): on every update slot

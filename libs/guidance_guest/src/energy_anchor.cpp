@@ -1,0 +1,17 @@
+#include "gnc/guidance_guest/energy_anchor.hpp"
+
+namespace gnc::guidance_guest {
+
+bool anchor_energy(msg::ReferenceTrajectory& r, double energy_start_jkg) {
+  if (r.energy_jkg.size() < 2) return false;
+  const double front = r.energy_jkg.front(), end = r.energy_jkg.back();
+  if (!(front > end)) return false;
+  const double k = (energy_start_jkg - end) / (front - end);
+  if (!(k >= kMinEnergyScale && k <= kMaxEnergyScale)) return false;
+  for (double& e : r.energy_jkg) e = end + (e - end) * k;
+  r.energy_jkg.front() = energy_start_jkg;  // exact, whatever the rounding of the map
+  r.energy_jkg.back() = end;
+  return true;
+}
+
+}  // namespace gnc::guidance_guest
