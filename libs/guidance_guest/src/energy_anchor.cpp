@@ -8,9 +8,8 @@ bool anchor_energy(msg::ReferenceTrajectory& r, double energy_start_jkg) {
   if (!(front > end)) return false;
   const double k = (energy_start_jkg - end) / (front - end);
   if (!(k >= kMinEnergyScale && k <= kMaxEnergyScale)) return false;
-  for (double& e : r.energy_jkg) e = end + (e - end) * k;
+  for (double& e : r.energy_jkg) e = end + (e - end) * k;  // the end maps onto itself exactly
   r.energy_jkg.front() = energy_start_jkg;  // exact, whatever the rounding of the map
-  r.energy_jkg.back() = end;
   return true;
 }
 

@@ -64,7 +64,7 @@ msg::ReferenceTrajectory OnlineUpdate::update(const msg::NavEstimate& nav) {
   std::string outcome = t.reason;
   bool partial = false;
   if (!t.valid && options_.partial_steps) {  // towards p_r + a (p - p_r), OnlineUpdateOptions
-    const Eigen::VectorXd p_r = catalog_.dense_p.col(theta_.nearest(p).dense);
+    const Eigen::VectorXd p_r = catalog_.dense_p.col(t.reference.dense);  // the full step's reference
     const Eigen::VectorXd step = p - p_r;
     for (double a : kPartialStepFractions) {
       const Eigen::VectorXd p_a = p_r + a * step;
