@@ -52,6 +52,8 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+constexpr size_t kModes = 5;  // the default --modes (McOptions::modes)
+
 // summary.json without the wall time.
 nlohmann::json stable_summary(const fs::path& p) {
   nlohmann::json j = nlohmann::json::parse(slurp(p));
@@ -59,7 +61,7 @@ nlohmann::json stable_summary(const fs::path& p) {
   return j;
 }
 
-// The 4-case campaign of the four default modes on 2 threads, run once for the tests below.
+// The 4-case campaign of the five default modes on 2 threads, run once for the tests below.
 class Campaign : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -79,11 +81,11 @@ int Campaign::rc_ = -1;
 TEST_F(Campaign, FourCasesBothModesComplete) {
   ASSERT_EQ(rc_, 0);
   const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(full_ / "cases.csv"), "cases.csv");
-  ASSERT_EQ(rows.size(), 16u);
-  const char* const modes[] = {"two_dof", "fixed_reference", "open_loop", "predictor_corrector"};  // the default --modes
+  ASSERT_EQ(rows.size(), 4 * kModes);
+  const char* const modes[] = {"two_dof", "fixed_reference", "open_loop", "predictor_corrector", "hybrid"};  // the default --modes
   for (size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(rows[i].index, i / 4);
-    EXPECT_EQ(rows[i].mode, modes[i % 4]);
+    EXPECT_EQ(rows[i].index, i / kModes);
+    EXPECT_EQ(rows[i].mode, modes[i % kModes]);
     EXPECT_TRUE(rows[i].completed) << rows[i].message;
     EXPECT_EQ(rows[i].seed, gc::case_seed(2026, rows[i].index));
   }
@@ -105,9 +107,10 @@ TEST_F(Campaign, FourCasesBothModesComplete) {
   EXPECT_TRUE(s.at("ratios").contains("fixed_reference/two_dof"));
   EXPECT_TRUE(s.at("ratios").contains("open_loop/two_dof"));
   EXPECT_TRUE(s.at("ratios").contains("predictor_corrector/two_dof"));
+  EXPECT_TRUE(s.at("ratios").contains("hybrid/two_dof"));
   // The first 20 cases (default --histories) keep their 1 Hz histories; the figures are written.
   const std::vector<gc::History> hs = gc::parse_histories_csv(slurp(full_ / "histories.csv"), "histories.csv");
-  ASSERT_EQ(hs.size(), 16u);
+  ASSERT_EQ(hs.size(), 4 * kModes);
   for (size_t i = 0; i < hs.size(); ++i) {
     EXPECT_EQ(hs[i].index, rows[i].index);
     EXPECT_EQ(hs[i].mode, rows[i].mode);
@@ -130,7 +133,7 @@ TEST_F(Campaign, PlotCommandRedrawsFromTheFolder) {
     ++n;
     EXPECT_EQ(slurp(e.path()).substr(0, 4), "\x89PNG") << e.path();
   }
-  EXPECT_EQ(n, 12u);  // 4 campaign figures + 2 history figures per mode
+  EXPECT_EQ(n, 4 + 2 * kModes);  // 4 campaign figures + 2 history figures per mode
   EXPECT_EQ(run("mc plot " + dir("nonexistent").string()), 2);
   fs::remove_all(d);
 }
@@ -164,8 +167,8 @@ TEST_F(Campaign, CaseKReproducesItsRowBitIdentically) {
   ASSERT_EQ(run("mc " + base_scenario() + " --case 2 --out " + one.string()), 0);
   const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
   const std::vector<std::string> two = lines(slurp(one / "cases.csv"));
-  ASSERT_EQ(two.size(), 5u);
-  for (size_t i = 1; i < 5; ++i) EXPECT_EQ(two[i], all[8 + i]);  // header, case 0 (4 rows), case 1 (4 rows), case 2
+  ASSERT_EQ(two.size(), 1 + kModes);
+  for (size_t i = 1; i <= kModes; ++i) EXPECT_EQ(two[i], all[2 * kModes + i]);  // header, cases 0 and 1, case 2
   fs::remove_all(one);
 }
 
@@ -196,7 +199,7 @@ TEST_F(Campaign, ShardsMergedEqualTheUnshardedRunOnOneThread) {
   for (const fs::path& d : {a, b, m}) fs::remove_all(d);
   ASSERT_EQ(run("mc " + base_scenario() + " --cases 4 --jobs 1 --shard 0/2 --out " + a.string()), 0);
   ASSERT_EQ(run("mc " + base_scenario() + " --cases 4 --jobs 1 --shard 1/2 --out " + b.string()), 0);
-  EXPECT_EQ(lines(slurp(a / "cases.csv")).size(), 9u);
+  EXPECT_EQ(lines(slurp(a / "cases.csv")).size(), 1 + 2 * kModes);
   ASSERT_EQ(run("mc merge " + b.string() + " " + a.string() + " --out " + m.string()), 0);
   EXPECT_EQ(slurp(m / "cases.csv"), slurp(full_ / "cases.csv"));
   EXPECT_EQ(stable_summary(m / "summary.json"), stable_summary(full_ / "summary.json"));
@@ -213,7 +216,7 @@ TEST_F(Campaign, DdsTransportReproducesTheInProcessRow) {
   ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --jobs 2 --transport dds --no-plots --out " + d.string()), 0);
   const std::vector<std::string> all = lines(slurp(full_ / "cases.csv"));
   const std::vector<std::string> dds = lines(slurp(d / "cases.csv"));
-  ASSERT_EQ(dds.size(), 9u);
+  ASSERT_EQ(dds.size(), 1 + 2 * kModes);
   for (size_t i = 0; i < dds.size(); ++i) EXPECT_EQ(dds[i], all[i]);
   fs::remove_all(d);
 }

@@ -75,6 +75,24 @@ TEST(CampaignModes, PredictorCorrectorFliesThePlanDirectly) {
   EXPECT_LT(r.miss.horizontal_km, 1.0);
 }
 
+// hybrid: Theta's full step, else the predictor-corrector's plan, flown directly; on the nominal
+// entry it ends at the target like predictor_corrector.
+TEST(CampaignModes, HybridFallsBackOnThePredictorCorrector) {
+  const gnc::scenario::Scenario nominal = gnc::nodes::load_run_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_nominal.yaml");
+  gnc::scenario::Scenario s = nominal;
+  gc::make_modes({"hybrid"}, nominal).at(0).configure(s);
+  const gnc::scenario::TrajectoryUpdate& u = s.guidance.trajectory_update;
+  EXPECT_EQ(u.mode, gnc::scenario::UpdateMode::Sensitivity);
+  EXPECT_NE(u.catalog, "auto");  // the campaign's resolved file
+  EXPECT_FALSE(u.sensitivity.partial_steps);
+  EXPECT_TRUE(u.sensitivity.predictor_corrector_fallback);
+  EXPECT_FALSE(s.guidance.tracking.drag_feedback);
+  const gnc::nodes::RunSummary r = gnc::launch::run_in_process(s).summary;
+  ASSERT_EQ(r.result.status, gnc::msg::RunStatus::Completed);
+  EXPECT_GT(r.updates.accepted + r.updates.rejected, 0u);
+  EXPECT_LT(r.miss.horizontal_km, 1.0);
+}
+
 TEST(CampaignModes, UnknownOrRepeatedModesAreRefused) {
   const gnc::scenario::Scenario s;
   EXPECT_THROW(gc::make_modes({"nonsense"}, s), std::invalid_argument);

@@ -22,12 +22,14 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kScenario = std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_two_dof.yaml";
+const std::string kHybrid = std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_hybrid.yaml";
 
-scenario::Scenario two_dof(const std::string& extra = "") {
-  std::ifstream f(kScenario);
+scenario::Scenario parse_with(const std::string& path, const std::string& extra) {
+  std::ifstream f(path);
   const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  return scenario::parse_scenario(text + extra, kScenario, std::string(GNC_SOURCE_DIR) + "/scenarios");
+  return scenario::parse_scenario(text + extra, path, std::string(GNC_SOURCE_DIR) + "/scenarios");
 }
+scenario::Scenario two_dof(const std::string& extra = "") { return parse_with(kScenario, extra); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -94,5 +96,43 @@ TEST(TwoDof, DistributedEqualsInProcess) {
   const std::string a = slurp(base / "dds" / "trajectory.csv"), b = slurp(base / "inproc" / "trajectory.csv");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);  // bit for bit, Theta updates included
+  fs::remove_all(base);
+}
+
+// scenarios/mpl_hybrid.yaml (sensitivity.predictor_corrector_fallback): every update Theta
+// rejects is followed, in the same slot, by the predictor-corrector's plan, which the tracker
+// flies. A steep, low, slow entry in a denser atmosphere: alone, Theta's full step is rejected at
+// all 24 updates and the run flies the catalog nominal to 22.7 km short; with the fallback the
+// vehicle stays near the plans, 9 of 25 full steps converge and it ends 0.72 km off (measured).
+TEST(TwoDof, PredictorCorrectorFallbackReplacesEveryRejectedUpdate) {
+  const std::string steep = "\nperturbations: {altitude_m: -1500, flight_path_deg: -0.6, velocity_mps: -60}\n"
+                            "atmosphere: {blend: 0.5}\n";
+  const scenario::Scenario hybrid = parse_with(kHybrid, steep);
+  scenario::Scenario theta_only = hybrid;
+  theta_only.guidance.trajectory_update.sensitivity.predictor_corrector_fallback = false;
+  const launch::InProcessRun with = launch::run_in_process(hybrid);
+  const launch::InProcessRun without = launch::run_in_process(theta_only);
+  ASSERT_EQ(with.summary.result.status, msg::RunStatus::Completed) << with.summary.result.message;
+  ASSERT_EQ(without.summary.result.status, msg::RunStatus::Completed) << without.summary.result.message;
+  const nodes::UpdateStats& u = with.summary.updates;
+  EXPECT_GT(u.accepted, 0u);  // Theta still flies where its full step converges
+  EXPECT_GT(u.rejected, 0u);
+  // The catalog nominal, one Theta result per slot, one plan per rejection.
+  EXPECT_EQ(with.summary.references, 1u + u.accepted + 2u * u.rejected);
+  EXPECT_EQ(without.summary.references, 1u + without.summary.updates.accepted + without.summary.updates.rejected);
+  EXPECT_GT(with.summary.references_flown, u.accepted + 1u);  // fallback plans were flown
+  EXPECT_LT(with.summary.miss.horizontal_km, 0.25 * without.summary.miss.horizontal_km);
+  EXPECT_LT(with.summary.miss.horizontal_km, 5.0);
+}
+
+TEST(TwoDof, PredictorCorrectorFallbackDistributedEqualsInProcess) {
+  const fs::path base = fs::temp_directory_path() / ("gnc_hybrid_test_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const std::string gnc = std::string(GNC_BIN_DIR) + "/gnc launch " + kHybrid;
+  ASSERT_EQ(std::system((gnc + " --out " + (base / "dds").string() + " >/dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((gnc + " --in-process --out " + (base / "inproc").string() + " >/dev/null 2>&1").c_str()), 0);
+  const std::string a = slurp(base / "dds" / "trajectory.csv"), b = slurp(base / "inproc" / "trajectory.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
   fs::remove_all(base);
 }

@@ -40,6 +40,14 @@ TEST(BadInputText, TrajectoryUpdateKeys) {
                "guidance.trajectory_update.sensitivity.activate_bounds", "expected true or false, got no");
 }
 
+// The LEON2 guest runs Theta only: the host's predictor-corrector cannot stand in for it there.
+TEST(BadInputText, PredictorCorrectorFallbackOnTheGuest) {
+  expect_error("guidance:\n  target: leon2-qemu\n  trajectory_update:\n    sensitivity: {predictor_corrector_fallback: true}\n",
+               4, 49, "guidance.trajectory_update.sensitivity.predictor_corrector_fallback",
+               "true is not available with guidance.target leon2-qemu: the guest runs Theta only (the "
+               "predictor-corrector is host code)");
+}
+
 TEST(BadInputText, DragFeedbackOffWithAnEngageDrag) {
   expect_error("guidance:\n  tracking:\n    drag_feedback: false\n    parameters: {engage_drag_mps2: 2}\n", 3, 20,
                "guidance.tracking.drag_feedback",

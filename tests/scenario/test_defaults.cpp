@@ -72,6 +72,7 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_TRUE(s.guidance.trajectory_update.sensitivity.keep_reference_crossrange);
   EXPECT_TRUE(s.guidance.trajectory_update.sensitivity.activate_bounds);
   EXPECT_TRUE(s.guidance.trajectory_update.sensitivity.partial_steps);
+  EXPECT_FALSE(s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback);
   EXPECT_EQ(s.guidance.open_loop.constant_bank_deg, 0.0);
   EXPECT_TRUE(s.guidance.open_loop.schedule.empty());
   EXPECT_EQ(s.guidance.tracking.rate_hz, 10.0);

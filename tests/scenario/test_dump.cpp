@@ -55,6 +55,14 @@ TEST(Dump, EveryKeyChangedRoundTrips) {
   EXPECT_EQ(dump_scenario(back), dump_scenario(s));
 }
 
+TEST(Dump, PredictorCorrectorFallbackRoundTrips) {
+  Scenario s = parse_text("guidance: {trajectory_update: {mode: sensitivity, sensitivity: {predictor_corrector_fallback: true}}}\n");
+  EXPECT_TRUE(s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback);
+  Scenario back = round_trip(s);
+  EXPECT_EQ(back, s) << dump_scenario(s);
+  EXPECT_TRUE(back.guidance.trajectory_update.sensitivity.predictor_corrector_fallback);
+}
+
 TEST(Dump, VariantAndConstantWindRoundTrip) {
   Scenario s = parse_text("atmosphere: {variant: cold_clear}\nwind: {model: constant, north_mps: 1e-17}\n"
                           "guidance: {open_loop: {bank_deg: 0.1}}\n");

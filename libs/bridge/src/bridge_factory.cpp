@@ -14,6 +14,10 @@ std::unique_ptr<nodes::Node> make_bridge_node(const scenario::Scenario& s, bus::
   if (!out_dir.empty()) o.stats_path = (std::filesystem::path(out_dir) / kLinkStatsFile).string();
   GuestCommand cmd = guest_command_from_env();
   if (guest_runs_update(s)) {
+    if (s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback)
+      throw std::runtime_error(
+          "leon2 bridge: guidance.trajectory_update.sensitivity.predictor_corrector_fallback is not available on the "
+          "guest (it runs Theta only)");
     // The scenario's catalog (prepared first if `auto` and not cached), as the native node's.
     o.catalog_file = nodes::resolve_catalog(s, &std::cerr).string();
     if (cmd.mode == GuestMode::Bare) {  // with the image: QEMU's loader puts it above the image's 64 MiB

@@ -16,7 +16,7 @@ constexpr double kDeg = 57.295779513082320876798;
 
 const std::vector<std::string>& known_mode_names() {
   static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop", "predictor_corrector",
-                                                      "fixed_design"};
+                                                      "hybrid", "fixed_design"};
   return names;
 }
 
@@ -79,6 +79,18 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
                          // commands its corrected control: the tracker's drag feedback never
                          // engages (measured: 11.1 km mean against 18.8 with the feedback, 100
                          // cases, docs/predictor_corrector.md).
+                         s.guidance.tracking.drag_feedback = false;
+                       }});
+    } else if (n == "hybrid") {
+      modes.push_back({n, [file = resolved_catalog()](scenario::Scenario& s) {
+                         scenario::TrajectoryUpdate& u = s.guidance.trajectory_update;
+                         u.mode = scenario::UpdateMode::Sensitivity;
+                         u.catalog = file;
+                         // Theta's full step when it converges, else the predictor-corrector's
+                         // plan; flown directly as the predictor_corrector mode flies its plans
+                         // (docs/two_dof.md, "Predictor-corrector fallback").
+                         u.sensitivity.partial_steps = false;
+                         u.sensitivity.predictor_corrector_fallback = true;
                          s.guidance.tracking.drag_feedback = false;
                        }});
     } else if (n == "open_loop") {

@@ -33,6 +33,10 @@ void TrajectoryUpdateNode::start() {
   if (scenario::uses_catalog(u)) {
     generator_ = std::make_unique<SensitivityReference>(scenario_, load_catalog(scenario_));
     publish(generator_->nominal(), 0, 0);
+    if (u.mode == scenario::UpdateMode::Sensitivity && u.sensitivity.predictor_corrector_fallback) {
+      planner_ = std::make_unique<PredictorCorrector>(scenario_, make_tracker_config(scenario_));
+      planner_->initial();  // the warm start of the first re-plan; the catalog nominal is flown
+    }
   } else if (u.mode == scenario::UpdateMode::Fixed) {
     design_ = design_fixed_reference(scenario_, make_tracker_config(scenario_));
     publish(design_.reference, 0, 0);
@@ -49,9 +53,17 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
   if (updating && u.asynchronous.enabled) trigger_.observe(n);
   if (n.tick != next_update_tick_) return;
   next_update_tick_ += period_ticks_;
-  if (updating && (!u.asynchronous.enabled || trigger_.needs_update()))
-    publish(sensitivity_update(n), n.tick, n.tick + latency_ticks_);
-  if (planner_) publish(planner_->update(n).reference, n.tick, n.tick + latency_ticks_);
+  if (updating && (!u.asynchronous.enabled || trigger_.needs_update())) {
+    msg::ReferenceTrajectory theta = sensitivity_update(n);
+    const bool accepted = theta.valid;
+    publish(std::move(theta), n.tick, n.tick + latency_ticks_);
+    if (planner_) {  // predictor_corrector_fallback: re-planned on every update, flown when Theta rejects
+      PredictorPlan plan = planner_->update(n);
+      if (!accepted) publish(std::move(plan.reference), n.tick, n.tick + latency_ticks_);
+    }
+  } else if (planner_ && !updating) {
+    publish(planner_->update(n).reference, n.tick, n.tick + latency_ticks_);
+  }
   // Acknowledge the update slot (with the count including a reference just published).
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Running, n.tick, refs_published_, ""});
 }

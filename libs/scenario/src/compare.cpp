@@ -38,7 +38,7 @@ auto tie(const Attitude& a) {
 }
 auto tie(const Asynchronous& a) { return std::tie(a.enabled, a.position_error_km, a.drag_error_fraction); }
 auto tie(const SensitivityUpdate& s) {
-  return std::tie(s.keep_reference_crossrange, s.activate_bounds, s.partial_steps);
+  return std::tie(s.keep_reference_crossrange, s.activate_bounds, s.partial_steps, s.predictor_corrector_fallback);
 }
 auto tie(const PredictorCorrector& p) {
   return std::tie(p.step_s, p.max_iterations, p.tolerance_km, p.factor_gain);

@@ -80,6 +80,7 @@ void guidance(Writer& w, const Guidance& g) {
   w.kv("keep_reference_crossrange", boolean(g.trajectory_update.sensitivity.keep_reference_crossrange));
   w.kv("activate_bounds", boolean(g.trajectory_update.sensitivity.activate_bounds));
   w.kv("partial_steps", boolean(g.trajectory_update.sensitivity.partial_steps));
+  w.kv("predictor_corrector_fallback", boolean(g.trajectory_update.sensitivity.predictor_corrector_fallback));
   w.close();
   w.open("predictor_corrector");
   w.kv("step_s", g.trajectory_update.predictor_corrector.step_s);

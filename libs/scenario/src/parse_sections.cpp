@@ -258,10 +258,15 @@ void read_guidance(Section s, Guidance& g) {
   a.boolean("enabled", t.asynchronous.enabled);
   a.number("position_error_km", t.asynchronous.position_error_km, greater_than(0.0));
   a.number("drag_error_fraction", t.asynchronous.drag_error_fraction, greater_than(0.0));
-  Section o = u.section("sensitivity", {"keep_reference_crossrange", "activate_bounds", "partial_steps"});
+  Section o = u.section("sensitivity", {"keep_reference_crossrange", "activate_bounds", "partial_steps",
+                                        "predictor_corrector_fallback"});
   o.boolean("keep_reference_crossrange", t.sensitivity.keep_reference_crossrange);
   o.boolean("activate_bounds", t.sensitivity.activate_bounds);
   o.boolean("partial_steps", t.sensitivity.partial_steps);
+  o.boolean("predictor_corrector_fallback", t.sensitivity.predictor_corrector_fallback);
+  if (t.sensitivity.predictor_corrector_fallback && g.target == GuidanceTarget::Leon2Qemu)
+    o.fail("predictor_corrector_fallback",
+           "true is not available with guidance.target leon2-qemu: the guest runs Theta only (the predictor-corrector is host code)");
   Section p = u.section("predictor_corrector",
                         {"step_s", "max_iterations", "tolerance_km", "factor_gain"});
   p.number("step_s", t.predictor_corrector.step_s, above_up_to(0.0, 10.0));

@@ -25,7 +25,7 @@ struct McOptions {
   int jobs = 0;  // 0: hardware concurrency
   std::string out_dir = "out/mc";
   std::optional<uint64_t> only_case;  // --case K
-  std::string modes = "two_dof,fixed_reference,open_loop,predictor_corrector";
+  std::string modes = "two_dof,fixed_reference,open_loop,predictor_corrector,hybrid";
   std::string transport = "in-process";
   std::string shard;  // "I/N" or empty
   std::optional<uint64_t> seed;  // default: the scenario's seed

@@ -10,6 +10,10 @@
 //   flown directly: the plan's vertical L/D u_ref(E) with the tracker's reversal logic, its
 //   drag feedback never engaged (trajectory_update.mode predictor_corrector, its
 //   predictor_corrector keys from the base scenario, tracking.drag_feedback false);
+// - hybrid: Theta's full step when it converges, else the predictor-corrector's plan of the same
+//   slot (trajectory_update.mode sensitivity with sensitivity.partial_steps false and
+//   sensitivity.predictor_corrector_fallback true), flown directly like predictor_corrector's
+//   plans (tracking.drag_feedback false; docs/two_dof.md, "Predictor-corrector fallback");
 // - fixed_design (opt-in, not in the default --modes): drag tracking of the classical reference
 //   designed on the truth model (rotation and J2, docs/reference_design.md) without updates, the
 //   guidance of scenarios/mpl_nominal.yaml (trajectory_update.mode fixed, fixed_reference design).
@@ -41,7 +45,7 @@ std::vector<scenario::BankPoint> nominal_bank_schedule(const scenario::Scenario&
 // The modes named, in the order given; throws std::invalid_argument for an unknown or repeated
 // name. Computes the open-loop schedule once when open_loop is asked for, and resolves the
 // catalog once (nodes::resolve_catalog on the base scenario; preparation progress to `progress`,
-// may be null) when two_dof or fixed_reference is.
+// may be null) when two_dof, fixed_reference or hybrid is.
 std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, const scenario::Scenario& base,
                                      std::ostream* progress = nullptr);
 

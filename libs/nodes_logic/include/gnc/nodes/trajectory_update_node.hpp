@@ -11,6 +11,9 @@
 //    (update_verdict.hpp). Asynchronous (asynchronous.enabled): on an update tick
 //    it recomputes only when the tracked trajectory's errors cross a threshold
 //    (update_trigger.hpp), else it only acknowledges;
+//    With sensitivity.predictor_corrector_fallback the node also re-plans by the
+//    predictor-corrector below on every update and publishes that plan right after a rejected
+//    Theta result (same ticks), so the tracker flies it (docs/two_dof.md);
 //  - predictor_corrector (Section 3.2.2, docs/predictor_corrector.md): publishes a plan from the
 //    unperturbed entry at start, then on every update tick k re-plans from NavEstimate(k)
 //    (predictor_corrector.hpp) and publishes it with valid_from_tick = k + latency.
@@ -49,7 +52,7 @@ class TrajectoryUpdateNode final : public Node {
   uint32_t latency_ticks_;
   ReferenceDesign design_;
   std::unique_ptr<SensitivityReference> generator_;  // modes using the catalog
-  std::unique_ptr<PredictorCorrector> planner_;      // mode predictor_corrector
+  std::unique_ptr<PredictorCorrector> planner_;      // mode predictor_corrector, or the fallback
   UpdateTrigger trigger_;
   uint32_t refs_published_ = 0;
   uint32_t next_update_tick_;

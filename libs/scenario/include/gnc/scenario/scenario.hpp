@@ -174,6 +174,9 @@ struct SensitivityUpdate {
   bool keep_reference_crossrange = true;  // Theta corrects range only, the tracker cross-range
   bool activate_bounds = true;            // v_f <= 450 m/s may become active in the corrector
   bool partial_steps = true;              // a rejected step retried part of the way, re-anchored
+  // A rejected update is replaced by the plan of the numeric predictor-corrector (its keys
+  // below), re-planned on every update slot (docs/two_dof.md, "Predictor-corrector fallback").
+  bool predictor_corrector_fallback = false;
 };
 
 // Mode predictor_corrector (Section 3.2.2, docs/predictor_corrector.md): on every update slot
