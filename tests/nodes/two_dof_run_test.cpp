@@ -36,6 +36,20 @@ std::string slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
 }
 
+// `gnc launch` over DDS and in process give the same trajectory.csv, bit for bit (Theta updates
+// and fallback plans included).
+void expect_distributed_equals_in_process(const std::string& scenario) {
+  const fs::path base = fs::temp_directory_path() / ("gnc_two_dof_test_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const std::string gnc = std::string(GNC_BIN_DIR) + "/gnc launch " + scenario;
+  ASSERT_EQ(std::system((gnc + " --out " + (base / "dds").string() + " >/dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((gnc + " --in-process --out " + (base / "inproc").string() + " >/dev/null 2>&1").c_str()), 0);
+  const std::string a = slurp(base / "dds" / "trajectory.csv"), b = slurp(base / "inproc" / "trajectory.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+  fs::remove_all(base);
+}
+
 }  // namespace
 
 TEST(TwoDof, NominalEntryFliesTheUpdatedTrajectories) {
@@ -87,17 +101,7 @@ TEST(TwoDof, PerturbedEntryBeatsTheFixedReference) {
   EXPECT_LE(updated.summary.result.dynamic_pressure_pa, 550.0);
 }
 
-TEST(TwoDof, DistributedEqualsInProcess) {
-  const fs::path base = fs::temp_directory_path() / ("gnc_two_dof_test_" + std::to_string(::getpid()));
-  fs::remove_all(base);
-  const std::string gnc = std::string(GNC_BIN_DIR) + "/gnc launch " + kScenario;
-  ASSERT_EQ(std::system((gnc + " --out " + (base / "dds").string() + " >/dev/null 2>&1").c_str()), 0);
-  ASSERT_EQ(std::system((gnc + " --in-process --out " + (base / "inproc").string() + " >/dev/null 2>&1").c_str()), 0);
-  const std::string a = slurp(base / "dds" / "trajectory.csv"), b = slurp(base / "inproc" / "trajectory.csv");
-  EXPECT_GT(a.size(), 1000u);
-  EXPECT_EQ(a, b);  // bit for bit, Theta updates included
-  fs::remove_all(base);
-}
+TEST(TwoDof, DistributedEqualsInProcess) { expect_distributed_equals_in_process(kScenario); }
 
 // scenarios/mpl_hybrid.yaml (sensitivity.predictor_corrector_fallback): every update Theta
 // rejects is followed, in the same slot, by the predictor-corrector's plan, which the tracker
@@ -125,14 +129,4 @@ TEST(TwoDof, PredictorCorrectorFallbackReplacesEveryRejectedUpdate) {
   EXPECT_LT(with.summary.miss.horizontal_km, 5.0);
 }
 
-TEST(TwoDof, PredictorCorrectorFallbackDistributedEqualsInProcess) {
-  const fs::path base = fs::temp_directory_path() / ("gnc_hybrid_test_" + std::to_string(::getpid()));
-  fs::remove_all(base);
-  const std::string gnc = std::string(GNC_BIN_DIR) + "/gnc launch " + kHybrid;
-  ASSERT_EQ(std::system((gnc + " --out " + (base / "dds").string() + " >/dev/null 2>&1").c_str()), 0);
-  ASSERT_EQ(std::system((gnc + " --in-process --out " + (base / "inproc").string() + " >/dev/null 2>&1").c_str()), 0);
-  const std::string a = slurp(base / "dds" / "trajectory.csv"), b = slurp(base / "inproc" / "trajectory.csv");
-  EXPECT_GT(a.size(), 1000u);
-  EXPECT_EQ(a, b);
-  fs::remove_all(base);
-}
+TEST(TwoDof, PredictorCorrectorFallbackDistributedEqualsInProcess) { expect_distributed_equals_in_process(kHybrid); }
