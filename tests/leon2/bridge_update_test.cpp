@@ -8,7 +8,8 @@
 //  - real time: an update later than its slot is counted, published rejected and never flown;
 //  - a guest that stops answering ends the run naming the update, or with
 //    on_guest_loss: keep_last_trajectory the run goes on with the last valid trajectory;
-//  - bare metal through gnc launch (catalog with the image): terminal state within 1e-6.
+//  - bare metal through gnc launch (catalog with the image): terminal state within 1e-6;
+//  - the predictor-corrector fallback (host code) is refused.
 // The catalog is the scenario's `auto` catalog (prepared on first use and cached, as for
 // tests/nodes two_dof_run_test).
 #include <gtest/gtest.h>
@@ -140,6 +141,21 @@ TEST(GuestUpdate, SensitivityKeysReachTheGuest) {
   expect_same_sequence(r.references, n.references);
   EXPECT_EQ(r.csv, n.csv);
   EXPECT_NE(r.csv, native_run().csv);
+}
+
+// The guest runs Theta only: a scenario built in code with the predictor-corrector fallback (the
+// parser refuses it in a file, tests/scenario) is refused by the bridge before a guest starts.
+TEST(GuestUpdate, PredictorCorrectorFallbackIsRefused) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  scenario::Scenario s = leon2_two_dof();
+  s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback = true;
+  bus::InProcessBus bus;
+  try {
+    bridge::make_bridge_node(s, bus, "");
+    FAIL() << "the fallback was accepted on the guest";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sensitivity.predictor_corrector_fallback"), std::string::npos) << e.what();
+  }
 }
 
 TEST(GuestUpdate, UserModeAgreesWithTheNativeRun) {
