@@ -175,7 +175,7 @@ struct SensitivityUpdate {
   bool activate_bounds = true;            // v_f <= 450 m/s may become active in the corrector
   bool partial_steps = true;              // a rejected step retried part of the way, re-anchored
   // A rejected update is replaced by the plan of the numeric predictor-corrector (its keys
-  // below), re-planned on every update slot (docs/two_dof.md, "Predictor-corrector fallback").
+  // below), re-planned on every update Theta computes (docs/two_dof.md, "Predictor-corrector fallback").
   bool predictor_corrector_fallback = false;
 };
 
