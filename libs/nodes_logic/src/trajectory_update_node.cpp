@@ -34,8 +34,8 @@ void TrajectoryUpdateNode::start() {
     generator_ = std::make_unique<SensitivityReference>(scenario_, load_catalog(scenario_));
     publish(generator_->nominal(), 0, 0);
     if (u.mode == scenario::UpdateMode::Sensitivity && u.sensitivity.predictor_corrector_fallback) {
-      planner_ = std::make_unique<PredictorCorrector>(scenario_, make_tracker_config(scenario_));
-      planner_->initial();  // the warm start of the first re-plan; the catalog nominal is flown
+      fallback_ = std::make_unique<PredictorCorrector>(scenario_, make_tracker_config(scenario_));
+      fallback_->initial();  // the warm start of the first re-plan; the catalog nominal is flown
     }
   } else if (u.mode == scenario::UpdateMode::Fixed) {
     design_ = design_fixed_reference(scenario_, make_tracker_config(scenario_));
@@ -57,13 +57,12 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
     msg::ReferenceTrajectory theta = sensitivity_update(n);
     const bool accepted = theta.valid;
     publish(std::move(theta), n.tick, n.tick + latency_ticks_);
-    if (planner_) {  // predictor_corrector_fallback: re-planned on every update, flown when Theta rejects
-      PredictorPlan plan = planner_->update(n);
+    if (fallback_) {  // re-planned on every update, flown when Theta rejects
+      PredictorPlan plan = fallback_->update(n);
       if (!accepted) publish(std::move(plan.reference), n.tick, n.tick + latency_ticks_);
     }
-  } else if (planner_ && !updating) {
-    publish(planner_->update(n).reference, n.tick, n.tick + latency_ticks_);
   }
+  if (planner_) publish(planner_->update(n).reference, n.tick, n.tick + latency_ticks_);
   // Acknowledge the update slot (with the count including a reference just published).
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Running, n.tick, refs_published_, ""});
 }

@@ -52,7 +52,8 @@ class TrajectoryUpdateNode final : public Node {
   uint32_t latency_ticks_;
   ReferenceDesign design_;
   std::unique_ptr<SensitivityReference> generator_;  // modes using the catalog
-  std::unique_ptr<PredictorCorrector> planner_;      // mode predictor_corrector, or the fallback
+  std::unique_ptr<PredictorCorrector> planner_;      // mode predictor_corrector
+  std::unique_ptr<PredictorCorrector> fallback_;     // mode sensitivity, predictor_corrector_fallback
   UpdateTrigger trigger_;
   uint32_t refs_published_ = 0;
   uint32_t next_update_tick_;
