@@ -12,15 +12,8 @@
 namespace gnc::mcap {
 namespace {
 
+using test::read_all;
 using test::TempDir;
-
-std::vector<Message> read_all(const Reader& r) {
-  std::vector<Message> out;
-  MessageStream s = r.messages();
-  Message m;
-  while (s.next(m)) out.push_back(m);
-  return out;
-}
 
 // The order a reader must produce: by log time, ties in write order.
 std::vector<Message> by_log_time(std::vector<Message> v) {

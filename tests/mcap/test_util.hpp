@@ -1,4 +1,4 @@
-// Helpers for the gnc_mcap tests: temporary folders, sample recordings, raw file bytes.
+// Helpers for the gnc_mcap tests: temporary folders, sample recordings, raw file bytes, messages read.
 #pragma once
 
 #include <unistd.h>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "gnc/mcap/reader.hpp"
 #include "gnc/mcap/records.hpp"
 #include "gnc/mcap/writer.hpp"
 
@@ -39,6 +40,15 @@ inline std::vector<uint8_t> read_bytes(const std::string& path) {
 inline void write_bytes(const std::string& path, const std::vector<uint8_t>& b) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+}
+
+// Every message of the file in the reader's (log-time) order.
+inline std::vector<Message> read_all(const Reader& r) {
+  std::vector<Message> out;
+  MessageStream s = r.messages();
+  Message m;
+  while (s.next(m)) out.push_back(m);
+  return out;
 }
 
 // What a sample recording holds, to compare a reader's view against.

@@ -87,3 +87,19 @@ TEST(CsvLoaders, ShortRowAndBadTableAndMissingFile) {
   std::remove(p1.c_str());
   std::remove(p2.c_str());
 }
+
+TEST(CsvLoaders, TextInMemoryLoadsAsTheFileAndErrorsNameTheGivenName) {
+  const std::string text = "mach,cd,cl\n1,1.3,0.2\n2,1.5,0.3\n5,1.6,0.32\n10,1.65,0.33\n";
+  const std::string path = write("aero_mem.csv", text);
+  const gm::AeroTable file = gm::load_aero_csv(path);
+  const gm::AeroTable memory = gm::parse_aero_csv(text, "shown.csv");
+  EXPECT_EQ(memory.machs(), file.machs());
+  EXPECT_EQ(memory.eval(3.3).cd, file.eval(3.3).cd);
+  std::remove(path.c_str());
+  try {
+    gm::parse_atmosphere_csv("altitude_m,density_kgm3,sound_speed_mps\n0,x,1\n", "shown.csv");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("shown.csv:2: column density_kgm3", 0), 0u) << e.what();
+  }
+}

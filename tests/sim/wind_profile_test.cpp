@@ -66,6 +66,19 @@ TEST(WindProfile, TableInterpolatesAndHolds) {
   EXPECT_EQ(gnc::sim::WindProfile::constant(3.0, 4.0).at(50e3)[1], 4.0);
 }
 
+TEST(WindProfile, CsvTextInMemoryAndErrorsNamingTheGivenName) {
+  const gnc::sim::WindProfile w =
+      gnc::sim::WindProfile::parse_csv("# wind\neast_mps, altitude_m, north_mps\n-4, 1000, 10\n0, 3000, 30\n", "w.csv");
+  EXPECT_EQ(w.at(2500.0)[0], 25.0);
+  EXPECT_EQ(w.at(2500.0)[1], -1.0);
+  try {
+    gnc::sim::WindProfile::parse_csv("altitude_m,north_mps,east_mps\n0,0,0\n0,1,1\n", "shown.csv");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "shown.csv:3: column altitude_m: must increase strictly");
+  }
+}
+
 // wind.model: sine in a scenario: anchored at entry.altitude_m and target.altitude_m, angles in deg.
 TEST(WindProfile, ScenarioSineIsAnchoredAtEntryAndTarget) {
   gnc::scenario::Scenario s;

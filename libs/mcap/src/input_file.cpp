@@ -27,13 +27,21 @@ InputFile::InputFile(const std::string& path) : path_(path) {
   size_ = static_cast<uint64_t>(st.st_size);
 }
 
-InputFile::~InputFile() { ::close(fd_); }
+InputFile::InputFile(const std::string& name, std::vector<uint8_t> bytes)
+    : bytes_(std::move(bytes)), size_(bytes_.size()), path_(name) {}
+
+InputFile::~InputFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
 
 std::vector<uint8_t> InputFile::read(uint64_t offset, uint64_t length, const char* what) const {
   if (offset > size_ || length > size_ - offset)
     throw Error(path_ + ": offset " + std::to_string(offset) + ": " + what + " of " +
                 std::to_string(length) + " bytes runs past the end of the file (" +
                 std::to_string(size_) + " bytes): file truncated or corrupt");
+  if (fd_ < 0)
+    return std::vector<uint8_t>(bytes_.begin() + static_cast<std::ptrdiff_t>(offset),
+                                bytes_.begin() + static_cast<std::ptrdiff_t>(offset + length));
   std::vector<uint8_t> buf(static_cast<size_t>(length));
   size_t done = 0;
   while (done < buf.size()) {

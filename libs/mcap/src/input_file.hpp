@@ -1,5 +1,6 @@
-// A read-only file read by offset (pread). read() refuses any range past the end of the file,
-// so a corrupt offset or length gives a clear "truncated" error, never a huge allocation.
+// A read-only file read by offset (pread), or the bytes of a file already in memory. read()
+// refuses any range past the end, so a corrupt offset or length gives a clear "truncated" error,
+// never a huge allocation.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,8 @@ namespace gnc::mcap {
 class InputFile {
  public:
   explicit InputFile(const std::string& path);
+  // In memory: `name` stands for the file in every message.
+  InputFile(const std::string& name, std::vector<uint8_t> bytes);
   ~InputFile();
   InputFile(const InputFile&) = delete;
   InputFile& operator=(const InputFile&) = delete;
@@ -21,7 +24,8 @@ class InputFile {
   std::vector<uint8_t> read(uint64_t offset, uint64_t length, const char* what) const;
 
  private:
-  int fd_ = -1;
+  int fd_ = -1;  // -1: bytes_
+  std::vector<uint8_t> bytes_;
   uint64_t size_ = 0;
   std::string path_;
 };

@@ -31,8 +31,9 @@ void encode_metadata_index(ByteBuffer& out, uint64_t offset, uint64_t length, co
   out.patch_u64(length_at, out.size() - length_at - 8);
 }
 
-std::vector<Metadata> read_metadata(const std::string& path) {
-  const InputFile f(path);
+namespace {
+
+std::vector<Metadata> read_metadata_from(const InputFile& f) {
   uint64_t pos = 0;
   read_header(f, pos);
   std::vector<Metadata> out;
@@ -60,6 +61,14 @@ std::vector<Metadata> read_metadata(const std::string& path) {
     pos += kRecordPrefix + length;
   }
   throw Error(f.path() + ": offset " + std::to_string(pos) + ": file ends inside the data section: truncated");
+}
+
+}  // namespace
+
+std::vector<Metadata> read_metadata(const std::string& path) { return read_metadata_from(InputFile(path)); }
+
+std::vector<Metadata> read_metadata(const std::string& name, std::vector<uint8_t> bytes) {
+  return read_metadata_from(InputFile(name, std::move(bytes)));
 }
 
 }  // namespace gnc::mcap

@@ -123,7 +123,14 @@ void read_summary(Reader::State& s) {
 
 }  // namespace
 
-Reader::Reader(const std::string& path) : s_(std::make_unique<State>(path)) {
+Reader::Reader(const std::string& path) : s_(std::make_unique<State>(path)) { open(); }
+
+Reader::Reader(const std::string& name, std::vector<uint8_t> bytes)
+    : s_(std::make_unique<State>(name, std::move(bytes))) {
+  open();
+}
+
+void Reader::open() {
   s_->header = read_header(s_->file, s_->header_end);
   s_->footer = read_footer(s_->file, s_->header_end);
   if (s_->footer.summary_start != 0) {

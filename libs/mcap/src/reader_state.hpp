@@ -9,6 +9,7 @@ namespace gnc::mcap {
 
 struct Reader::State {
   explicit State(const std::string& path) : file(path) {}
+  State(const std::string& name, std::vector<uint8_t> bytes) : file(name, std::move(bytes)) {}
   InputFile file;
   Header header;
   uint64_t header_end = 0;

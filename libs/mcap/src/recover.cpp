@@ -51,10 +51,9 @@ std::string default_recover_output(const std::string& input) {
   return input + ".recovered.mcap";
 }
 
-RecoverResult recover(const std::string& input, const std::string& output) {
-  if (input == output || input == output + ".recovering")
-    throw Error(input + ": recover would overwrite its input; name another output");
-  const InputFile in(input);
+namespace {
+
+RecoverResult recover_from(const InputFile& in, const std::string& output) {
   // First pass: what survives (and its compression); second pass writes it.
   const ScanResult probe = scan_data_section(in, ScanMode::Lenient);
   WriterOptions opt;
@@ -79,6 +78,18 @@ RecoverResult recover(const std::string& input, const std::string& output) {
   res.chunks_dropped = scan.bad_chunks;
   res.stop_reason = scan.stop_reason;
   return res;
+}
+
+}  // namespace
+
+RecoverResult recover(const std::string& input, const std::string& output) {
+  if (input == output || input == output + ".recovering")
+    throw Error(input + ": recover would overwrite its input; name another output");
+  return recover_from(InputFile(input), output);
+}
+
+RecoverResult recover(const std::string& input_name, std::vector<uint8_t> input_bytes, const std::string& output) {
+  return recover_from(InputFile(input_name, std::move(input_bytes)), output);
 }
 
 }  // namespace gnc::mcap

@@ -36,10 +36,18 @@ struct Columns {
   std::vector<long> lines;                  // file line of each row
 };
 
-// Reads the named columns of a CSV file with a header line.
-Columns read_columns(const std::string& path, const std::vector<std::string>& names) {
-  std::ifstream in(path);
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path + ": cannot read file");
+  return text.str();
+}
+
+// Reads the named columns of a CSV text with a header line.
+Columns read_columns(const std::string& text, const std::string& path, const std::vector<std::string>& names) {
+  std::istringstream in(text);
   Columns out;
   std::vector<std::vector<double>>& cols = out.values;
   cols.resize(names.size());
@@ -95,9 +103,13 @@ void check_rows(const std::string& path, const Columns& c, const std::vector<std
 
 }  // namespace
 
-AtmosphereTable load_atmosphere_csv(const std::string& path) {
+AtmosphereTable load_atmosphere_csv(const std::string& path) { return parse_atmosphere_csv(read_file(path), path); }
+
+AeroTable load_aero_csv(const std::string& path) { return parse_aero_csv(read_file(path), path); }
+
+AtmosphereTable parse_atmosphere_csv(const std::string& text, const std::string& path) {
   const std::vector<std::string> names = {"altitude_m", "density_kgm3", "sound_speed_mps"};
-  const Columns cols = read_columns(path, names);
+  const Columns cols = read_columns(text, path, names);
   check_rows(path, cols, names, {1, 2});
   const auto& c = cols.values;
   AtmosphereTable t;
@@ -106,9 +118,9 @@ AtmosphereTable load_atmosphere_csv(const std::string& path) {
   return t;
 }
 
-AeroTable load_aero_csv(const std::string& path) {
+AeroTable parse_aero_csv(const std::string& text, const std::string& path) {
   const std::vector<std::string> names = {"mach", "cd", "cl"};
-  const Columns cols = read_columns(path, names);
+  const Columns cols = read_columns(text, path, names);
   check_rows(path, cols, names, {1});
   const auto& c = cols.values;
   AeroTable t;

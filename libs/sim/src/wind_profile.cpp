@@ -61,8 +61,16 @@ models::Vector3<double> WindProfile::table_at(double h) const {
 }
 
 WindProfile WindProfile::load_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open wind table");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path + ": cannot read wind table");
+  return parse_csv(text.str(), path);
+}
+
+WindProfile WindProfile::parse_csv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::string line;
   int line_no = 0;
   std::map<std::string, int> col;

@@ -3,6 +3,7 @@
 // run this way (docs/recording.md). Writing: Writer::add_metadata.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,5 +19,7 @@ struct Metadata {
 // the header to the data end record, so it works on indexed and unindexed files alike). Throws
 // Error naming the file and offset on a truncated or malformed record.
 std::vector<Metadata> read_metadata(const std::string& path);
+// The same for the bytes of a file already in memory; `name` stands for the file in messages.
+std::vector<Metadata> read_metadata(const std::string& name, std::vector<uint8_t> bytes);
 
 }  // namespace gnc::mcap

@@ -46,6 +46,8 @@ struct VerifyReport {
 class Reader {
  public:
   explicit Reader(const std::string& path);
+  // The bytes of a file already in memory; `name` stands for the file in every message.
+  Reader(const std::string& name, std::vector<uint8_t> bytes);
   ~Reader();
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
@@ -68,6 +70,7 @@ class Reader {
 
  private:
   friend class MessageStream;
+  void open();
   std::unique_ptr<State> s_;
 };
 

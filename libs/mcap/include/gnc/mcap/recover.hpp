@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "gnc/mcap/writer.hpp"
 
@@ -25,5 +26,7 @@ std::string default_recover_output(const std::string& input);
 // the compression of the input's first good chunk. Throws Error when `input` is not an MCAP file
 // at all (bad magic or header), when output == input, or when writing fails.
 RecoverResult recover(const std::string& input, const std::string& output);
+// The same for the bytes of a file already in memory; `input_name` stands for it in messages.
+RecoverResult recover(const std::string& input_name, std::vector<uint8_t> input_bytes, const std::string& output);
 
 }  // namespace gnc::mcap

@@ -36,6 +36,8 @@ class WindProfile {
   static WindProfile sine(const WindSineProfile& p);
   // CSV with a header naming altitude_m, north_mps, east_mps; errors name file and line.
   static WindProfile load_csv(const std::string& path);
+  // The same for a file's text already in memory; `name` stands for the file in every message.
+  static WindProfile parse_csv(const std::string& text, const std::string& name);
 
   bool calm() const { return table_.empty() && !sine_; }
   // Wind velocity in NED (no vertical component).
