@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace {
 
@@ -77,6 +78,17 @@ TEST(WindProfile, CsvTextInMemoryAndErrorsNamingTheGivenName) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "shown.csv:3: column altitude_m: must increase strictly");
   }
+}
+
+// A NaN altitude (a diverged state) gets the first row, also from a one-row table, whose
+// interpolation used to read past its end (found by the wind CSV fuzz harness).
+TEST(WindProfile, NanAltitudeGivesTheFirstRow) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const gnc::sim::WindProfile one({{1000.0, 10.0, -4.0}});
+  EXPECT_EQ(one.at(nan)[0], 10.0);
+  EXPECT_EQ(one.at(nan)[1], -4.0);
+  const gnc::sim::WindProfile two({{1000.0, 10.0, -4.0}, {3000.0, 30.0, 0.0}});
+  EXPECT_EQ(two.at(nan)[0], 10.0);
 }
 
 // wind.model: sine in a scenario: anchored at entry.altitude_m and target.altitude_m, angles in deg.

@@ -43,7 +43,7 @@ models::Vector3<double> WindProfile::at(double h) const {
 models::Vector3<double> WindProfile::table_at(double h) const {
   models::Vector3<double> w = models::Vector3<double>::Zero();
   if (table_.empty()) return w;
-  if (h <= table_.front().altitude_m) {
+  if (!(h > table_.front().altitude_m)) {  // below the table, or NaN: the first row
     w << table_.front().north_mps, table_.front().east_mps, 0.0;
     return w;
   }
