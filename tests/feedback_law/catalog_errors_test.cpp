@@ -97,6 +97,32 @@ TEST(CatalogErrors, InconsistentSizesNameTheField) {
   EXPECT_NE(r.message.find("field 'problem' at byte 24"), std::string::npos) << r.message;
 }
 
+// Counts forged past a payload that the header claims but the data does not hold: decoding
+// neither allocates what they ask for (a terabyte of references, a 2^31 x 2^30 matrix whose byte
+// count wraps around 2^64) nor throws; the data simply ends (found by the catalog fuzz harness).
+TEST(CatalogErrors, ForgedCountsBeyondTheDataAllocateNothingAndThrowNothing) {
+  Catalog c = test::small_catalog();
+  c.references.clear();
+  c.nominal_tau.clear();
+  c.nominal_u.resize(0, 0);
+  c.nominal_x.resize(0, 0);
+  std::vector<std::uint8_t> b = encode(c);
+  const std::size_t references_at = b.size() - 24;  // count, then nominal_tau's count and 2 x 2 matrix sizes
+  test::put_u32(b.data() + 8, 0x40000000u);       // payload size 2^62
+  test::put_u32(b.data() + references_at, 0xFFFFFFFFu);
+  Catalog out;
+  DecodeResult r;
+  EXPECT_NO_THROW(r = decode_bytes(b, out));
+  EXPECT_EQ(r.status, DecodeStatus::Truncated) << r.message;
+
+  b.resize(references_at);  // a dense_p of 2^31 x 2^30 instead
+  const std::size_t dense_p_at = b.size() - 8 - 8 * static_cast<std::size_t>(c.dense_p.size());
+  test::put_u32(b.data() + dense_p_at, 0x80000000u);
+  test::put_u32(b.data() + dense_p_at + 4, 0x40000000u);
+  EXPECT_NO_THROW(r = decode_bytes(b, out));
+  EXPECT_EQ(r.status, DecodeStatus::Truncated) << r.message;
+}
+
 TEST(CatalogErrors, BadBoundActivationsNameTheField) {
   Catalog bad = test::small_catalog();
   bad.references[1].data.activations[0].direction[4] = 0.5;  // must be +1 for an upper bound

@@ -132,38 +132,72 @@ class Reader {
   std::string error_;
 };
 
+// Storage for a count read from the file is reserved at once only up to kTrustedBytes: beyond,
+// it grows as the bytes arrive, so a damaged count (or a payload size larger than the data)
+// costs at most that much memory before the end of the data shows it; reading stops at the
+// first failure.
+constexpr std::size_t kTrustedBytes = std::size_t(1) << 20;
+
+template <class T, class ReadOne>
+void read_list(Reader& r, std::size_t n, std::vector<T>& v, ReadOne read_one) {
+  v.clear();
+  v.reserve(n < kTrustedBytes / sizeof(T) ? n : kTrustedBytes / sizeof(T));
+  for (std::size_t i = 0; i < n && !r.failed(); ++i) {
+    v.emplace_back();
+    read_one(v.back(), i);
+  }
+}
+
 void read_string(Reader& r, const char* name, std::string& s) {
   r.field = name;
-  const std::size_t n = r.count(1);
-  s.assign(n, '\0');
-  for (std::size_t i = 0; i < n; ++i) s[i] = static_cast<char>(r.u8());
+  std::vector<char> chars;
+  read_list(r, r.count(1), chars, [&](char& c, std::size_t) { c = static_cast<char>(r.u8()); });
+  s.assign(chars.begin(), chars.end());
 }
 
 void read_doubles(Reader& r, const std::string& name, std::vector<double>& v) {
   r.field = name;
-  v.resize(r.count(8));
-  for (double& d : v) d = r.f64();
+  read_list(r, r.count(8), v, [&](double& d, std::size_t) { d = r.f64(); });
+}
+
+void read_ints(Reader& r, const std::string& name, std::vector<int>& v) {
+  r.field = name;
+  read_list(r, r.count(4), v, [&](int& i, std::size_t) { i = r.i32(); });
+}
+
+// n doubles into an Eigen object of that size: directly when it is small, else through a list.
+template <class Dense>
+void read_dense(Reader& r, std::size_t n, Dense& m, Eigen::Index rows, Eigen::Index cols) {
+  if (n <= kTrustedBytes / sizeof(double)) {
+    m.resize(rows, cols);
+    for (std::size_t i = 0; i < n; ++i) m.data()[i] = r.f64();
+  } else {
+    std::vector<double> v;
+    read_list(r, n, v, [&](double& d, std::size_t) { d = r.f64(); });
+    if (r.failed()) return;
+    m = Eigen::Map<const Dense>(v.data(), rows, cols);
+  }
+  if (r.failed()) m = Dense();
 }
 
 void read_vec(Reader& r, const std::string& name, Eigen::VectorXd& v) {
   r.field = name;
-  v.resize(static_cast<Eigen::Index>(r.count(8)));
-  for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = r.f64();
+  const std::size_t n = r.count(8);
+  read_dense(r, n, v, static_cast<Eigen::Index>(n), 1);
 }
 
 void read_mat(Reader& r, const std::string& name, Eigen::MatrixXd& m) {
   r.field = name;
-  const std::size_t rows = r.count(0);
-  const std::size_t cols = r.count(0);
-  if (!r.failed() && static_cast<std::uint64_t>(rows) * cols * 8 > r.remaining())
+  const std::uint64_t rows = r.count(0);
+  const std::uint64_t cols = r.count(0);
+  if (!r.failed() && rows != 0 && cols > r.remaining() / 8 / rows)
     r.fail(number(rows) + " x " + number(cols) + " matrix exceeds the remaining payload");
   if (r.failed()) {
     m.resize(0, 0);
     return;
   }
-  m.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = 0; i < m.rows(); ++i) m(i, j) = r.f64();
+  read_dense(r, static_cast<std::size_t>(rows * cols), m, static_cast<Eigen::Index>(rows),
+             static_cast<Eigen::Index>(cols));  // column-major, as written
 }
 
 void read_layout(Reader& r, sensitivity::Layout& L) {
@@ -175,9 +209,7 @@ void read_layout(Reader& r, sensitivity::Layout& L) {
   L.n_final = r.i32();
   L.free_duration = r.u8() != 0;
   read_doubles(r, "layout.tau", L.tau);
-  r.field = "layout.nodes";
-  L.nodes.resize(r.count(4));
-  for (int& n : L.nodes) n = r.i32();
+  read_ints(r, "layout.nodes", L.nodes);
 }
 
 void read_data(Reader& r, const std::string& at, bool multipliers, sensitivity::SensitivityData& d) {
@@ -191,26 +223,21 @@ void read_data(Reader& r, const std::string& at, bool multipliers, sensitivity::
     read_mat(r, at + ".dmudp", d.dmudp);
     read_mat(r, at + ".dmudq", d.dmudq);
   }
-  r.field = at + ".active_constraints";
-  d.active_constraints.resize(r.count(4));
-  for (int& m : d.active_constraints) m = r.i32();
+  read_ints(r, at + ".active_constraints", d.active_constraints);
   r.field = at + ".active_bounds";
-  d.active_bounds.resize(r.count(13));
-  for (sensitivity::ActiveBound& b : d.active_bounds) {
+  read_list(r, r.count(13), d.active_bounds, [&](sensitivity::ActiveBound& b, std::size_t) {
     b.variable = r.i32();
     b.upper = r.u8() != 0;
     b.bound = r.f64();
-  }
+  });
   r.field = at + ".activations";
-  d.activations.resize(r.count(17));
-  for (std::size_t a = 0; a < d.activations.size(); ++a) {
-    sensitivity::BoundActivation& b = d.activations[a];
+  read_list(r, r.count(17), d.activations, [&](sensitivity::BoundActivation& b, std::size_t a) {
     r.field = at + ".activations";
     b.bound.variable = r.i32();
     b.bound.upper = r.u8() != 0;
     b.bound.bound = r.f64();
     read_vec(r, at + ".activations[" + number(a) + "].direction", b.direction);
-  }
+  });
   r.field = at + ".n_eq";
   d.n_eq = r.i32();
   read_vec(r, at + ".z_lower", d.z_lower);
@@ -232,15 +259,13 @@ void read_payload(Reader& r, bool multipliers, Catalog& c) {
   read_doubles(r, "dense_tau", c.dense_tau);
   read_mat(r, "dense_p", c.dense_p);
   r.field = "references";
-  c.references.resize(r.count(16));
-  for (std::size_t i = 0; i < c.references.size() && !r.failed(); ++i) {
-    Reference& ref = c.references[i];
+  read_list(r, r.count(16), c.references, [&](Reference& ref, std::size_t i) {
     const std::string at = "references[" + number(i) + "]";
     r.field = at + ".tau";
     ref.tau = r.f64();
     ref.time = r.f64();
     read_data(r, at, multipliers, ref.data);
-  }
+  });
   read_doubles(r, "nominal_tau", c.nominal_tau);
   read_mat(r, "nominal_u", c.nominal_u);
   read_mat(r, "nominal_x", c.nominal_x);
