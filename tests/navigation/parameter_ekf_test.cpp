@@ -29,7 +29,11 @@ TEST(ParameterEkf, ConvergesToTrueRatios) {
   const double kL = 0.92, kD = 1.07, lod = 0.2;
   for (int k = 0; k < 2000; ++k) {
     const double D = model_drag(k), L = lod * D;
-    ekf.update(kL * L + rng.normal(0.05), kD * D + rng.normal(0.05), L, D);
+    // Drawn in their own statements: the order of evaluation of function arguments is
+    // unspecified (GCC and clang differ), and this realisation is the one checked below.
+    const double drag_noise = rng.normal(0.05);
+    const double lift_noise = rng.normal(0.05);
+    ekf.update(kL * L + lift_noise, kD * D + drag_noise, L, D);
   }
   EXPECT_NEAR(ekf.lift_factor() / ekf.mass_factor(), kL, 2e-3);
   EXPECT_NEAR(ekf.drag_factor() / ekf.mass_factor(), kD, 2e-3);
