@@ -1,5 +1,9 @@
 // Bad input given as text: the remaining type, range and cross-key rules, one error each.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <string>
 
 #include "expect_error.hpp"
 
@@ -70,6 +74,26 @@ TEST(BadInputText, DuplicateKey) {
 
 TEST(BadInputText, SecondDocument) {
   expect_error("seed: 1\n---\nseed: 2\n", 3, 1, "", "a scenario is one YAML document; found a second one here");
+}
+
+// yaml-cpp 0.7's LoadAll never returns on these (yaml-cpp issue 1040; found by the scenario fuzz
+// harness): each is parsed in a child process with an alarm, so that a regression fails the test
+// instead of hanging the suite while it eats memory.
+TEST(BadInputText, StrayCommaIsASyntaxErrorNotAHang) {
+  const std::string texts[] = {",\n", "# comment\n, x\n", std::string(",\xff" "0\0" "2..,3\n", 10)};
+  for (const std::string& text : texts) {
+    EXPECT_EXIT(
+        {
+          alarm(5);
+          const ScenarioError e = text_error(text);
+          const bool named = std::string(e.what()).find(":1: YAML syntax error: unexpected ','") != std::string::npos ||
+                             std::string(e.what()).find(":2:1: YAML syntax error: unexpected ','") != std::string::npos;
+          std::_Exit(named ? 0 : 3);
+        },
+        ::testing::ExitedWithCode(0), "")
+        << text;
+  }
+  expect_error("seed: 1\n,\n", 2, 1, "", "YAML syntax error: end of map not found");
 }
 
 TEST(BadInputText, TopLevelMustBeAMapping) {

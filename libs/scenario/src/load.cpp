@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "parse_sections.hpp"
@@ -22,25 +25,81 @@ std::string default_name(const std::string& file) {
   return stem;
 }
 
+// Where the first documents of a YAML stream start and where their root nodes are.
+class DocumentMarks : public YAML::EventHandler {
+ public:
+  struct Document {
+    YAML::Mark start, root;
+    bool has_root = false;
+  };
+  std::vector<Document> documents;
+
+  void OnDocumentStart(const YAML::Mark& m) override { documents.push_back({m, m, false}); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& m) {
+    if (documents.back().has_root) return;
+    documents.back().root = m;
+    documents.back().has_root = true;
+  }
+};
+
+[[noreturn]] void syntax_error(const std::string& file, const YAML::Mark& mark, const std::string& what) {
+  const int line = mark.is_null() ? 0 : mark.line + 1;
+  const int column = mark.is_null() ? 0 : mark.column + 1;
+  throw ScenarioError(file, line, column, "", "YAML syntax error: " + what);
+}
+
+// The one document of the text. YAML::LoadAll is not used: in yaml-cpp 0.7 it never returns on a
+// text with a token that no document can start with (a ',' at the top: yaml-cpp issue 1040),
+// piling up empty documents that consume nothing. Here the first two documents are looked at
+// through the parser's events, and a second one that starts where the first started is that case.
+YAML::Node one_document(const std::string& text, const std::string& file) {
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentMarks marks;
+    while (marks.documents.size() < 2 && parser.HandleNextDocument(marks)) {
+    }
+    if (marks.documents.size() == 2) {
+      const DocumentMarks::Document& first = marks.documents[0];
+      const DocumentMarks::Document& second = marks.documents[1];
+      if (second.start.pos == first.start.pos) {
+        const std::size_t at = static_cast<std::size_t>(second.start.pos);
+        const unsigned char c = at < text.size() ? static_cast<unsigned char>(text[at]) : 0;
+        syntax_error(file, second.start, std::isprint(c) ? std::string("unexpected '") + static_cast<char>(c) + "'"
+                                                         : std::string("unexpected text"));
+      }
+      throw ScenarioError(file, second.root.line + 1, second.root.column + 1, "",
+                          "a scenario is one YAML document; found a second one here");
+    }
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    syntax_error(file, e.mark, e.msg);
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name_for_messages,
                         const std::string& base_dir, const LoadOptions& options) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(yaml_text);
-  } catch (const YAML::Exception& e) {
-    int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    int column = e.mark.is_null() ? 0 : e.mark.column + 1;
-    throw ScenarioError(file_name_for_messages, line, column, "", "YAML syntax error: " + e.msg);
-  }
-  if (docs.size() > 1)
-    throw ScenarioError(file_name_for_messages, docs[1].Mark().line + 1, docs[1].Mark().column + 1, "",
-                        "a scenario is one YAML document; found a second one here");
+  const YAML::Node document = one_document(yaml_text, file_name_for_messages);
   std::error_code ec;
   std::filesystem::path base = std::filesystem::absolute(base_dir.empty() ? "." : base_dir, ec);
   detail::Context ctx(file_name_for_messages, base.lexically_normal().string(), options.tracking_parameter_names);
-  Scenario s = detail::read_sections(ctx, docs.empty() ? YAML::Node() : docs[0], default_name(file_name_for_messages));
+  Scenario s = detail::read_sections(ctx, document, default_name(file_name_for_messages));
   detail::validate(ctx, s);
   return s;
 }
