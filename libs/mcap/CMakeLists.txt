@@ -14,6 +14,8 @@ add_library(gnc_mcap STATIC
   src/reader.cpp
   src/record_codec.cpp
   src/recover.cpp
+  src/salvage.cpp
+  src/summary.cpp
   src/writer.cpp)
 target_include_directories(gnc_mcap PUBLIC include PRIVATE src)
 target_link_libraries(gnc_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)

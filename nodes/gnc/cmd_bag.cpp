@@ -1,5 +1,6 @@
 // gnc bag info FILE                   summary of a recording (like `ros2 bag info`)
-// gnc bag recover FILE [--out FILE]   rebuild a valid MCAP file from an unfinished one
+// gnc bag recover FILE [--out FILE]   rebuild a valid MCAP file from an unfinished or damaged one,
+//                                     naming every record it dropped or could not check
 // Exit codes: 0 success, 1 bad or unreadable file (the message says what is wrong), 2 bad usage.
 #include <CLI/CLI.hpp>
 
@@ -35,10 +36,12 @@ int run_recover(const BagArgs& a) {
   try {
     const std::string out = a.out.empty() ? gnc::mcap::default_recover_output(a.file) : a.out;
     const gnc::mcap::RecoverResult r = gnc::mcap::recover(a.file, out);
-    std::cout << "recovered " << r.messages << " messages in " << r.chunks_kept << " chunks to "
+    std::cout << "recovered " << r.messages << " messages in " << r.chunks_kept << " chunks, " << r.schemas
+              << " schemas, " << r.channels << " channels and " << r.metadata << " metadata records to "
               << r.output << '\n';
-    if (r.chunks_dropped > 0)
-      std::cout << "dropped " << r.chunks_dropped << " damaged chunks\n";
+    if (r.chunks_dropped > 0) std::cout << "dropped " << r.chunks_dropped << " damaged chunks\n";
+    for (const std::string& d : r.dropped) std::cout << "dropped: " << d << '\n';
+    for (const std::string& u : r.unverified) std::cout << "kept unverified: " << u << '\n';
     if (!r.stop_reason.empty()) std::cout << "reading stopped: " << r.stop_reason << '\n';
     return 0;
   } catch (const gnc::mcap::Error& e) {

@@ -4,7 +4,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(gnc_mcap_tests
-  test_corruption.cpp test_crc32.cpp test_info.cpp test_memory.cpp test_metadata.cpp test_recover.cpp test_round_trip.cpp
+  test_corruption.cpp test_crc32.cpp test_info.cpp test_memory.cpp test_metadata.cpp test_recover.cpp
+  test_recover_checks.cpp test_round_trip.cpp
   test_write_errors.cpp)
 target_link_libraries(gnc_mcap_tests PRIVATE gnc_mcap GTest::gtest_main)
 gtest_discover_tests(gnc_mcap_tests)

@@ -32,7 +32,7 @@ TEST(BagCli, InfoRecoverAndExitCodes) {
   {
     Writer w;
     WriterOptions opt;
-    opt.chunk_size = 1u << 30;
+    opt.chunk = {1u << 30, 0, 0};  // chunks only where flush_chunk is called
     w.open(dir.file("run.mcap"), opt);
     test::write_sample(w, 2, 100);
     w.flush_chunk();
@@ -43,9 +43,12 @@ TEST(BagCli, InfoRecoverAndExitCodes) {
 
   r = gnc("bag recover " + dir.file("run.mcap.tmp"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("recovered 100 messages in 1 chunks to " + dir.file("run.mcap")),
+  EXPECT_NE(r.output.find("recovered 100 messages in 1 chunks, 1 schemas, 2 channels and 0 metadata records to " +
+                          dir.file("run.mcap")),
             std::string::npos)
       << r.output;
+  EXPECT_EQ(r.output.find("dropped"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("unverified"), std::string::npos) << r.output;
 
   r = gnc("bag info " + dir.file("run.mcap"));
   EXPECT_EQ(r.exit_code, 0) << r.output;

@@ -38,7 +38,7 @@ std::vector<uint8_t> sample_file(const TempDir& dir, Compression c) {
   Writer w;
   WriterOptions opt;
   opt.compression = c;
-  opt.chunk_size = 2048;
+  opt.chunk.bytes = 2048;
   w.open(dir.file("good.mcap"), opt);
   test::write_sample(w, 3, 200, 11);
   w.close();

@@ -39,7 +39,7 @@ TEST(Info, TextOfAKnownFile) {
   const std::string expected_tail =
       "Storage id:        mcap\n"
       "Profile:           (none)\n"
-      "Library:           gnc-mcap 0.1\n"
+      "Library:           gnc-mcap 0.2\n"
       "Duration:          1.500000000s\n"
       "Start:             2025-12-12 12:00:00.000000000 UTC (1765540800.000000000)\n"
       "End:               2025-12-12 12:00:01.500000000 UTC (1765540801.500000000)\n"

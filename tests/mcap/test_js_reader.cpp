@@ -56,7 +56,7 @@ TEST_P(JsReader, ReadsEverythingTheWriterWrote) {
   Writer w;
   WriterOptions opt;
   opt.compression = GetParam();
-  opt.chunk_size = 16 * 1024;
+  opt.chunk.bytes = 16 * 1024;
   opt.profile = "";
   w.open(path, opt);
   const test::Sample s = test::write_sample(w, 5, 3000, 3);
@@ -65,7 +65,7 @@ TEST_P(JsReader, ReadsEverythingTheWriterWrote) {
   const nlohmann::json j = read_json(path);
   ASSERT_TRUE(j.contains("indexed")) << j.dump();
   const auto& ix = j["indexed"];
-  EXPECT_EQ(ix["library"], "gnc-mcap 0.1");
+  EXPECT_EQ(ix["library"], "gnc-mcap 0.2");
   EXPECT_EQ(ix["messages"], 3000);
   EXPECT_EQ(j["stream"]["messages"], 3000);
   EXPECT_TRUE(ix["ordered"].get<bool>());
@@ -135,7 +135,7 @@ std::string write_small(const TempDir& dir, Compression c) {
   Writer w;
   WriterOptions opt;
   opt.compression = c;
-  opt.chunk_size = 4096;
+  opt.chunk.bytes = 4096;
   w.open(dir.file("a.mcap"), opt);
   test::write_sample(w, 2, 300, 4);
   w.close();
@@ -183,7 +183,7 @@ TEST(JsReaderRecover, RecoveredFileReads) {
   {
     Writer w;
     WriterOptions opt;
-    opt.chunk_size = 1u << 30;
+    opt.chunk = {1u << 30, 0, 0};  // chunks only where flush_chunk is called
     w.open(dir.file("k.mcap"), opt);
     test::write_sample(w, 3, 250, 8);
     w.flush_chunk();

@@ -19,7 +19,7 @@ TEST(InMemory, ReadsAsTheFile) {
   {
     Writer w;
     WriterOptions opt;
-    opt.chunk_size = 2048;
+    opt.chunk.bytes = 2048;
     w.open(path, opt);
     w.add_metadata("gnc.scenario", {{"yaml", "name: a\n"}});
     test::write_sample(w, 3, 300, 7);
@@ -62,7 +62,7 @@ TEST(InMemory, RecoverKeepsTheCompleteChunks) {
   {
     Writer w;
     WriterOptions opt;
-    opt.chunk_size = 1u << 30;
+    opt.chunk = {1u << 30, 0, 0};  // chunks only where flush_chunk is called
     w.open(path, opt);
     test::write_sample(w, 2, 100, 3);
     w.flush_chunk();

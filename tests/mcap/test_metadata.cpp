@@ -15,7 +15,7 @@ using test::TempDir;
 std::string write_with_metadata(const TempDir& dir) {
   Writer w;
   WriterOptions opt;
-  opt.chunk_size = 2048;
+  opt.chunk.bytes = 2048;
   w.open(dir.file("m.mcap"), opt);
   w.add_metadata("gnc.scenario", {{"yaml", "name: a\nseed: 1\n"}, {"source", "x.yaml"}});
   test::write_sample(w, 2, 200, 5);

@@ -47,7 +47,7 @@ TEST_P(RecoverUnclosed, KeepsCompleteChunksOfATruncatedTmp) {
     Writer w;
     WriterOptions opt;
     opt.compression = GetParam();
-    opt.chunk_size = 1u << 30;  // chunks only where flush_chunk is called
+    opt.chunk = {1u << 30, 0, 0};  // chunks only where flush_chunk is called
     w.open(dir.file("run.mcap"), opt);
     const uint16_t s = w.add_schema("T", "omgidl", std::string("struct T { long x; };"));
     const uint16_t a = w.add_channel("/a", "cdr", s);
@@ -85,7 +85,7 @@ TEST_P(RecoverUnclosed, KeepsCompleteChunksOfATruncatedTmp) {
   EXPECT_EQ(count_messages(res.output), 500u);
   Reader r(res.output);
   ASSERT_EQ(r.channels().size(), 2u);
-  EXPECT_EQ(r.channels().at(1).topic, "/b");  // channels in order of first message
+  EXPECT_EQ(r.channels().at(1).topic, "/a");  // channel ids kept
   EXPECT_EQ(r.schemas().at(1).name, "T");
   EXPECT_EQ(r.chunk_indexes().at(0).compression, compression_name(GetParam()));
 }
@@ -105,7 +105,7 @@ TEST(Recover, AfterRealSigkill) {
   if (pid == 0) {
     Writer w;
     WriterOptions opt;
-    opt.chunk_size = 1u << 30;
+    opt.chunk = {1u << 30, 0, 0};  // chunks only where flush_chunk is called
     w.open(dir.file("killed.mcap"), opt);
     test::write_sample(w, 4, 300, 5);
     w.flush_chunk();
@@ -128,7 +128,7 @@ TEST(Recover, DropsADamagedChunkAndKeepsTheRest) {
   Writer w;
   WriterOptions opt;
   opt.compression = Compression::Zstd;
-  opt.chunk_size = 1u << 30;
+  opt.chunk = {1u << 30, 0, 0};  // chunks only where flush_chunk is called
   w.open(dir.file("a.mcap"), opt);
   for (uint64_t k = 0; k < 4; ++k) {  // four chunks of 100 messages
     test::write_sample(w, 3, 100, k);

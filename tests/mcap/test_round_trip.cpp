@@ -41,7 +41,7 @@ TEST_P(RoundTrip, MessagesSummaryAndOrder) {
   Writer w;
   WriterOptions opt;
   opt.compression = GetParam();
-  opt.chunk_size = 8 * 1024;  // many chunks
+  opt.chunk.bytes = 8 * 1024;  // many chunks
   w.open(path, opt);
   EXPECT_TRUE(std::filesystem::exists(path + ".tmp"));
   EXPECT_FALSE(std::filesystem::exists(path));
@@ -51,7 +51,7 @@ TEST_P(RoundTrip, MessagesSummaryAndOrder) {
 
   Reader r(path);
   EXPECT_TRUE(r.indexed());
-  EXPECT_EQ(r.header().library, "gnc-mcap 0.1");
+  EXPECT_EQ(r.header().library, "gnc-mcap 0.2");
   ASSERT_EQ(r.schemas().size(), 1u);
   EXPECT_EQ(r.schemas().at(1).encoding, "omgidl");
   EXPECT_EQ(std::string(r.schemas().at(1).data.begin(), r.schemas().at(1).data.end()),
@@ -124,7 +124,7 @@ TEST(RoundTrip, UnindexedFileIsScanned) {
   TempDir dir;
   Writer w;
   WriterOptions opt;
-  opt.chunk_size = 4096;
+  opt.chunk.bytes = 4096;
   w.open(dir.file("a.mcap"), opt);
   const test::Sample s = test::write_sample(w, 3, 500);
   w.close();
@@ -175,7 +175,7 @@ TEST(RoundTrip, OverlappingChunksMergeByLogTimeThenFileOrder) {
   test::TempDir dir;
   Writer w;
   WriterOptions opt;
-  opt.chunk_size = 1u << 30;
+  opt.chunk = {1u << 30, 0, 0};  // chunks only where flush_chunk is called
   w.open(dir.file("a.mcap"), opt);
   const uint16_t c = w.add_channel("/x", "cdr", 0);
   const uint8_t d[1] = {0};

@@ -54,7 +54,7 @@ TEST(WriteErrors, DiskFillsDuringTheRun) {
   Writer w;
   WriterOptions opt;
   opt.compression = Compression::None;
-  opt.chunk_size = 4096;
+  opt.chunk.bytes = 4096;
   w.open(dir.file("a.mcap"), opt);
   const uint16_t ch = w.add_channel("/x", "cdr", 0);
   std::vector<uint8_t> payload(200, 1);

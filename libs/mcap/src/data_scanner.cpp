@@ -4,6 +4,7 @@
 #include "gnc/mcap/compression.hpp"
 #include "gnc/mcap/crc32.hpp"
 #include "gnc/mcap/error.hpp"
+#include "metadata_codec.hpp"
 #include "record_codec.hpp"
 
 namespace gnc::mcap {
@@ -13,10 +14,15 @@ namespace {
   throw Error(f.path() + ": offset " + std::to_string(offset) + ": " + what);
 }
 
-struct RecordPrefix {
-  uint8_t opcode = 0;
-  uint64_t length = 0;
-};
+void count(Statistics& st, const Message& m) {
+  if (st.message_count == 0 || m.log_time < st.message_start_time)
+    st.message_start_time = m.log_time;
+  if (st.message_count == 0 || m.log_time > st.message_end_time) st.message_end_time = m.log_time;
+  ++st.message_count;
+  ++st.channel_message_counts[m.channel_id];
+}
+
+}  // namespace
 
 RecordPrefix read_prefix(const InputFile& f, uint64_t offset, const char* what) {
   const std::vector<uint8_t> b = f.read(offset, kRecordPrefix, what);
@@ -31,15 +37,11 @@ RecordPrefix read_prefix(const InputFile& f, uint64_t offset, const char* what) 
   return p;
 }
 
-void count(Statistics& st, const Message& m) {
-  if (st.message_count == 0 || m.log_time < st.message_start_time)
-    st.message_start_time = m.log_time;
-  if (st.message_count == 0 || m.log_time > st.message_end_time) st.message_end_time = m.log_time;
-  ++st.message_count;
-  ++st.channel_message_counts[m.channel_id];
+uint32_t crc_update_record(uint32_t crc, const RecordPrefix& p, const std::vector<uint8_t>& content) {
+  uint8_t prefix[kRecordPrefix] = {p.opcode};
+  for (int i = 0; i < 8; ++i) prefix[1 + i] = static_cast<uint8_t>(p.length >> (8 * i));
+  return crc32_update(crc32_update(crc, prefix, kRecordPrefix), content.data(), content.size());
 }
-
-}  // namespace
 
 void Catalog::add(const Schema& s, const std::string& file, uint64_t offset) {
   if (s.id == 0) throw Error(file + ": offset " + std::to_string(offset) + ": schema id 0");
@@ -90,7 +92,7 @@ std::vector<Message> read_chunk(const InputFile& f, uint64_t offset, uint64_t re
 }
 
 std::vector<Message> parse_chunk(const InputFile& f, uint64_t offset, ByteCursor& c,
-                                 Catalog& catalog, ChunkView* view) {
+                                 Catalog& catalog, ChunkView* view, bool require_channels) {
   const ChunkView v = decode_chunk(c);
   if (view) *view = v;
   const std::vector<uint8_t> raw =
@@ -116,7 +118,7 @@ std::vector<Message> parse_chunk(const InputFile& f, uint64_t offset, ByteCursor
       case Opcode::Channel: catalog.add(decode_channel(content), where, rec_at); break;
       case Opcode::Message: {
         Message m = decode_message(content);
-        if (!catalog.channels.count(m.channel_id))
+        if (require_channels && !catalog.channels.count(m.channel_id))
           content.fail("message on unknown channel id " + std::to_string(m.channel_id));
         if (m.log_time < v.message_start_time || m.log_time > v.message_end_time)
           content.fail("message log_time " + std::to_string(m.log_time) +
@@ -130,85 +132,76 @@ std::vector<Message> parse_chunk(const InputFile& f, uint64_t offset, ByteCursor
   return out;
 }
 
-ScanResult scan_data_section(const InputFile& f, ScanMode mode,
-                             const MessageSink& on_message) {
+ScanResult scan_data_section(const InputFile& f) {
   ScanResult res;
   uint64_t pos = 0;
   res.header = read_header(f, pos);
   res.data_crc_computed = crc32_update(0, f.read(0, pos, "header").data(), pos);
-  const bool strict = mode == ScanMode::Strict;
+  // The schema, channel or metadata record just read, which a check record may follow.
+  uint64_t checkable_at = 0;
+  uint32_t checkable_crc = 0;
+  const char* checkable = nullptr;
   while (true) {
-    if (pos == f.size()) {
-      if (strict) fail(f, pos, "file ends inside the data section: truncated");
-      res.stop_reason = "the file ends at offset " + std::to_string(pos) +
-                        " without a data end record";
+    if (pos == f.size()) fail(f, pos, "file ends inside the data section: truncated");
+    const RecordPrefix p = read_prefix(f, pos, "record");
+    const auto op = static_cast<Opcode>(p.opcode);
+    if (op == Opcode::Footer) break;  // data section without a data end record
+    if (op == Opcode::Header) fail(f, pos, "second header record in the data section");
+    const uint64_t at = pos + kRecordPrefix;
+    const std::vector<uint8_t> b = f.read(at, p.length, "record");
+    ByteCursor c(f.path(), at, b.data(), b.size());
+    if (op == Opcode::DataEnd) {
+      res.data_end_found = true;
+      res.data_crc_stored = decode_data_end(c);
       break;
     }
-    try {
-      const RecordPrefix p = read_prefix(f, pos, "record");
-      const auto op = static_cast<Opcode>(p.opcode);
-      if (op == Opcode::Footer) break;  // data section without a data end record
-      if (op == Opcode::Header) fail(f, pos, "second header record in the data section");
-      const uint64_t at = pos + kRecordPrefix;
-      const std::vector<uint8_t> b = f.read(at, p.length, "record");
-      ByteCursor c(f.path(), at, b.data(), b.size());
-      if (op == Opcode::DataEnd) {
-        res.data_end_found = true;
-        res.data_crc_stored = decode_data_end(c);
-        break;
-      }
-      if (op == Opcode::Schema) {
-        res.catalog.add(decode_schema(c), f.path(), pos);
-      } else if (op == Opcode::Channel) {
-        res.catalog.add(decode_channel(c), f.path(), pos);
-      } else if (op == Opcode::Message) {
-        const Message m = decode_message(c);
-        if (!res.catalog.channels.count(m.channel_id))
-          fail(f, pos, "message on unknown channel id " + std::to_string(m.channel_id));
-        res.loose_messages.push_back(pos);
-        count(res.stats, m);
-        if (on_message) on_message(m, res.catalog);
-      } else if (op == Opcode::Chunk) {
-        Catalog trial = res.catalog;
-        std::vector<Message> msgs;
-        ChunkView v;
-        bool good = true;
-        try {
-          msgs = parse_chunk(f, pos, c, trial, &v);
-        } catch (const Error&) {
-          if (strict) throw;
-          good = false;  // framing is intact: drop this chunk, go on with the next record
-          ++res.bad_chunks;
-        }
-        if (good) {
-          res.catalog = std::move(trial);
-          ChunkIndex ci;
-          ci.message_start_time = v.message_start_time;
-          ci.message_end_time = v.message_end_time;
-          ci.chunk_start_offset = pos;
-          ci.chunk_length = kRecordPrefix + p.length;
-          ci.compression = v.compression;
-          ci.compressed_size = v.records_size;
-          ci.uncompressed_size = v.uncompressed_size;
-          res.chunks.push_back(ci);
-          ++res.stats.chunk_count;
-          for (const Message& m : msgs) {
-            count(res.stats, m);
-            if (on_message) on_message(m, res.catalog);
-          }
-        }
-      }
-      // Message indexes, attachments, metadata and unknown records need nothing here.
-      uint8_t prefix[kRecordPrefix] = {p.opcode};
-      for (int i = 0; i < 8; ++i) prefix[1 + i] = static_cast<uint8_t>(p.length >> (8 * i));
-      res.data_crc_computed = crc32_update(res.data_crc_computed, prefix, kRecordPrefix);
-      res.data_crc_computed = crc32_update(res.data_crc_computed, b.data(), b.size());
-      pos = at + p.length;
-    } catch (const Error& e) {
-      if (strict) throw;
-      res.stop_reason = e.what();
-      break;
+    const char* was = checkable;
+    checkable = nullptr;
+    if (op == Opcode::Schema) {
+      res.catalog.add(decode_schema(c), f.path(), pos);
+      checkable = "schema";
+    } else if (op == Opcode::Channel) {
+      res.catalog.add(decode_channel(c), f.path(), pos);
+      checkable = "channel";
+    } else if (op == Opcode::Metadata) {
+      decode_metadata(c);
+      checkable = "metadata";
+    } else if (op == Opcode::RecordCrc) {
+      uint32_t stored = 0;
+      if (decode_record_crc(c, stored) && (!was || stored != checkable_crc))
+        fail(f, was ? checkable_at : pos,
+             was ? std::string(was) + " record fails its check record's CRC (stored " +
+                       std::to_string(stored) + ", computed " + std::to_string(checkable_crc) +
+                       "): record is corrupt"
+                 : std::string("check record follows no schema, channel or metadata record"));
+    } else if (op == Opcode::Message) {
+      const Message m = decode_message(c);
+      if (!res.catalog.channels.count(m.channel_id))
+        fail(f, pos, "message on unknown channel id " + std::to_string(m.channel_id));
+      res.loose_messages.push_back(pos);
+      count(res.stats, m);
+    } else if (op == Opcode::Chunk) {
+      ChunkView v;
+      const std::vector<Message> msgs = parse_chunk(f, pos, c, res.catalog, &v);
+      ChunkIndex ci;
+      ci.message_start_time = v.message_start_time;
+      ci.message_end_time = v.message_end_time;
+      ci.chunk_start_offset = pos;
+      ci.chunk_length = kRecordPrefix + p.length;
+      ci.compression = v.compression;
+      ci.compressed_size = v.records_size;
+      ci.uncompressed_size = v.uncompressed_size;
+      res.chunks.push_back(ci);
+      ++res.stats.chunk_count;
+      for (const Message& m : msgs) count(res.stats, m);
     }
+    // Message indexes, attachments and unknown records need nothing here.
+    if (checkable) {
+      checkable_at = pos;
+      checkable_crc = crc_update_record(0, p, b);
+    }
+    res.data_crc_computed = crc_update_record(res.data_crc_computed, p, b);
+    pos = at + p.length;
   }
   res.data_end_offset = pos;
   res.stats.schema_count = static_cast<uint16_t>(res.catalog.schemas.size());

@@ -1,9 +1,9 @@
 // Record-by-record reading of the data section, used where no summary can be trusted: the
-// reader of an unindexed file, full verification, and recovery of an unfinished file.
+// reader of an unindexed file and full verification (any defect throws Error). Recovery has its
+// own, lenient scan (salvage.hpp) built on the same pieces.
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -23,6 +23,13 @@ struct Catalog {
   void add(const Channel& c, const std::string& file, uint64_t offset);
 };
 
+struct RecordPrefix {
+  uint8_t opcode = 0;
+  uint64_t length = 0;
+};
+// Reads a record's opcode and length at `offset`; throws Error when the record runs past the end.
+RecordPrefix read_prefix(const InputFile& f, uint64_t offset, const char* what);
+
 // Reads the chunk record at `offset` (its size must be `record_size` when that is non-zero),
 // decompresses it, checks its CRC and returns its messages in record order. Schemas and
 // channels inside the chunk are added to `catalog`; a message on an unknown channel is an error.
@@ -30,36 +37,31 @@ std::vector<Message> read_chunk(const InputFile& file, uint64_t offset, uint64_t
                                 Catalog& catalog);
 
 // The same for a chunk record's content at `offset` already in memory; fills `view` if given.
+// With require_channels false a message's channel need not be known (recovery resolves it).
 std::vector<Message> parse_chunk(const InputFile& file, uint64_t offset, ByteCursor& content,
-                                 Catalog& catalog, ChunkView* view);
+                                 Catalog& catalog, ChunkView* view, bool require_channels = true);
 
 // Reads the magic and the header record; returns the header and sets `end` to its end offset.
 Header read_header(const InputFile& file, uint64_t& end);
 
-enum class ScanMode {
-  Strict,   // any defect throws Error
-  Lenient,  // keep what is intact: skip chunks that fail their checks, stop at broken framing
-};
+// Continues `crc` over a whole record: its prefix, then its content (0: the record's own CRC).
+uint32_t crc_update_record(uint32_t crc, const RecordPrefix& p, const std::vector<uint8_t>& content);
 
 struct ScanResult {
   Header header;
   Catalog catalog;
-  std::vector<ChunkIndex> chunks;       // one per good chunk (no message index offsets)
+  std::vector<ChunkIndex> chunks;       // one per chunk (no message index offsets)
   std::vector<uint64_t> loose_messages;  // offsets of message records outside chunks
-  Statistics stats;                      // counted from the good chunks and loose messages
+  Statistics stats;                      // counted from the chunks and loose messages
   bool data_end_found = false;
   uint64_t data_end_offset = 0;  // where the scan stopped when no data end was found
   uint32_t data_crc_stored = 0;
   uint32_t data_crc_computed = 0;
-  uint64_t bad_chunks = 0;   // Lenient: chunks dropped for a failed check
-  std::string stop_reason;   // Lenient: why the scan ended early ("" when it reached the end)
 };
 
-// Scans from the header to the data end record (or footer, or the end of the file).
-// `on_message` (optional) receives every message of every good chunk and every loose message in
-// file order, with the schemas and channels known at that point.
-using MessageSink = std::function<void(const Message&, const Catalog&)>;
-ScanResult scan_data_section(const InputFile& file, ScanMode mode,
-                             const MessageSink& on_message = {});
+// Scans from the header to the data end record (or footer); any defect throws Error: a record
+// running past the end, a bad chunk, a schema, channel or metadata record whose check record
+// (Opcode::RecordCrc) disagrees with it, a message on an unknown channel.
+ScanResult scan_data_section(const InputFile& file);
 
 }  // namespace gnc::mcap

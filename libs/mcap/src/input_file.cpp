@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "gnc/mcap/error.hpp"
 
@@ -27,8 +28,8 @@ InputFile::InputFile(const std::string& path) : path_(path) {
   size_ = static_cast<uint64_t>(st.st_size);
 }
 
-InputFile::InputFile(const std::string& name, std::vector<uint8_t> bytes)
-    : bytes_(std::move(bytes)), size_(bytes_.size()), path_(name) {}
+InputFile::InputFile(std::string name, std::vector<uint8_t> bytes)
+    : memory_(std::move(bytes)), size_(memory_.size()), path_(std::move(name)) {}
 
 InputFile::~InputFile() {
   if (fd_ >= 0) ::close(fd_);
@@ -39,9 +40,10 @@ std::vector<uint8_t> InputFile::read(uint64_t offset, uint64_t length, const cha
     throw Error(path_ + ": offset " + std::to_string(offset) + ": " + what + " of " +
                 std::to_string(length) + " bytes runs past the end of the file (" +
                 std::to_string(size_) + " bytes): file truncated or corrupt");
-  if (fd_ < 0)
-    return std::vector<uint8_t>(bytes_.begin() + static_cast<std::ptrdiff_t>(offset),
-                                bytes_.begin() + static_cast<std::ptrdiff_t>(offset + length));
+  if (fd_ < 0) {
+    const auto from = memory_.begin() + static_cast<std::ptrdiff_t>(offset);
+    return std::vector<uint8_t>(from, from + static_cast<std::ptrdiff_t>(length));
+  }
   std::vector<uint8_t> buf(static_cast<size_t>(length));
   size_t done = 0;
   while (done < buf.size()) {

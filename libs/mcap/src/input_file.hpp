@@ -1,6 +1,6 @@
-// A read-only file read by offset (pread), or the bytes of a file already in memory. read()
-// refuses any range past the end, so a corrupt offset or length gives a clear "truncated" error,
-// never a huge allocation.
+// A read-only byte source read by offset: a file (pread) or a buffer in memory (for fuzzing and
+// for callers that hold the bytes already). read() refuses any range past the end, so a corrupt
+// offset or length gives a clear "truncated" error, never a huge allocation.
 #pragma once
 
 #include <cstdint>
@@ -11,9 +11,10 @@ namespace gnc::mcap {
 
 class InputFile {
  public:
+  // Opens a regular file; throws Error naming the path otherwise.
   explicit InputFile(const std::string& path);
-  // In memory: `name` stands for the file in every message.
-  InputFile(const std::string& name, std::vector<uint8_t> bytes);
+  // Reads from `bytes`; `name` stands for the path in error messages.
+  InputFile(std::string name, std::vector<uint8_t> bytes);
   ~InputFile();
   InputFile(const InputFile&) = delete;
   InputFile& operator=(const InputFile&) = delete;
@@ -24,8 +25,8 @@ class InputFile {
   std::vector<uint8_t> read(uint64_t offset, uint64_t length, const char* what) const;
 
  private:
-  int fd_ = -1;  // -1: bytes_
-  std::vector<uint8_t> bytes_;
+  int fd_ = -1;  // -1: the bytes are in memory_
+  std::vector<uint8_t> memory_;
   uint64_t size_ = 0;
   std::string path_;
 };

@@ -13,12 +13,7 @@ void encode(ByteBuffer& out, const Metadata& r) {
   out.u8(static_cast<uint8_t>(Opcode::Metadata));
   const size_t length_at = out.reserve(8);
   out.str(r.name);
-  const size_t map_at = out.reserve(4);
-  for (const auto& [k, v] : r.metadata) {
-    out.str(k);
-    out.str(v);
-  }
-  out.patch_u32(map_at, static_cast<uint32_t>(out.size() - map_at - 4));
+  encode_string_map(out, r.metadata);
   out.patch_u64(length_at, out.size() - length_at - 8);
 }
 
@@ -31,34 +26,43 @@ void encode_metadata_index(ByteBuffer& out, uint64_t offset, uint64_t length, co
   out.patch_u64(length_at, out.size() - length_at - 8);
 }
 
+Metadata decode_metadata(ByteCursor& r) {
+  Metadata m;
+  m.name = r.str("metadata name");
+  m.metadata = decode_string_map(r, "metadata map");
+  return m;
+}
+
 namespace {
 
 std::vector<Metadata> read_metadata_from(const InputFile& f) {
   uint64_t pos = 0;
   read_header(f, pos);
   std::vector<Metadata> out;
+  bool after_metadata = false;  // the record before is a metadata record ...
+  uint32_t metadata_crc = 0;    // ... with this CRC
+  uint64_t metadata_at = 0;
   while (pos < f.size()) {
-    const std::vector<uint8_t> p = f.read(pos, kRecordPrefix, "record");
-    ByteCursor c(f.path(), pos, p.data(), p.size());
-    const auto op = static_cast<Opcode>(c.u8("record opcode"));
-    const uint64_t length = c.u64("record length");
-    if (length > f.size() - pos - kRecordPrefix)
-      throw Error(f.path() + ": offset " + std::to_string(pos) + ": record of " + std::to_string(length) +
-                  " bytes runs past the end of the file (truncated)");
+    const RecordPrefix p = read_prefix(f, pos, "record");
+    const auto op = static_cast<Opcode>(p.opcode);
     if (op == Opcode::DataEnd || op == Opcode::Footer) return out;
-    if (op == Opcode::Metadata) {
-      const std::vector<uint8_t> b = f.read(pos + kRecordPrefix, length, "metadata record");
+    const bool check = after_metadata;
+    after_metadata = false;
+    if (op == Opcode::Metadata || op == Opcode::RecordCrc) {
+      const std::vector<uint8_t> b = f.read(pos + kRecordPrefix, p.length, "record");
       ByteCursor r(f.path(), pos + kRecordPrefix, b.data(), b.size());
-      Metadata m;
-      m.name = r.str("metadata name");
-      ByteCursor map = r.sub(r.u32("metadata map length"), "metadata map");
-      while (!map.empty()) {
-        std::string k = map.str("metadata key");
-        m.metadata[k] = map.str("metadata value");
+      uint32_t stored = 0;
+      if (op == Opcode::Metadata) {
+        out.push_back(decode_metadata(r));
+        after_metadata = true;
+        metadata_crc = crc_update_record(0, p, b);
+        metadata_at = pos;
+      } else if (check && decode_record_crc(r, stored) && stored != metadata_crc) {
+        throw Error(f.path() + ": offset " + std::to_string(metadata_at) +
+                    ": metadata record fails its check record's CRC: record is corrupt");
       }
-      out.push_back(std::move(m));
     }
-    pos += kRecordPrefix + length;
+    pos += kRecordPrefix + p.length;
   }
   throw Error(f.path() + ": offset " + std::to_string(pos) + ": file ends inside the data section: truncated");
 }

@@ -1,6 +1,8 @@
 // The Reader's state, shared by reader.cpp and message_stream.cpp.
 #pragma once
 
+#include <utility>
+
 #include "data_scanner.hpp"
 #include "gnc/mcap/reader.hpp"
 #include "input_file.hpp"
@@ -9,7 +11,7 @@ namespace gnc::mcap {
 
 struct Reader::State {
   explicit State(const std::string& path) : file(path) {}
-  State(const std::string& name, std::vector<uint8_t> bytes) : file(name, std::move(bytes)) {}
+  State(std::string name, std::vector<uint8_t> bytes) : file(std::move(name), std::move(bytes)) {}
   InputFile file;
   Header header;
   uint64_t header_end = 0;

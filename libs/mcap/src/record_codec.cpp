@@ -1,5 +1,7 @@
 #include "record_codec.hpp"
 
+#include <string>
+
 namespace gnc::mcap {
 namespace {
 
@@ -53,13 +55,17 @@ void encode(ByteBuffer& out, const Channel& r) {
   out.u16(r.schema_id);
   out.str(r.topic);
   out.str(r.message_encoding);
+  encode_string_map(out, r.metadata);
+  end(out, at);
+}
+
+void encode_string_map(ByteBuffer& out, const std::map<std::string, std::string>& m) {
   const size_t map_at = out.reserve(4);
-  for (const auto& [k, v] : r.metadata) {
+  for (const auto& [k, v] : m) {
     out.str(k);
     out.str(v);
   }
   out.patch_u32(map_at, static_cast<uint32_t>(out.size() - map_at - 4));
-  end(out, at);
 }
 
 void encode_message(ByteBuffer& out, uint16_t channel_id, uint32_t sequence, uint64_t log_time,
@@ -123,6 +129,19 @@ void encode_data_end(ByteBuffer& out, uint32_t data_section_crc) {
   end(out, at);
 }
 
+void encode_record_crc(ByteBuffer& out, uint32_t crc) {
+  const size_t at = begin(out, Opcode::RecordCrc);
+  out.u32(crc);
+  out.str(kRecordCrcTag);
+  end(out, at);
+}
+
+bool decode_record_crc(ByteCursor& c, uint32_t& crc) {
+  if (c.remaining() != 4 + 4 + std::char_traits<char>::length(kRecordCrcTag)) return false;
+  crc = c.u32("record crc");
+  return c.str("record crc tag") == kRecordCrcTag;
+}
+
 void encode_message_index(ByteBuffer& out, uint16_t channel_id,
                           const std::vector<std::pair<uint64_t, uint64_t>>& entries) {
   const size_t at = begin(out, Opcode::MessageIndex);
@@ -166,12 +185,18 @@ Channel decode_channel(ByteCursor& c) {
   r.schema_id = c.u16("channel schema_id");
   r.topic = c.str("channel topic");
   r.message_encoding = c.str("channel message_encoding");
-  ByteCursor m = c.sub(c.u32("channel metadata length"), "channel metadata");
-  while (!m.empty()) {
-    std::string k = m.str("channel metadata key");
-    r.metadata[k] = m.str("channel metadata value");
-  }
+  r.metadata = decode_string_map(c, "channel metadata");
   return r;
+}
+
+std::map<std::string, std::string> decode_string_map(ByteCursor& c, const char* what) {
+  std::map<std::string, std::string> out;
+  ByteCursor m = c.sub(c.u32(what), what);
+  while (!m.empty()) {
+    std::string k = m.str(what);
+    out[k] = m.str(what);
+  }
+  return out;
 }
 
 Message decode_message(ByteCursor& c) {

@@ -2,6 +2,9 @@
 // contents, field by field as the MCAP specification lays them out.
 #pragma once
 
+#include <map>
+#include <string>
+
 #include "byte_buffer.hpp"
 #include "byte_cursor.hpp"
 #include "gnc/mcap/records.hpp"
@@ -24,9 +27,18 @@ void encode(ByteBuffer& out, const ChunkIndex& r);
 void encode(ByteBuffer& out, const Statistics& r);
 void encode(ByteBuffer& out, const SummaryOffset& r);
 void encode_data_end(ByteBuffer& out, uint32_t data_section_crc);
+// The check record that follows a schema, channel or metadata record outside chunks: the CRC-32
+// of that record's bytes (opcode, length, content).
+void encode_record_crc(ByteBuffer& out, uint32_t crc);
+// True when the content is a gnc-mcap check record (tag included); sets crc.
+bool decode_record_crc(ByteCursor& c, uint32_t& crc);
 // A message index record: channel and (log time, offset in the chunk's records) pairs.
 void encode_message_index(ByteBuffer& out, uint16_t channel_id,
                           const std::vector<std::pair<uint64_t, uint64_t>>& entries);
+
+void encode_string_map(ByteBuffer& out, const std::map<std::string, std::string>& m);
+// A Map<string, string> field (`what` names it in errors).
+std::map<std::string, std::string> decode_string_map(ByteCursor& c, const char* what);
 
 Header decode_header(ByteCursor& c);
 Footer decode_footer(ByteCursor& c);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -42,6 +43,8 @@ struct Writer::State {
   ByteBuffer chunk;  // uncompressed records of the open chunk
   uint64_t chunk_start = 0;
   uint64_t chunk_end = 0;
+  uint64_t chunk_messages = 0;
+  std::chrono::steady_clock::time_point chunk_opened;  // when its first record came
   std::map<uint16_t, std::vector<std::pair<uint64_t, uint64_t>>> chunk_entries;
 
   ByteBuffer scratch;
@@ -54,6 +57,23 @@ struct Writer::State {
   void emit(ByteBuffer& b) {
     emit(b.bytes.data(), b.size());
     b.clear();
+  }
+  // A schema, channel or metadata record (alone in b) with its check record after it.
+  void emit_checked(ByteBuffer& b) {
+    encode_record_crc(b, crc32(b.bytes.data(), b.size()));
+    emit(b);
+  }
+  // Appends a record to the open chunk (starting its age when it is the first).
+  void to_chunk(const uint8_t* p, size_t n) {
+    if (chunk.size() == 0) chunk_opened = std::chrono::steady_clock::now();
+    chunk.raw(p, n);
+  }
+  bool chunk_due() const {
+    const ChunkLimits& l = options.chunk;
+    if (chunk.size() == 0) return false;
+    if (chunk.size() >= l.bytes || (l.messages > 0 && chunk_messages >= l.messages)) return true;
+    return l.seconds > 0 &&
+           std::chrono::steady_clock::now() - chunk_opened >= std::chrono::duration<double>(l.seconds);
   }
   // Runs `f`; an error marks the writer failed, so every later call reports it at once.
   template <class F>
@@ -91,12 +111,13 @@ const std::string& Writer::path() const { return s_->path; }
 const std::string& Writer::temp_path() const { return s_->temp_path; }
 uint64_t Writer::message_count() const { return s_ ? s_->stats.message_count : 0; }
 uint64_t Writer::bytes_written() const { return s_ ? s_->file.offset() : 0; }
+uint64_t Writer::chunk_count() const { return s_ ? s_->stats.chunk_count : 0; }
 
 void Writer::open(const std::string& path, const WriterOptions& options) {
   if (is_open()) throw Error(s_->temp_path + ": writer is already open");
   s_ = std::make_unique<State>();
   s_->options = options;
-  if (s_->options.chunk_size == 0) s_->options.chunk_size = 1;
+  if (s_->options.chunk.bytes == 0) s_->options.chunk.bytes = 1;
   s_->path = path;
   s_->temp_path = options.write_in_place ? path : path + options.temp_suffix;
   s_->file.open(s_->temp_path);
@@ -116,7 +137,8 @@ uint16_t Writer::add_schema(const std::string& name, const std::string& encoding
     if (s_->schemas.size() >= 0xFFFE) throw Error(s_->temp_path + ": too many schemas");
     Schema sc{static_cast<uint16_t>(s_->schemas.size() + 1), name, encoding, data};
     encode(s_->scratch, sc);
-    s_->emit(s_->scratch);
+    s_->to_chunk(s_->scratch.bytes.data(), s_->scratch.size());
+    s_->emit_checked(s_->scratch);
     s_->schemas.push_back(std::move(sc));
     return s_->schemas.back().id;
   });
@@ -139,7 +161,8 @@ uint16_t Writer::add_channel(const std::string& topic, const std::string& messag
     Channel ch{static_cast<uint16_t>(s_->channels.size() + 1), schema_id, topic,
                message_encoding, metadata};
     encode(s_->scratch, ch);
-    s_->emit(s_->scratch);
+    s_->to_chunk(s_->scratch.bytes.data(), s_->scratch.size());
+    s_->emit_checked(s_->scratch);
     s_->stats.channel_message_counts[ch.id] = 0;
     s_->channels.push_back(std::move(ch));
     return s_->channels.back().id;
@@ -154,12 +177,14 @@ void Writer::write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
     if (channel_id == 0 || channel_id > s.channels.size())
       throw std::invalid_argument(s.temp_path + ": write to unknown channel id " +
                                   std::to_string(channel_id));
-    if (s.chunk.size() == 0) {
+    if (s.chunk_messages == 0) {
       s.chunk_start = log_time_ns;
       s.chunk_end = log_time_ns;
     }
+    if (s.chunk.size() == 0) s.chunk_opened = std::chrono::steady_clock::now();
     s.chunk_entries[channel_id].emplace_back(log_time_ns, s.chunk.size());
     encode_message(s.chunk, channel_id, sequence, log_time_ns, publish_time_ns, data, size);
+    ++s.chunk_messages;
     if (log_time_ns < s.chunk_start) s.chunk_start = log_time_ns;
     if (log_time_ns > s.chunk_end) s.chunk_end = log_time_ns;
     Statistics& st = s.stats;
@@ -169,8 +194,15 @@ void Writer::write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
       st.message_end_time = log_time_ns;
     ++st.message_count;
     ++st.channel_message_counts[channel_id];
-    if (s.chunk.size() >= s.options.chunk_size) flush_chunk();
+    if (s.chunk_due()) flush_chunk();
   });
+}
+
+bool Writer::flush_due() {
+  if (!s_) throw Error("writer is not open");
+  if (!s_->chunk_due()) return false;
+  flush_chunk();
+  return true;
 }
 
 void Writer::add_metadata(const std::string& name, const std::map<std::string, std::string>& metadata) {
@@ -180,7 +212,7 @@ void Writer::add_metadata(const std::string& name, const std::map<std::string, s
     const uint64_t at = s.file.offset();
     encode(s.scratch, Metadata{name, metadata});
     const uint64_t length = s.scratch.size();
-    s.emit(s.scratch);
+    s.emit_checked(s.scratch);
     s.metadata_index.push_back({at, length, name});
     ++s.stats.metadata_count;
   });
@@ -195,8 +227,9 @@ void Writer::flush_chunk() {
     const std::vector<uint8_t> packed =
         compress(s.options.compression, s.options.compression_level, raw.data(), raw.size());
     ChunkIndex ci;
-    ci.message_start_time = s.chunk_start;
-    ci.message_end_time = s.chunk_end;
+    // Zero times for a chunk of schemas and channels only, as the specification says.
+    ci.message_start_time = s.chunk_messages ? s.chunk_start : 0;
+    ci.message_end_time = s.chunk_messages ? s.chunk_end : 0;
     ci.chunk_start_offset = s.file.offset();
     ci.compression = compression_name(s.options.compression);
     ci.compressed_size = packed.size();
@@ -228,6 +261,7 @@ void Writer::flush_chunk() {
     ++s.stats.chunk_count;
     s.chunk.clear();
     s.chunk_entries.clear();
+    s.chunk_messages = 0;
   });
 }
 

@@ -4,7 +4,7 @@
 //   Bag size:          1.2 MiB
 //   Storage id:        mcap
 //   Profile:           (none)
-//   Library:           gnc-mcap 0.1
+//   Library:           gnc-mcap 0.2
 //   Duration:          12.300000000s
 //   Start:             2026-12-12 12:00:00.000000000 UTC (1765540800.000000000)
 //   End:               2026-12-12 12:00:12.300000000 UTC (1765540812.300000000)

@@ -46,8 +46,8 @@ struct VerifyReport {
 class Reader {
  public:
   explicit Reader(const std::string& path);
-  // The bytes of a file already in memory; `name` stands for the file in every message.
-  Reader(const std::string& name, std::vector<uint8_t> bytes);
+  // Reads a file held in memory; `name` stands for the path in error messages.
+  Reader(std::string name, std::vector<uint8_t> bytes);
   ~Reader();
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;

@@ -27,7 +27,14 @@ enum class Opcode : uint8_t {
   MetadataIndex = 0x0D,
   SummaryOffset = 0x0E,
   DataEnd = 0x0F,
+  // Application extension (the specification reserves 0x80-0xFF for them; other readers skip
+  // the record): gnc-mcap's CRC-32 of the record right before it, for the records that have no
+  // CRC of their own outside chunks (schema, channel, metadata). Content: uint32 crc, String
+  // kRecordCrcTag.
+  RecordCrc = 0x80,
 };
+
+inline constexpr const char* kRecordCrcTag = "gnc.crc32";
 
 enum class Compression { None, Lz4, Zstd };
 // The chunk `compression` string of the specification: "", "lz4", "zstd".

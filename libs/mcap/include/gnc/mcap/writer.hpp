@@ -12,6 +12,12 @@
 // std::invalid_argument and leaves the writer usable. Not thread-safe: one thread makes all
 // calls. The destructor does not finalise: an unclosed file stays NAME.mcap.tmp, which
 // `gnc bag recover` turns into a valid file (everything up to the last written chunk).
+//
+// Crash safety: a chunk is written when it reaches any of ChunkLimits (bytes, messages, age), so
+// a killed writer loses at most that much; the age limit needs write() or flush_due() calls (a
+// recorder calls flush_due() from its loop). Schemas, channels and metadata are written at once,
+// each followed by a check record (its CRC-32, opcode Opcode::RecordCrc), and every schema and
+// channel is repeated in the next chunk (CRC-checked), so `recover` can verify each of them.
 #pragma once
 
 #include <cstdint>
@@ -24,12 +30,19 @@
 
 namespace gnc::mcap {
 
+// What closes the open chunk (whichever comes first); 0 switches a limit off (bytes: 1).
+struct ChunkLimits {
+  uint64_t bytes = 1u << 20;  // uncompressed records
+  uint64_t messages = 10000;  // message records
+  double seconds = 1.0;       // age of the chunk's first record (checked by write and flush_due)
+};
+
 struct WriterOptions {
   Compression compression = Compression::Zstd;
-  int compression_level = 0;       // 0: codec default (zstd 1, lz4 fast)
-  uint64_t chunk_size = 1u << 20;  // uncompressed record bytes that close a chunk
+  int compression_level = 0;  // 0: codec default (zstd 1, lz4 fast)
+  ChunkLimits chunk;
   std::string profile;             // Header profile ("" for generic DDS/CDR recordings)
-  std::string library = "gnc-mcap 0.1";
+  std::string library = "gnc-mcap 0.2";
   // Bytes go to path + temp_suffix until close() renames the file.
   std::string temp_suffix = ".tmp";
   // Write to `path` itself, with no temporary name and no rename (for devices and pipes).
@@ -60,6 +73,8 @@ class Writer {
   void add_metadata(const std::string& name, const std::map<std::string, std::string>& metadata);
   // Writes the open chunk and its message indexes now (bounds what a SIGKILL loses).
   void flush_chunk();
+  // Writes the open chunk if it is older than ChunkLimits::seconds; returns true if it did.
+  bool flush_due();
   // Last chunk, data end (data section CRC), summary, summary offsets, footer (summary CRC),
   // magic; fsync; rename NAME.mcap.tmp -> NAME.mcap.
   void close();
@@ -69,6 +84,7 @@ class Writer {
   const std::string& temp_path() const;  // where bytes go until close()
   uint64_t message_count() const;
   uint64_t bytes_written() const;        // file bytes so far (open chunk not included)
+  uint64_t chunk_count() const;          // chunks written so far
 
  private:
   struct State;
