@@ -14,9 +14,11 @@ file(MAKE_DIRECTORY ${gen_out})
 set(topics Tick TruthState ImuSample NavEstimate ReferenceTrajectory BankCommand NodeStatus RunResult)
 
 set(gen_sources)
+set(gen_outputs)
 set(idl_files)
 foreach(t ${topics})
   set(outs ${gen_out}/${t}.h ${gen_out}/${t}.cxx ${gen_out}/${t}PubSubTypes.h ${gen_out}/${t}PubSubTypes.cxx)
+  list(APPEND gen_outputs ${outs})
   add_custom_command(
     OUTPUT ${outs}
     COMMAND ${FASTDDSGEN} -replace -d ${gen_out} ${idl_dir}/${t}.idl
@@ -49,6 +51,10 @@ add_library(gnc_dds STATIC
   src/shm_clean.cpp
   src/topic_qos.cpp
   src/topic_types.cpp)
+# Every generated header exists before any source of gnc_dds compiles (the Makefile generator
+# orders a source only after the outputs it is known to include, unknown on a first build).
+add_custom_target(gnc_dds_idl DEPENDS ${gen_outputs})
+add_dependencies(gnc_dds gnc_dds_idl)
 target_include_directories(gnc_dds PUBLIC include ${gen_dir} PRIVATE src)
 target_link_libraries(gnc_dds PUBLIC gnc_bus gnc_msg fastrtps fastcdr Threads::Threads)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_dds)
