@@ -79,16 +79,17 @@ std::string recording_line(const std::string& path, const recorder::TopicCounts&
          recorder::counts_text(c, recorder::select_topics({}, "")) + ")\n";
 }
 
-int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, const std::filesystem::path& dir,
-                       std::ostream& out, std::ostream& err) {
-  std::optional<dds::DomainLease> lease;
-  int domain = 0;
-  if (s.transport.domain_id) {
-    domain = static_cast<int>(*s.transport.domain_id);
-  } else {
-    lease.emplace(dds::DomainLease::acquire());
-    domain = lease->domain_id();
-  }
+// The launch's domain: transport.domain_id, or a free one of the lease range (auto); held alone
+// for the whole launch either way.
+dds::DomainLease lease_domain(const scenario::Scenario& s) {
+  return s.transport.domain_id ? dds::DomainLease::acquire_fixed(static_cast<int>(*s.transport.domain_id))
+                               : dds::DomainLease::acquire();
+}
+
+int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, const dds::DomainLease& lease,
+                       const std::filesystem::path& dir, std::ostream& out, std::ostream& err) {
+  const int domain = lease.domain_id();
+  const bool picked = !s.transport.domain_id;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<msg::NodeId> ids;  // the node processes (the bridge may play two roles)
   for (const auto& p : launch_processes(s)) ids.push_back(p.first);
@@ -169,6 +170,19 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
       return 2;
     }
   }
+  // Refused before anything is created or started: a domain another launch holds.
+  std::optional<dds::DomainLease> lease;
+  if (!o.in_process) {
+    try {
+      lease.emplace(lease_domain(s));
+    } catch (const dds::DomainLeaseRefused& e) {
+      err << o.scenario_path << ": transport.domain_id: " << e.what() << "\n";
+      return 2;
+    } catch (const std::runtime_error& e) {
+      err << "run failed: " << e.what() << "\n";
+      return 1;
+    }
+  }
   const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path(s.output.dir) : std::filesystem::path(o.out_dir);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -199,7 +213,7 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
       if (sink) out << recording_line(record, sink->counts());
       return r.summary.result.status == msg::RunStatus::Completed ? 0 : 1;
     }
-    return launch_distributed(o, s, dir, out, err);
+    return launch_distributed(o, s, *lease, dir, out, err);
   } catch (const std::exception& e) {
     err << "run failed: " << e.what() << "\n";
     return 1;
