@@ -5,6 +5,8 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,10 +14,14 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "gnc/dds/domain_lease.hpp"
+
 namespace fs = std::filesystem;
+namespace dds = gnc::dds;
 
 namespace {
 
@@ -41,7 +47,7 @@ std::string slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
 }
 
-std::string gnc() { return std::string(GNC_BIN_DIR) + "/gnc"; }
+std::string gnc_bin() { return std::string(GNC_BIN_DIR) + "/gnc"; }
 std::string scenario(const std::string& name) { return std::string(GNC_SOURCE_DIR) + "/scenarios/" + name; }
 
 fs::path fresh_dir(const std::string& name) {
@@ -80,13 +86,63 @@ int domain_in(const std::string& text) {
 
 bool process_alive(int pid) { return ::kill(pid, 0) == 0; }
 
+// A command running in the background (sh -c "exec ...", so pid() is the command's own); stdout
+// discarded, stderr to a file.
+class Background {
+ public:
+  explicit Background(const std::string& cmd)
+      : err_file_(fs::temp_directory_path() / ("gnc_launch_test_bg_" + std::to_string(::getpid()) + "_" +
+                                               std::to_string(++count_) + ".err")) {
+    const std::string line = "exec " + cmd + " >/dev/null 2>" + err_file_.string();
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+  }
+  ~Background() {
+    if (!done_) {
+      ::kill(pid_, SIGTERM);
+      wait();
+    }
+    fs::remove(err_file_);
+  }
+  int pid() const { return pid_; }
+  int wait() {
+    int st = 0;
+    ::waitpid(pid_, &st, 0);
+    done_ = true;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  }
+  std::string err() const { return slurp(err_file_); }
+
+ private:
+  static inline int count_ = 0;
+  fs::path err_file_;
+  int pid_ = -1;
+  bool done_ = false;
+};
+
+// The domain whose lease the process holds (the launcher takes it before starting anything),
+// or -1 when it holds none within timeout_s.
+int leased_domain_of(int pid, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  do {
+    for (int d = dds::kLeaseFirstDomain; d < dds::kLeaseFirstDomain + dds::kLeaseDomainCount; ++d)
+      for (const dds::LockHolder& h : dds::lock_holders(dds::lease_lock_path(d)))
+        if (h.pid == pid) return d;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  } while (std::chrono::steady_clock::now() < end);
+  return -1;
+}
+
 }  // namespace
 
 TEST(Launch, DistributedEqualsInProcessAndMeetsTheNominalTargets) {
   const fs::path dds = fresh_dir("dds"), inproc = fresh_dir("inproc");
-  const Result a = run(gnc() + " launch " + scenario("mpl_nominal.yaml") + " --out " + dds.string());
+  const Result a = run(gnc_bin() + " launch " + scenario("mpl_nominal.yaml") + " --out " + dds.string());
   ASSERT_EQ(a.code, 0) << a.err;
-  const Result b = run(gnc() + " launch " + scenario("mpl_nominal.yaml") + " --in-process --out " + inproc.string());
+  const Result b = run(gnc_bin() + " launch " + scenario("mpl_nominal.yaml") + " --in-process --out " + inproc.string());
   ASSERT_EQ(b.code, 0) << b.err;
 
   EXPECT_EQ(slurp(dds / "trajectory.csv"), slurp(inproc / "trajectory.csv"));
@@ -124,7 +180,7 @@ TEST(Launch, DistributedEqualsInProcessAndMeetsTheNominalTargets) {
 
 TEST(Launch, KilledNodeEndsTheRunNamingIt) {
   const fs::path out = fresh_dir("killed");
-  const Result r = run("GNC_FAULT=kill:drag_tracking@400 " + gnc() + " launch " + scenario("mpl_nominal.yaml") +
+  const Result r = run("GNC_FAULT=kill:drag_tracking@400 " + gnc_bin() + " launch " + scenario("mpl_nominal.yaml") +
                        " --out " + out.string());
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("node drag_tracking"), std::string::npos) << r.err;
@@ -138,13 +194,24 @@ TEST(Launch, KilledNodeEndsTheRunNamingIt) {
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
-TEST(Launch, NodeThatStopsAnsweringEndsTheRun) {
-  const fs::path yaml = scenario_with("stalled", "transport:\n  timeout_s: 2\n");
-  const fs::path out = fresh_dir("stalled");
-  const Result r = run("GNC_FAULT=stop:navigation@300 " + gnc() + " launch " + yaml.string() + " --out " + out.string());
+// A node that stops answering (SIGSTOP) is named by its silent heartbeat, within
+// transport.timeout_s, before the nodes starved behind it give up (they would name themselves).
+class StoppedNode : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StoppedNode, IsNamedWithinTheTimeout) {
+  const std::string node = GetParam();
+  const fs::path yaml = scenario_with("stalled_" + node, "transport:\n  timeout_s: 2\n");
+  const fs::path out = fresh_dir("stalled_" + node);
+  const Result r =
+      run("GNC_FAULT=stop:" + node + "@300 " + gnc_bin() + " launch " + yaml.string() + " --out " + out.string());
   EXPECT_EQ(r.code, 1) << r.err;
-  // Whichever starved node times out first names the silent one.
-  EXPECT_NE(r.err.find("NavEstimate from navigation"), std::string::npos) << r.err;
+  std::smatch m;
+  const std::regex failed("run failed \\(dds, domain [0-9]+\\): node ([a-z_]+) \\(pid [0-9]+\\) stopped answering: "
+                          "no heartbeat for ([0-9.]+) s \\(the process is stopped\\)");
+  ASSERT_TRUE(std::regex_search(r.err, m, failed)) << r.err;
+  EXPECT_EQ(m[1], node) << r.err;
+  EXPECT_LT(std::stod(m[2]), 2.0) << r.err;  // within transport.timeout_s
+  EXPECT_EQ(r.err.find("no input for"), std::string::npos) << r.err;  // no starved node gave up first
   const int domain = domain_in(r.err);
   ASSERT_GE(domain, 0) << r.err;
   const Result ps = run("pgrep -f -- '--domain " + std::to_string(domain) + "( |$)' >&2");
@@ -152,17 +219,54 @@ TEST(Launch, NodeThatStopsAnsweringEndsTheRun) {
   fs::remove(yaml);
 }
 
+INSTANTIATE_TEST_SUITE_P(Launch, StoppedNode,
+                         ::testing::Values("environment", "navigation", "trajectory_update", "drag_tracking"));
+
 TEST(Launch, BadInputExitsTwoBeforeAnythingStarts) {
   const fs::path yaml = scenario_with("bad", "attitude:\n  max_rate_deg_s: 0\n");
   const fs::path out = fresh_dir("bad");
-  const Result r = run(gnc() + " launch " + yaml.string() + " --out " + out.string());
+  const Result r = run(gnc_bin() + " launch " + yaml.string() + " --out " + out.string());
   EXPECT_EQ(r.code, 2);
   // One message naming file, line, column and key.
   EXPECT_NE(r.err.find(yaml.string() + ":"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("attitude.max_rate_deg_s"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(out));  // nothing ran
-  const Result missing = run(gnc() + " launch /nonexistent/scenario.yaml");
+  const Result missing = run(gnc_bin() + " launch /nonexistent/scenario.yaml");
   EXPECT_EQ(missing.code, 2);
+  fs::remove(yaml);
+}
+
+TEST(Launch, AFixedDomainIdHeldByAnotherProcessIsRefused) {
+  dds::DomainLease held = dds::DomainLease::acquire();  // this test holds a domain
+  const fs::path yaml = scenario_with("fixed_held", "transport:\n  domain_id: " + std::to_string(held.domain_id()) + "\n");
+  const fs::path out = fresh_dir("fixed_held");
+  const Result r = run(gnc_bin() + " launch " + yaml.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(yaml.string() + ": transport.domain_id: DDS domain " + std::to_string(held.domain_id()) +
+                       " is leased"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("held by pid " + std::to_string(::getpid()) + " ("), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gnc_launch_tests"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));  // refused before anything was created or started
+  fs::remove(yaml);
+}
+
+TEST(Launch, ASecondLaunchOnTheDomainOfARunningOneIsRefusedNamingIt) {
+  // A slowed-down run (20 simulated seconds per second) holds its `auto` domain for a while.
+  const fs::path slow = scenario_with("first", "simulation:\n  realtime_factor: 20\n");
+  const fs::path first_out = fresh_dir("first");
+  Background first(gnc_bin() + " launch " + slow.string() + " --out " + first_out.string());
+  const int d = leased_domain_of(first.pid(), 20.0);
+  ASSERT_GE(d, 0) << first.err();
+  const fs::path yaml = scenario_with("second", "transport:\n  domain_id: " + std::to_string(d) + "\n");
+  const Result second = run(gnc_bin() + " launch " + yaml.string() + " --out " + fresh_dir("second").string());
+  EXPECT_EQ(second.code, 2) << second.err;
+  EXPECT_NE(second.err.find("held by pid " + std::to_string(first.pid()) + " (" + gnc_bin() + " launch " + slow.string()),
+            std::string::npos)
+      << second.err;
+  EXPECT_EQ(first.wait(), 0) << first.err();  // the first run was not disturbed
+  fs::remove(slow);
   fs::remove(yaml);
 }

@@ -120,12 +120,12 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   }
   // With a recorder alive, the supervisor may not remove the domain's port files: done below.
   const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir, args, domain,
-                                      lease.has_value() && !rec, err, executables);
+                                      picked && !rec, s.transport.timeout_s, err, executables);
   std::string recorded;
   if (rec) {
     recorded = recording_line(record, rec->stop());
     rec.reset();
-    if (lease) dds::remove_domain_ports(domain);
+    if (picked) dds::remove_domain_ports(domain);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();

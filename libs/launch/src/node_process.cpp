@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gnc/dds/dds_bus.hpp"
+#include "gnc/launch/heartbeat.hpp"
 #include "gnc/launch/process_roles.hpp"
 #include "gnc/nodes/environment_node.hpp"
 #include "gnc/nodes/node_factory.hpp"
@@ -61,10 +62,12 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
   std::string scenario_path, out_dir = ".";
   int domain = -1;
   bool recording = false;
+  int heartbeat_fd = -1;
   app.add_option("--scenario", scenario_path, "Scenario YAML")->required();
   app.add_option("--domain", domain, "DDS domain id")->required();
   app.add_option("--out", out_dir, "Output folder");
   app.add_flag("--recording", recording, "A recorder takes part: wait for its readers too");
+  app.add_option(kHeartbeatFdOption, heartbeat_fd, "Socket to send heartbeats to the supervisor on");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -78,6 +81,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
     return 2;
   }
   const std::string prefix = name + ": ";
+  const HeartbeatSender heartbeat(heartbeat_fd, heartbeat_period_s(s.transport.timeout_s));
   try {
     dds::DdsBus bus(dds_config(s, domain), "gnc-" + name);
     std::unique_ptr<nodes::Node> node = make ? make(s, bus, out_dir) : nodes::make_node(id, s, bus);

@@ -1,17 +1,22 @@
 #include "gnc/launch/supervisor.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
 #include "gnc/dds/shm_clean.hpp"
+#include "gnc/launch/heartbeat.hpp"
 
 namespace gnc::launch {
 
@@ -20,31 +25,85 @@ namespace {
 std::atomic<int> g_interrupt{0};
 extern "C" void on_interrupt(int sig) { g_interrupt = sig; }
 
-pid_t spawn(const std::string& exe, const std::vector<std::string>& args) {
+using Clock = std::chrono::steady_clock;
+
+// A child's heartbeat socket (heartbeat.hpp) and when it last beat.
+struct Heartbeat {
+  int fd = -1;
+  Clock::time_point last;
+  bool beating = false;  // a first beat arrived
+  bool closed = false;   // the child closed its end (it is exiting)
+};
+
+// Starts exe with args and the child end of a heartbeat socket pair (--heartbeat-fd); returns
+// the pid and stores the supervisor's end in beat.
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, Heartbeat& beat) {
+  int pair[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0, pair) != 0)
+    throw std::runtime_error(std::string("socketpair failed: ") + std::strerror(errno));
   std::vector<std::string> argv_s{exe};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
+  argv_s.insert(argv_s.end(), {kHeartbeatFdOption, std::to_string(pair[1])});
   std::vector<char*> argv;
   for (std::string& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid < 0) {
+    ::close(pair[0]);
+    ::close(pair[1]);
+    throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  }
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
+    ::fcntl(pair[1], F_SETFD, 0);  // this one end survives the exec
     ::execv(exe.c_str(), argv.data());
     std::fprintf(stderr, "cannot start %s: %s\n", exe.c_str(), std::strerror(errno));
     ::_exit(127);
   }
+  ::close(pair[1]);
+  beat = {pair[0], Clock::now(), false, false};
   return pid;
+}
+
+// Takes every heartbeat byte waiting on the socket.
+void receive(Heartbeat& b, Clock::time_point now) {
+  if (b.closed) return;
+  char buf[256];
+  for (;;) {
+    const ssize_t n = ::recv(b.fd, buf, sizeof buf, MSG_DONTWAIT);
+    if (n > 0) {
+      b.last = now;
+      b.beating = true;
+    } else {
+      if (n == 0) b.closed = true;
+      return;
+    }
+  }
+}
+
+// "stopped by a signal" for a SIGSTOPped process, else its /proc state letter.
+std::string process_state(int pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  std::getline(f, stat);
+  const std::size_t paren = stat.rfind(')');
+  if (paren == std::string::npos || paren + 2 >= stat.size()) return "state unknown";
+  const char st = stat[paren + 2];
+  if (st == 'T' || st == 't') return "the process is stopped";
+  return std::string("process state ") + st;
 }
 
 // Ends every child still running: SIGTERM, then SIGKILL after the grace period.
 void end_children(std::vector<ChildReport>& children, std::vector<bool>& running, double grace_s) {
-  for (std::size_t i = 0; i < children.size(); ++i)
-    if (running[i]) ::kill(children[i].pid, SIGTERM);
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    if (!running[i]) continue;
+    ::kill(children[i].pid, SIGTERM);
+    ::kill(children[i].pid, SIGCONT);  // a stopped node takes its SIGTERM (and frees its shared memory)
+  }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
   for (;;) {
     bool any = false;
@@ -92,7 +151,7 @@ std::string node_executable(msg::NodeId id) {
 }
 
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
-                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain,
+                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain, double timeout_s,
                         std::ostream& err, const std::map<msg::NodeId, std::string>& executables) {
   SupervisedRun run;
   struct sigaction sa {};
@@ -102,6 +161,7 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
   ::sigaction(SIGTERM, &sa, &old_term);
   g_interrupt = 0;
   std::vector<bool> running;
+  std::vector<Heartbeat> beats;
   for (msg::NodeId id : nodes) {
     ChildReport c;
     c.node = id;
@@ -112,10 +172,13 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
       end_children(run.children, running, 2.0);
       return run;
     }
-    c.pid = spawn(c.executable, args);
+    beats.emplace_back();
+    c.pid = spawn(c.executable, args, beats.back());
     run.children.push_back(c);
     running.push_back(true);
   }
+  const auto silence_limit = std::chrono::duration<double>(heartbeat_silence_limit_s(timeout_s));
+  const auto start_limit = std::chrono::duration<double>(timeout_s);
   std::size_t left = run.children.size();
   bool environment_done = false;
   while (left > 0) {
@@ -139,9 +202,24 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
       if (!ok && run.message.empty())
         run.message = std::string("node ") + msg::node_name(c.node) + " (pid " + std::to_string(c.pid) + ") " + c.status_text();
     }
+    // A node whose heartbeat fell silent has stopped answering: it is named, not the nodes that
+    // starve behind it.
+    const auto now = Clock::now();
+    for (std::size_t i = 0; i < run.children.size() && run.message.empty(); ++i) {
+      Heartbeat& b = beats[i];
+      receive(b, now);
+      if (!running[i] || b.closed || now - b.last <= (b.beating ? silence_limit : start_limit)) continue;
+      char silent[32];
+      std::snprintf(silent, sizeof silent, "%.1f", std::chrono::duration<double>(now - b.last).count());
+      const ChildReport& c = run.children[i];
+      run.message = std::string("node ") + msg::node_name(c.node) + " (pid " + std::to_string(c.pid) +
+                    ") stopped answering: no heartbeat for " + silent + " s" + (b.beating ? "" : " since it started") +
+                    " (" + process_state(c.pid) + ")";
+    }
     if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (!run.message.empty()) break;
   }
+  for (const Heartbeat& b : beats) ::close(b.fd);
   // After a failure, or once the environment has finished, the rest get a grace period.
   end_children(run.children, running, run.message.empty() ? 10.0 : 2.0);
   for (const ChildReport& c : run.children)

@@ -1,7 +1,8 @@
 // Starts the node executables of a launch as child processes and supervises them: a node that
-// dies ends the run with a message naming it and its exit status, the other children are
-// ended (SIGTERM, then SIGKILL), and stale shared-memory files of the domain are removed.
-// Children also get PR_SET_PDEATHSIG, so none outlives a killed launcher.
+// dies ends the run with a message naming it and its exit status, and so does a node whose
+// heartbeat falls silent (heartbeat.hpp: stopped, e.g. by SIGSTOP); the other children are
+// ended (SIGTERM and SIGCONT, then SIGKILL), and stale shared-memory files of the domain are
+// removed. Children also get PR_SET_PDEATHSIG, so none outlives a killed launcher.
 #pragma once
 
 #include <map>
@@ -28,12 +29,13 @@ struct SupervisedRun {
   std::vector<ChildReport> children;
 };
 
-// bin_dir holds the node executables; args are appended to each (--scenario, --domain, --out).
-// exclusive_domain: the launch holds the domain alone (a lease), so all its shared-memory port
-// files can be removed at the end. executables: a node's executable name instead of
+// bin_dir holds the node executables; args are appended to each (--scenario, --domain, --out),
+// then --heartbeat-fd. exclusive_domain: the launch holds the domain alone (a lease), so all its
+// shared-memory port files can be removed at the end. timeout_s: transport.timeout_s (the
+// heartbeat limits derive from it). executables: a node's executable name instead of
 // node_executable(id) (e.g. gnc-bridge in the drag-tracking role).
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
-                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain,
+                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain, double timeout_s,
                         std::ostream& err, const std::map<msg::NodeId, std::string>& executables = {});
 
 // gnc-environment, gnc-navigation, ...
