@@ -200,7 +200,9 @@ class StoppedNode : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(StoppedNode, IsNamedWithinTheTimeout) {
   const std::string node = GetParam();
-  const fs::path yaml = scenario_with("stalled_" + node, "transport:\n  timeout_s: 2\n");
+  // 8 s: the start-up of the four processes (the trajectory update designs its reference before
+  // it reports Ready) stays within it on a loaded machine.
+  const fs::path yaml = scenario_with("stalled_" + node, "transport:\n  timeout_s: 8\n");
   const fs::path out = fresh_dir("stalled_" + node);
   const Result r =
       run("GNC_FAULT=stop:" + node + "@300 " + gnc_bin() + " launch " + yaml.string() + " --out " + out.string());
@@ -210,7 +212,7 @@ TEST_P(StoppedNode, IsNamedWithinTheTimeout) {
                           "no heartbeat for ([0-9.]+) s \\(the process is stopped\\)");
   ASSERT_TRUE(std::regex_search(r.err, m, failed)) << r.err;
   EXPECT_EQ(m[1], node) << r.err;
-  EXPECT_LT(std::stod(m[2]), 2.0) << r.err;  // within transport.timeout_s
+  EXPECT_LT(std::stod(m[2]), 8.0) << r.err;  // within transport.timeout_s
   EXPECT_EQ(r.err.find("no input for"), std::string::npos) << r.err;  // no starved node gave up first
   const int domain = domain_in(r.err);
   ASSERT_GE(domain, 0) << r.err;
