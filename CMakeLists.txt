@@ -14,20 +14,23 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-# GNC_PORTABLE_ONLY builds just the flight-software libraries (the folders of libs/ that hold a
-# file named PORTABLE: std + Eigen only), e.g. with the SPARC cross compiler
-# (scripts/check-portable.sh). Everything host-side is skipped.
+# libs/ is grouped in layers (docs/architecture.md): flight (portable flight software: std +
+# Eigen only, cross-compiled for SPARC), runtime (simulation, scenario, transport, node classes,
+# launch, recording), offline (optimal control, catalog preparation) and tools (replay,
+# campaigns, plots). libs/layers.cmake checks the rule at configure time.
+# GNC_PORTABLE_ONLY builds just the flight libraries (libs/flight/*), e.g. with the SPARC cross
+# compiler (scripts/check-portable.sh). Everything host-side is skipped.
 option(GNC_PORTABLE_ONLY "Build only the portable flight-software libraries" OFF)
+# GNC_ONLY (developer aid while several folders are in progress): a regular expression; only
+# folders whose path matches it are added, e.g. -DGNC_ONLY="msg|bus|models".
+set(GNC_ONLY "" CACHE STRING "Regular expression of folders to add (empty: all)")
+include(libs/layers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 if(GNC_PORTABLE_ONLY)
-  file(GLOB markers RELATIVE ${CMAKE_SOURCE_DIR} libs/*/PORTABLE)
-  list(SORT markers)
-  foreach(marker ${markers})
-    get_filename_component(dir ${marker} DIRECTORY)
-    add_subdirectory(${dir})
-  endforeach()
+  gnc_add_layer(flight)
+  gnc_check_layers()
   return()
 endif()
 
@@ -35,14 +38,20 @@ find_package(Threads REQUIRED)
 enable_testing()
 
 # Every library, node and test folder carries its own CMakeLists.txt; they are added in
-# sorted order. Targets may link targets defined in a later folder (CMake resolves them at
-# generate time).
-# GNC_ONLY (developer aid while several folders are in progress): a regular expression; only
-# folders whose path matches it are added, e.g. -DGNC_ONLY="msg|bus|models".
-set(GNC_ONLY "" CACHE STRING "Regular expression of folders to add (empty: all)")
-foreach(area libs nodes tests)
-  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR} ${area}/*/CMakeLists.txt)
-  list(SORT children)
+# sorted order within each area: the libraries layer by layer, the nodes, the tests
+# (tests/<layer>/<lib> mirrors libs/), the LEON2 tests, and last the benchmarks (tests/bench
+# links test kits of the folders before it). Targets may link targets defined in a later
+# folder (CMake resolves them at generate time).
+foreach(layer flight runtime offline tools)
+  gnc_add_layer(${layer})
+endforeach()
+foreach(area nodes tests/flight tests/runtime tests/offline tests/tools tests/layers tests/leon2 tests/bench)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${area}/CMakeLists.txt)
+    set(children ${area}/CMakeLists.txt)
+  else()
+    file(GLOB children RELATIVE ${CMAKE_SOURCE_DIR} ${area}/*/CMakeLists.txt)
+    list(SORT children)
+  endif()
   foreach(child ${children})
     get_filename_component(dir ${child} DIRECTORY)
     if(GNC_ONLY STREQUAL "" OR dir MATCHES "${GNC_ONLY}")
@@ -50,3 +59,4 @@ foreach(area libs nodes tests)
     endif()
   endforeach()
 endforeach()
+gnc_check_layers()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Compiles every PORTABLE library (libs/*/PORTABLE) with the LEON2 flight configuration:
+# Compiles every flight library (libs/flight/*) with the LEON2 flight configuration:
 # SPARC cross compiler -mcpu=leon, newlib, -fno-exceptions -fno-rtti (scripts/leon2/sparc-leon.cmake),
 # configured with -DGNC_PORTABLE_ONLY=ON, then checks that every archive is pure SPARC V8 and
 # that all of their members link into a LEON2 image (no undefined symbols).
@@ -22,7 +22,7 @@ cmake -S "$root" -B "$out" -DGNC_PORTABLE_ONLY=ON -DCMAKE_BUILD_TYPE=RelWithDebI
   { cat "$out.configure.log" >&2; echo "check-portable: configure failed" >&2; exit 1; }
 cmake --build "$out" -j"${LEON2_JOBS:-2}" >"$out.build.log" 2>&1 ||
   { grep -E -B2 -A6 'error|Error' "$out.build.log" | head -n 80 >&2
-    echo "check-portable: FAILED: a portable library does not compile for LEON2 (log: $out.build.log)" >&2; exit 1; }
+    echo "check-portable: FAILED: a flight library does not compile for LEON2 (log: $out.build.log)" >&2; exit 1; }
 libs=$(find "$out" -name '*.a' | sort)
 [[ -n "$libs" ]] || { echo "check-portable: no libraries built in $out" >&2; exit 1; }
 "$root/scripts/leon2/check-v8.sh" $libs >/dev/null
@@ -31,5 +31,5 @@ libs=$(find "$out" -name '*.a' | sort)
 echo 'int main(void) { return 0; }' >"$out/link_main.c"
 "$root/scripts/leon2/build.sh" --user --whole-archive -o "$out/link_check.elf" "$out/link_main.c" $libs >"$out.link.log" 2>&1 ||
   { grep -E 'undefined reference|multiple definition|error' "$out.link.log" | sort -u | head -n 40 >&2
-    echo "check-portable: FAILED: the portable libraries do not link against the LEON2 run-time (log: $out.link.log)" >&2; exit 1; }
-echo "check-portable: $(echo "$libs" | wc -l) portable libraries compile and link for LEON2 (pure V8):" $(basename -a $libs)
+    echo "check-portable: FAILED: the flight libraries do not link against the LEON2 run-time (log: $out.link.log)" >&2; exit 1; }
+echo "check-portable: $(echo "$libs" | wc -l) flight libraries compile and link for LEON2 (pure V8):" $(basename -a $libs)

@@ -1,5 +1,5 @@
 // gnc bench record [--topics N] [--rate-hz R] [--duration-s S] [--compression none|lz4|zstd|all] [--keep DIR]
-// The recorder load test over DDS (libs/replay record_load_test.hpp): N topics at R Hz for S s,
+// The recorder load test over DDS (libs/tools/replay record_load_test.hpp): N topics at R Hz for S s,
 // recorded by `gnc record` in another process; prints per codec the published and recorded
 // counts, the reliability and the recorder throughput (samples/s, MB/s).
 // Exit codes: 0 every published sample recorded, 1 samples lost or the test failed, 2 bad usage.

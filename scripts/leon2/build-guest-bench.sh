@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the LEON2 bench guest of the online feedback law (user mode, pure V8):
 #   OUTDIR/gnc_bench_guest_user.elf  (scripts/leon2/guest_bench/main.cpp; gnc bench leon2 CATALOG)
-# Sources: the guest and the portable libraries it needs (msg, models, guidance, wire,
-# sensitivity, entry, feedback_law; the header-only rocket car), compiled directly; host-only
+# Sources: the guest and the flight libraries it needs (libs/flight: msg, models, guidance, wire,
+# sensitivity, entry, feedback_law; the header-only rocket-car problem of
+# libs/offline/rocket_car), compiled directly; host-only
 # sources of those folders (HOST_ONLY) are left out.
 # Usage: scripts/leon2/build-guest-bench.sh OUTDIR. Skipped when the image is newer than every source.
 set -euo pipefail
@@ -14,11 +15,11 @@ mkdir -p "$OUT"
 exec 9>"$OUT/.build-bench.lock"
 flock 9
 srcs=("$LEON2_DIR/guest_bench/main.cpp")
-incs=(-isystem /usr/include/eigen3 -I"$R/libs/rocket_car/include")
-dirs=("$R/libs/rocket_car/include")
+incs=(-isystem /usr/include/eigen3 -I"$R/libs/offline/rocket_car/include")
+dirs=("$R/libs/offline/rocket_car/include")
 for l in "${LIBS[@]}"; do
-  incs+=(-I"$R/libs/$l/include")
-  dirs+=("$R/libs/$l")
+  incs+=(-I"$R/libs/flight/$l/include")
+  dirs+=("$R/libs/flight/$l")
   while IFS= read -r f; do srcs+=("$f"); done < <(lib_sources "$l")
 done
 IMG=$OUT/gnc_bench_guest_user.elf

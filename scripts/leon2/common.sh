@@ -27,12 +27,12 @@ LEON2_CFLAGS="$LEON2_ARCH $LEON2_UNDEF $LEON2_INCS -O2 -fno-asynchronous-unwind-
 LEON2_CXXFLAGS="$LEON2_CFLAGS -nostdinc++ -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics"
 LEON2_LIBGCC=$($LEON2_CC -m32 -print-libgcc-file-name 2>/dev/null || true)
 
-# The portable library sources a guest compiles: every .cpp of libs/NAME/src except the
+# The flight library sources a guest compiles: every .cpp of libs/flight/NAME/src except the
 # host-only file I/O (exceptions; gnc_models_io, gnc_catalog_file).
 HOST_ONLY='/(csv_loaders|catalog_file)\.cpp$'
-lib_sources() { find "$LEON2_ROOT/libs/$1/src" -name '*.cpp' | grep -Ev "$HOST_ONLY" | sort; }
+lib_sources() { find "$LEON2_ROOT/libs/flight/$1/src" -name '*.cpp' | grep -Ev "$HOST_ONLY" | sort; }
 
-# Compiles the guest program MAIN and the sources of the portable folders LIBS into OBJ (one
+# Compiles the guest program MAIN and the sources of the flight libraries LIBS into OBJ (one
 # subfolder each) with the caller's include flags `incs` and source lister `lib_sources`;
 # appends the objects to the caller's array `objs` (build-guest.sh, build-guest-bench.sh).
 compile_guest() { # OBJ MAIN LIBS...

@@ -21,7 +21,7 @@ gtest_discover_tests(gnc_leon2_host_tests)
 
 add_test(NAME leon2_cycle_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cycles_test.sh ${LEON2_WORK}/cycles)
 
-# The PORTABLE libraries compile with the LEON2 flight configuration (skips, naming the
+# The flight libraries (libs/flight) compile with the LEON2 flight configuration (skips, naming the
 # package, without the cross compiler or newlib-source).
 add_test(NAME portable_sparc COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-portable.sh ${CMAKE_BINARY_DIR}/build-sparc)
 set_tests_properties(portable_sparc PROPERTIES FIXTURES_REQUIRED leon2_newlib FIXTURES_SETUP leon2_portable
@@ -47,7 +47,7 @@ set_tests_properties(leon2_images PROPERTIES FIXTURES_SETUP leon2_images FIXTURE
 add_test(NAME leon2_check_v8_rejects_v9 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_v8_rejects_v9.sh ${LEON2_WORK}/v9)
 set_tests_properties(leon2_check_v8_rejects_v9 PROPERTIES FIXTURES_REQUIRED leon2_newlib ENVIRONMENT "${LEON2_ENV}")
 
-# An image linked with the CMake-built portable libraries (the portable_sparc tree) runs.
+# An image linked with the CMake-built flight libraries (the portable_sparc tree) runs.
 add_test(NAME leon2_flight_image COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flight_image.sh ${CMAKE_CURRENT_BINARY_DIR}/flight)
 set_tests_properties(leon2_flight_image PROPERTIES FIXTURES_REQUIRED "leon2_newlib;leon2_portable" TIMEOUT 300
   SKIP_RETURN_CODE 77 ENVIRONMENT "${LEON2_ENV};LEON2_PORTABLE_BUILD=${CMAKE_BINARY_DIR}/build-sparc")
@@ -57,20 +57,18 @@ set_tests_properties(leon2_flight_image PROPERTIES FIXTURES_REQUIRED "leon2_newl
 set(LEON2_PATH_DEFS LEON2_IMAGE_DIR="${CMAKE_CURRENT_BINARY_DIR}/images" LEON2_SCRIPTS_DIR="${LEON2_SCRIPTS}"
   LEON2_RT_DIR="${CMAKE_CURRENT_BINARY_DIR}/rt" LEON2_NEWLIB_DIR="${LEON2_NEWLIB_DIR}")
 
-# (b)-(d) and the pipe loop: QEMU runs compared with the host build of the same code.
-add_executable(gnc_leon2_qemu_tests qemu_test.cpp demo_workload.cpp pipe_child.cpp link_env.cpp)
-target_compile_definitions(gnc_leon2_qemu_tests PRIVATE EIGEN_DONT_VECTORIZE
-  ${LEON2_PATH_DEFS})
-target_include_directories(gnc_leon2_qemu_tests PRIVATE ${LEON2_SCRIPTS}/plugin)
-target_link_libraries(gnc_leon2_qemu_tests PRIVATE gnc_wire Eigen3::Eigen GTest::gtest_main)
-gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images)
+# The host side of the QEMU runs: the demo workload, the pipe child and the image paths (also
+# linked by tests/bench/bench_leon2_link.cpp).
+add_library(gnc_leon2_link_testkit STATIC demo_workload.cpp pipe_child.cpp link_env.cpp)
+target_compile_definitions(gnc_leon2_link_testkit PUBLIC EIGEN_DONT_VECTORIZE ${LEON2_PATH_DEFS})
+target_include_directories(gnc_leon2_link_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gnc_leon2_link_testkit PUBLIC gnc_wire Eigen3::Eigen)
 
-# Performance of the two guest-host links (run by hand after the leon2_images test).
-find_package(benchmark REQUIRED)
-add_executable(gnc_bench_leon2_link bench_link.cpp demo_workload.cpp pipe_child.cpp link_env.cpp)
-target_compile_definitions(gnc_bench_leon2_link PRIVATE EIGEN_DONT_VECTORIZE
-  ${LEON2_PATH_DEFS})
-target_link_libraries(gnc_bench_leon2_link PRIVATE gnc_wire Eigen3::Eigen benchmark::benchmark_main)
+# (b)-(d) and the pipe loop: QEMU runs compared with the host build of the same code.
+add_executable(gnc_leon2_qemu_tests qemu_test.cpp)
+target_include_directories(gnc_leon2_qemu_tests PRIVATE ${LEON2_SCRIPTS}/plugin)
+target_link_libraries(gnc_leon2_qemu_tests PRIVATE gnc_leon2_link_testkit GTest::gtest_main)
+gtest_discover_tests(gnc_leon2_qemu_tests PROPERTIES FIXTURES_REQUIRED leon2_images)
 
 # The guidance guest (scripts/leon2/build-guest.sh into BUILD/leon2, the folder gnc launch
 # looks in) and the bridge tests: a host build of the guest (no QEMU), then user mode and bare
@@ -80,7 +78,7 @@ set_tests_properties(leon2_guest PROPERTIES FIXTURES_SETUP leon2_guest FIXTURES_
   ENVIRONMENT "${LEON2_ENV}")
 add_executable(gnc_guest_native ${LEON2_SCRIPTS}/guest/main.cpp host_console.c ${LEON2_SCRIPTS}/rt/markers.c)
 target_include_directories(gnc_guest_native PRIVATE ${LEON2_SCRIPTS}/rt)
-target_link_libraries(gnc_guest_native PRIVATE gnc_guidance_guest)
+target_link_libraries(gnc_guest_native PRIVATE gnc_guest)
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(gnc_leon2_bridge_tests bridge_test.cpp)
 target_compile_definitions(gnc_leon2_bridge_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

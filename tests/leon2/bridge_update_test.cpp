@@ -11,7 +11,7 @@
 //  - bare metal through gnc launch (catalog with the image): terminal state within 1e-6;
 //  - the predictor-corrector fallback (host code) is refused.
 // The catalog is the scenario's `auto` catalog (prepared on first use and cached, as for
-// tests/nodes two_dof_run_test).
+// tests/runtime/nodes two_dof_run_test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -144,7 +144,7 @@ TEST(GuestUpdate, SensitivityKeysReachTheGuest) {
 }
 
 // The guest runs Theta only: a scenario built in code with the predictor-corrector fallback (the
-// parser refuses it in a file, tests/scenario) is refused by the bridge before a guest starts.
+// parser refuses it in a file, tests/runtime/scenario) is refused by the bridge before a guest starts.
 TEST(GuestUpdate, PredictorCorrectorFallbackIsRefused) {
   Env link("GNC_LEON2_LINK", native_guest());
   scenario::Scenario s = leon2_two_dof();

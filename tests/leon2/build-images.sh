@@ -10,7 +10,7 @@ B=$here/../../scripts/leon2/build.sh
 OUT=${1:?usage: build-images.sh OUTDIR}
 O=$OUT/obj
 mkdir -p "$OUT"
-W=$here/../../libs/wire
+W=$here/../../libs/flight/wire
 "$B" --objects "$O" -isystem /usr/include/eigen3 -I"$here" -I"$W/include" \
   "$here/demo_main.cpp" "$here/demo_workload.cpp" "$here/pipe_server.cpp" \
   "$here/count_probe_main.cpp" "$here/count_probe.S" "$W/src/frame.cpp" "$W/src/crc32.cpp"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A LEON2 user-mode image linked with the CMake-built portable libraries runs and prints what
-# libs/msg computes. Usage: tests/leon2/flight_image.sh OUTDIR  (LEON2_PORTABLE_BUILD: the
+# A LEON2 user-mode image linked with the CMake-built flight libraries runs and prints what
+# libs/flight/msg computes. Usage: tests/leon2/flight_image.sh OUTDIR  (LEON2_PORTABLE_BUILD: the
 # portable build tree). Exit 77 (skip) without qemu-sparc.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

@@ -1,5 +1,5 @@
-// A LEON2 image linked with the CMake-built portable libraries (scripts/leon2/build-flight.sh):
-// prints a value computed by one of them (the wire topic names of libs/msg).
+// A LEON2 image linked with the CMake-built flight libraries (scripts/leon2/build-flight.sh):
+// prints a value computed by one of them (the wire topic names of libs/flight/msg).
 #include <cstdio>
 
 #include "gnc/msg/messages.hpp"

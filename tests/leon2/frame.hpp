@@ -1,5 +1,5 @@
 // The demo messages of the LEON2 test loop (pipe server, UART round trips) as payloads of the
-// project's wire frames (libs/wire: sync, type, length and its complement, big-endian payload,
+// project's wire frames (libs/flight/wire: sync, type, length and its complement, big-endian payload,
 // CRC-32):
 //   request (type kRequest) = u32 seq, f64 x, f64 v, u32 steps   (damped oscillator initial state)
 //   reply   (type kReply)   = u32 seq, f64 x, f64 v              (state after `steps` RK4 steps)

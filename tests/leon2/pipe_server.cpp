@@ -1,5 +1,5 @@
 // LEON2 user-mode test loop: sends a ready frame, then answers every framed request read from
-// stdin (frame.hpp, libs/wire frames) with the RK4 result of the damped oscillator; exits 0 at
+// stdin (frame.hpp, libs/flight/wire frames) with the RK4 result of the damped oscillator; exits 0 at
 // end of input, 1 on a damaged or malformed frame. Each evaluation is bracketed by the instruction-counting markers.
 #include "demo_workload.hpp"
 #include "frame.hpp"

@@ -1,16 +1,16 @@
 // The LEON2 guidance guest: the drag-tracking node and, when the host sends the update set-up,
 // the trajectory-update node's online update, over the console link (APBUART in bare metal,
 // stdin/stdout in user mode; leon2_rt.h). Sends Ready, then answers frames
-// (gnc/guidance_guest/guest_tracker.hpp) until the link closes. Each batch of received bytes is
+// (gnc/guest/guest_tracker.hpp) until the link closes. Each batch of received bytes is
 // bracketed by the instruction-counting markers (scripts/leon2/run.sh --count).
 #include <cstdint>
 #include <vector>
 
-#include "gnc/guidance_guest/guest_tracker.hpp"
+#include "gnc/guest/guest_tracker.hpp"
 #include "guest_io.hpp"
 
 int main() {
-  static gnc::guidance_guest::GuestTracker guest(&leon2::heap_in_use, &leon2::read_link);
+  static gnc::guest::GuestTracker guest(&leon2::heap_in_use, &leon2::read_link);
   leon2::write_all(guest.ready_frame());
   std::vector<std::uint8_t> out;
   out.reserve(4096);

@@ -4,7 +4,7 @@
 // Instruction counting (scripts/leon2/plugin): leon2_mark_begin before each update, the
 // RealtimeClock passed to Theta closes one interval and opens the next at every clock reading,
 // leon2_mark_end after the update; so an update with N clock readings gives N + 1 intervals and
-// the host replays their cumulative counts as the clock (libs/bridge theta_on_guest).
+// the host replays their cumulative counts as the clock (libs/runtime/bridge theta_on_guest).
 // Input (big-endian, gnc::wire packing):
 //   u32 magic "GBN1"; u32 setup length + wire::TrackerSetup payload (0: no model, rocket car);
 //   f64 target velocity (entry problem, (6.16a)); u64 catalog length + catalog bytes;

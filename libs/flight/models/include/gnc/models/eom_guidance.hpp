@@ -1,0 +1,79 @@
+// Time-domain equations of motion of the guidance model: non-rotating spherical planet, central
+// gravity, no wind, i.e. (2.17) with Omega = 0 as the guidance problem uses them (6.16b), written
+// directly in the trajectory axes. Mathematically identical to time_rates(m, x, sigma) with
+// Planet::guidance() (which builds the aerodynamic acceleration in NED and projects it back);
+// equal to it up to rounding (tests/flight/models), at about half the cost: 4 sin/cos pairs (sin_cos.hpp) instead of 6,
+// no square roots (the air speed is v without wind), no NED vectors. The planet's rotation and
+// J2 are NOT applied, whatever m.planet says: use it only for the guidance model.
+//   h'      = v sin g                                                 (2.15a)
+//   lambda' = v cos g sin chi / (r cos phi)                           (2.15b)
+//   phi'    = v cos g cos chi / r                                     (2.15c)
+//   v'      = -D - g_r sin g                                          (2.17a)
+//   gamma'  = (L cos sigma - g_r cos g + v^2/r cos g) / v             (2.17b)
+//   chi'    = (L sin sigma + v^2/r cos^2 g sin chi tan phi) / (v cos g)  (2.17c)
+// with r = r_M + h (2.8), g_r = mu/r^2 (2.7), D and L from (2.2) at Mach v/c(h) (2.6).
+#pragma once
+
+#include <cmath>
+
+#include "gnc/models/aero_accelerations.hpp"
+#include "gnc/models/entry_model.hpp"
+#include "gnc/models/sin_cos.hpp"
+#include "gnc/models/state.hpp"
+
+namespace gnc::models {
+
+// Aerodynamic quantities of the guidance model at altitude h and speed v (no wind).
+template <class S>
+struct GuidanceAero {
+  S rho;         // density [kg/m^3]
+  S drag, lift;  // D, L [m/s^2] (2.2)
+};
+
+template <class S, class Atmo, class Aero>
+GuidanceAero<S> guidance_aero(const EntryModel<Atmo, Aero>& m, const S& h, const S& v) {
+  const auto atm = m.atmosphere.eval(h);
+  const auto co = m.aero.eval(S(v / atm.c));  // (2.6)
+  const AeroAccelerations<S> da = aero_accelerations(atm.rho, v, co.cd, co.cl, m.vehicle.mass, m.vehicle.area);
+  return {atm.rho, da.drag, da.lift};
+}
+
+// The rates and, for path and Lagrange terms at the same point, the density.
+template <class S>
+struct GuidanceRates {
+  StateVector<S> dx;
+  S rho;
+};
+
+// With the bank angle given by its sine and cosine (a caller that needs them too computes them once).
+template <class S, class Atmo, class Aero>
+GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x, const S& ss,
+                                const S& cs) {
+  const S v = x[kV];
+  const GuidanceAero<S> a = guidance_aero(m, x[kH], v);
+  const S r = m.planet.radius + x[kH];  // (2.8)
+  const S gr = m.planet.mu / (r * r);   // (2.7)
+  S sg, cg, sc, cc, sp, cp;
+  sin_cos(x[kGamma], sg, cg);
+  sin_cos(x[kChi], sc, cc);
+  sin_cos(x[kLat], sp, cp);
+  const S v2r = v * v / r;
+  GuidanceRates<S> out;
+  out.dx[kH] = v * sg;                                          // (2.15a)
+  out.dx[kLon] = v * cg * sc / (r * cp);                        // (2.15b)
+  out.dx[kLat] = v * cg * cc / r;                               // (2.15c)
+  out.dx[kV] = -a.drag - gr * sg;                               // (2.17a)
+  out.dx[kGamma] = (a.lift * cs - gr * cg + v2r * cg) / v;      // (2.17b)
+  out.dx[kChi] = (a.lift * ss + v2r * cg * cg * sc * sp / cp) / (v * cg);  // (2.17c)
+  out.rho = a.rho;
+  return out;
+}
+
+template <class S, class Atmo, class Aero>
+GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVector<S>& x, const S& sigma) {
+  S ss, cs;
+  sin_cos(sigma, ss, cs);
+  return guidance_rates(m, x, ss, cs);
+}
+
+}  // namespace gnc::models

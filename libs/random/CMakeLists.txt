@@ -1,3 +1,0 @@
-# Platform-independent seeded random numbers (portable: std only).
-add_library(gnc_random STATIC src/random_source.cpp)
-target_include_directories(gnc_random PUBLIC include)

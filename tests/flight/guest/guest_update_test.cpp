@@ -1,0 +1,118 @@
+// The guest's online-update frames (host build of libs/flight/guest): the update set-up is
+// refused before the tracker set-up and when malformed; a catalog streamed in CatalogChunk
+// frames is decoded through them (a catalog of another problem is named, a damaged one is
+// refused with the decoder's message) and the frames after it are still answered; update
+// requests before the set-up and DropReference of an unknown seq change nothing.
+// The positive path (the entry catalog, Theta, the references) is tested against the native
+// trajectory-update node in tests/leon2 (bridge_update_test.cpp).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "../feedback_law/small_catalog.hpp"
+#include "guest_test_support.hpp"
+
+using namespace gnc;
+using wire::MsgType;
+using wire_test::feed;
+using wire_test::nominal_tracker_setup;
+
+namespace {
+
+wire::UpdateSetup update_setup(std::uint32_t catalog_bytes) {
+  wire::UpdateSetup u;
+  u.target_velocity_mps = 430.0;
+  u.target_altitude_m = 1e4;
+  u.nominal_mass_kg = 1050.0;
+  u.period_ticks = 100;
+  u.latency_ticks = 1;
+  u.catalog_bytes = catalog_bytes;
+  u.p0.assign(12, 0.0);
+  return u;
+}
+
+// The UpdateSetup frame followed by the catalog file in chunks of `chunk` bytes.
+std::vector<std::uint8_t> setup_and_chunks(const std::vector<std::uint8_t>& file, std::size_t chunk) {
+  std::vector<std::uint8_t> b = wire::frame_of(MsgType::UpdateSetup, update_setup(static_cast<std::uint32_t>(file.size())));
+  for (std::size_t at = 0; at < file.size(); at += chunk) {
+    const std::vector<std::uint8_t> part(file.begin() + static_cast<std::ptrdiff_t>(at),
+                                         file.begin() + static_cast<std::ptrdiff_t>(std::min(file.size(), at + chunk)));
+    const auto f = wire::encode_frame(static_cast<std::uint8_t>(MsgType::CatalogChunk), part);
+    b.insert(b.end(), f.begin(), f.end());
+  }
+  return b;
+}
+
+wire::UpdateAck ack_of(const std::vector<wire::Frame>& r) {
+  wire::UpdateAck a;
+  EXPECT_FALSE(r.empty());
+  if (r.empty()) return a;
+  EXPECT_EQ(r[0].type, static_cast<std::uint8_t>(MsgType::UpdateAck));
+  EXPECT_TRUE(wire::decode(r[0].payload, a));
+  return a;
+}
+
+std::vector<std::uint8_t> step_frame(std::uint32_t k) {
+  wire::StepRequest q;
+  q.tick = k;
+  q.nav.tick = k;
+  q.nav.altitude_m = 40000.0;
+  q.nav.velocity_mps = 4000.0;
+  q.nav.energy_jkg = 5e6;
+  return wire::frame_of(MsgType::StepRequest, q);
+}
+
+}  // namespace
+
+TEST(GuestUpdate, RefusedBeforeTheTrackerAndWhenMalformed) {
+  guest::GuestTracker g;
+  EXPECT_EQ(ack_of(feed(g, wire::frame_of(MsgType::UpdateSetup, update_setup(0)))).status,
+            wire::UpdateStatus::NoTracker);
+  ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, nominal_tracker_setup())).empty());
+  EXPECT_EQ(ack_of(feed(g, wire::encode_frame(static_cast<std::uint8_t>(MsgType::UpdateSetup), {1, 2}))).status,
+            wire::UpdateStatus::Malformed);
+  wire::UpdateSetup no_period = update_setup(0);
+  no_period.period_ticks = 0;
+  EXPECT_EQ(ack_of(feed(g, wire::frame_of(MsgType::UpdateSetup, no_period))).status, wire::UpdateStatus::BadSetup);
+  // An update request before a successful update set-up is a Fault, not a reference.
+  const auto r = feed(g, wire::frame_of(MsgType::UpdateRequest, wire::UpdateRequest{100, {}}));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].type, static_cast<std::uint8_t>(MsgType::Fault));
+  EXPECT_EQ(g.counts().malformed, 1u);
+}
+
+TEST(GuestUpdate, CatalogStreamedInChunksIsDecodedAndChecked) {
+  const std::vector<std::uint8_t> file = feedback_law::encode(feedback_law::test::small_catalog());
+  for (std::size_t chunk : {std::size_t{7}, std::size_t{1000}, file.size()}) {
+    guest::GuestTracker g;
+    ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, nominal_tracker_setup())).empty());
+    // The small catalog decodes (every chunk consumed) but is not one of the entry problem.
+    std::vector<std::uint8_t> bytes = setup_and_chunks(file, chunk);
+    const auto step = step_frame(0);
+    bytes.insert(bytes.end(), step.begin(), step.end());
+    const auto r = feed(g, bytes);
+    const wire::UpdateAck a = ack_of(r);
+    EXPECT_EQ(a.status, wire::UpdateStatus::WrongProblem) << a.text;
+    EXPECT_NE(a.text.find("12 parameters"), std::string::npos) << a.text;
+    // The step request after the catalog is answered: the chunks were taken, nothing more.
+    ASSERT_EQ(r.size(), 2u) << chunk;
+    EXPECT_EQ(r[1].type, static_cast<std::uint8_t>(MsgType::StepReply));
+    EXPECT_EQ(g.counts().malformed, 0u);
+  }
+}
+
+TEST(GuestUpdate, DamagedOrShortCatalogIsRefusedWithTheDecodersMessage) {
+  std::vector<std::uint8_t> file = feedback_law::encode(feedback_law::test::small_catalog());
+  file[file.size() / 2] ^= 0x10;  // inside the payload: the catalog's own CRC no longer matches
+  guest::GuestTracker g;
+  ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, nominal_tracker_setup())).empty());
+  wire::UpdateAck a = ack_of(feed(g, setup_and_chunks(file, 500)));
+  EXPECT_EQ(a.status, wire::UpdateStatus::BadCatalog);
+  EXPECT_FALSE(a.text.empty());
+  // The link ends inside the catalog (no read_link): refused, not waited for.
+  file = feedback_law::encode(feedback_law::test::small_catalog());
+  std::vector<std::uint8_t> bytes = setup_and_chunks(file, 500);
+  bytes.resize(bytes.size() - 600);
+  a = ack_of(feed(g, bytes));
+  EXPECT_EQ(a.status, wire::UpdateStatus::BadCatalog);
+}
