@@ -1,7 +1,8 @@
 // Runs the cases of a campaign: case k (seed_k = derive_seed(campaign seed, k)) is the base
 // scenario with draw_dispersion(seed_k) applied, flown once per guidance mode. The (case, mode)
-// runs are independent and deterministic; a pool of worker threads takes them in order and the
-// rows are stored by (case, mode) index, so the output never depends on scheduling.
+// runs are independent and deterministic; `jobs` threads take them in order, each flying its runs
+// in a worker process of its own (run_worker.hpp: a crash or a hung run costs that run only), and
+// the rows are stored by (case, mode) index, so the output never depends on scheduling.
 #pragma once
 
 #include <cstdint>
@@ -12,22 +13,28 @@
 #include "gnc/campaign/case_row.hpp"
 #include "gnc/campaign/guidance_modes.hpp"
 #include "gnc/campaign/history.hpp"
+#include "gnc/campaign/run_worker.hpp"
 #include "gnc/scenario/scenario.hpp"
 
 namespace gnc::campaign {
 
-enum class Transport { InProcess, Dds };
-
 struct CampaignOptions {
   uint64_t seed = 1;                  // campaign seed
   std::vector<uint64_t> cases;        // case numbers to run, in output order
-  int jobs = 1;                       // worker threads (>= 1); dds: concurrent launches
-  Transport transport = Transport::InProcess;
-  std::string bin_dir;                // dds: where the node executables are (empty: beside the program)
-  // Test hook: called on each case's scenario after the mode configured it (may modify or throw).
+  int jobs = 1;                       // workers (>= 1); dds: concurrent launches
+  WorkerSetup worker;                 // the gnc program, transport and node executables
+  double run_timeout_s = 0.0;         // per-run wall-clock limit (<= 0: none)
+  // Runs already done (a resumed campaign): not flown again, in the output as given. Their
+  // histories are kept as given too.
+  std::vector<CaseRow> kept;
+  std::vector<History> kept_histories;
+  // Test hooks: called on each case's scenario after the mode configured it (may modify or
+  // throw), and once a run is sent to its worker, with the worker's process id.
   std::function<void(uint64_t case_index, const std::string& mode, scenario::Scenario&)> case_hook;
-  // Progress: called after every finished run, serialised, with (runs done, runs total, its row).
-  std::function<void(size_t done, size_t total, const CaseRow& row)> progress;
+  std::function<void(uint64_t case_index, const std::string& mode, pid_t worker)> run_started;
+  // Called after every finished run, serialised, in the order runs finish: (runs done, runs
+  // total, its row, its history or null).
+  std::function<void(size_t done, size_t total, const CaseRow& row, const History* history)> finished;
   // State histories are kept for the cases k < histories (every mode), decimated to history_period_s.
   uint64_t histories = 0;
   double history_period_s = 1.0;
@@ -36,6 +43,8 @@ struct CampaignOptions {
 struct CampaignRuns {
   std::vector<CaseRow> rows;         // one per (case, mode), ordered by the order of o.cases, then of modes
   std::vector<History> histories;    // of the completed runs of cases k < o.histories, in the same order
+  size_t flown = 0;                  // runs flown (not kept)
+  long worker_peak_rss_kb = 0;       // the largest resident set of any worker
 };
 
 uint64_t case_seed(uint64_t campaign_seed, uint64_t case_index);
@@ -48,8 +57,8 @@ scenario::Scenario case_scenario(const scenario::Scenario& base, const GuidanceM
 // downrange axis of nodes::miss_distance.
 double approach_course_rad(const scenario::Scenario& s);
 
-// Every (case, mode) run. A run that throws or does not complete gives a row with
-// completed = false and the message; the rest go on.
+// Every (case, mode) run not in o.kept. A run that throws, does not complete, crashes its worker
+// or exceeds o.run_timeout_s gives a row with completed = false and the reason; the rest go on.
 CampaignRuns run_campaign(const scenario::Scenario& base, const std::vector<GuidanceMode>& modes,
                                   const CampaignOptions& o);
 
