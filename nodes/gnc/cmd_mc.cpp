@@ -23,8 +23,8 @@ gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
   CLI::App* c = app.add_subcommand("mc", "Monte Carlo campaign over the Table 6.4 dispersions (docs/montecarlo.md)");
   c->add_option("scenario", o->scenario_path, "Base scenario YAML (e.g. scenarios/mpl_montecarlo.yaml)");
   c->add_option("--cases", o->cases, "Number of cases (default 100)");
-  c->add_option("--jobs", o->jobs, "Parallel runs (default: hardware concurrency)");
-  c->add_option("--out", o->out_dir, "Output folder (default out/mc)");
+  c->add_option("--jobs", o->jobs, "Parallel runs, each in a worker process (default: hardware concurrency)");
+  c->add_option("--out", o->out_dir, "Output folder (default out/mc); a folder of the same campaign is resumed");
   CLI::Option* case_opt = c->add_option("--case", *case_k, "Run case K alone (same seed and row as in the campaign)");
   std::string known;  // the help lists the campaign's own names and default, so it cannot drift
   for (const std::string& n : gnc::campaign::known_mode_names()) known += (known.empty() ? "" : ", ") + n;
@@ -57,7 +57,8 @@ gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
   st->callback([status_dir, &rc] { rc = gnc::campaign::status_mc(*status_dir, std::cout, std::cerr); });
   auto worker_transport = std::make_shared<std::string>("in-process");
   auto worker_bin = std::make_shared<std::string>();
-  CLI::App* w = c->add_subcommand("worker", "");  // hidden (no description): started by a campaign
+  CLI::App* w = c->add_subcommand("worker", "The process a campaign's runs fly in (started by gnc mc)");
+  w->group("");  // hidden
   w->add_option("--transport", *worker_transport);
   w->add_option("--bin-dir", *worker_bin);
   w->callback([worker_transport, worker_bin, &rc] {

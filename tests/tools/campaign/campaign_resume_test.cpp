@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +23,8 @@
 #include "gnc/campaign/campaign_cli.hpp"
 #include "gnc/campaign/campaign_folder.hpp"
 #include "gnc/campaign/case_row.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+#include "gnc/scenario/dump.hpp"
 
 namespace fs = std::filesystem;
 namespace gc = gnc::campaign;
@@ -60,10 +63,27 @@ nlohmann::json stable_summary(const fs::path& p) {
 // The campaign of these tests: 12 cases, open_loop, histories of the first 4.
 const std::string kCampaign = " --cases 12 --modes open_loop --histories 4 --no-plots";
 
-// Scenario text of a run that never ends by itself: an entry steep upwards and fast enough to
-// leave Mars, a stop energy never reached, a maximum time of centuries.
-const char* const kHang =
-    "entry: {velocity_mps: 9000, flight_path_deg: 30}\nstop: {energy_jkg: -1.0e12, max_time_s: 1.0e10}\n";
+// A run that never ends by itself: an entry steep upwards and fast enough to leave Mars, a stop
+// energy never reached, a maximum time of centuries.
+void make_hang(gnc::scenario::Scenario& s) {
+  s.entry.velocity_mps = 9000.0;
+  s.entry.flight_path_deg = 30.0;
+  s.stop.energy_jkg = -1.0e12;
+  s.stop.max_time_s = 1.0e10;
+}
+
+gc::McOptions options(const fs::path& out, uint64_t cases, int jobs, const std::string& modes, double run_timeout_s) {
+  gc::McOptions o;
+  o.scenario_path = base_scenario();
+  o.cases = cases;
+  o.jobs = jobs;
+  o.modes = modes;
+  o.histories = 4;
+  o.plots = false;
+  o.out_dir = out.string();
+  o.run_timeout_s = run_timeout_s;
+  return o;
+}
 
 class CampaignResume : public ::testing::Test {
  protected:
@@ -166,7 +186,9 @@ TEST_F(CampaignResume, AFolderOfAnotherCampaignIsRefusedWithTheDifferenceNamed) 
 TEST(CampaignLimits, AHungRunIsEndedAtItsLimitAndTheCampaignFinishes) {
   const fs::path yaml = dir("hang.yaml"), d = dir("hang");
   fs::remove_all(d);
-  std::ofstream(yaml) << slurp(base_scenario()) << kHang;
+  gnc::scenario::Scenario hang = gnc::nodes::load_run_scenario(base_scenario());
+  make_hang(hang);
+  std::ofstream(yaml) << gnc::scenario::dump_scenario(hang);
   const auto t0 = std::chrono::steady_clock::now();
   std::string err;
   EXPECT_EQ(run("mc " + yaml.string() + " --cases 2 --modes predictor_corrector --jobs 2 --run-timeout 2 --no-plots --out " +
@@ -185,26 +207,35 @@ TEST(CampaignLimits, AHungRunIsEndedAtItsLimitAndTheCampaignFinishes) {
   fs::remove(yaml);
 }
 
+// Over dds the run is four node processes: ended at the limit with their worker's process group.
+TEST(CampaignLimits, AHungDdsRunIsEndedWithItsNodeProcesses) {
+  const fs::path d = dir("hang_dds");
+  fs::remove_all(d);
+  gc::McOptions o = options(d, 1, 1, "predictor_corrector", 3.0);
+  o.transport = "dds";
+  o.case_hook = [](uint64_t, const std::string&, gnc::scenario::Scenario& s) { make_hang(s); };
+  pid_t worker = 0;
+  o.run_started = [&worker](uint64_t, const std::string&, pid_t pid) { worker = pid; };
+  std::ostringstream out, err;
+  EXPECT_EQ(gc::run_mc(o, out, err), 1) << err.str();
+  const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(d / "cases.csv"), "cases.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].message, "timeout: no result within 3 s (--run-timeout); the run was ended");
+  ASSERT_GT(worker, 0);
+  errno = 0;
+  EXPECT_EQ(::kill(-worker, 0), -1);  // no process of the worker's group is left, not even a zombie
+  EXPECT_EQ(errno, ESRCH);
+  fs::remove_all(d);
+}
+
 // One case hangs, the worker of another is killed by a signal: each costs its own run only.
 TEST_F(CampaignResume, AHungRunAndACrashedWorkerCostTheirRunsOnly) {
   ASSERT_EQ(rc_, 0);
   const fs::path d = dir("faults");
   fs::remove_all(d);
-  gc::McOptions o;
-  o.scenario_path = base_scenario();
-  o.cases = 4;
-  o.jobs = 2;
-  o.modes = "open_loop";
-  o.histories = 4;
-  o.plots = false;
-  o.out_dir = d.string();
-  o.run_timeout_s = 2.0;
+  gc::McOptions o = options(d, 4, 2, "open_loop", 2.0);
   o.case_hook = [](uint64_t k, const std::string&, gnc::scenario::Scenario& s) {
-    if (k != 1) return;
-    s.entry.velocity_mps = 9000.0;
-    s.entry.flight_path_deg = 30.0;
-    s.stop.energy_jkg = -1.0e12;
-    s.stop.max_time_s = 1.0e10;
+    if (k == 1) make_hang(s);
   };
   o.run_started = [](uint64_t k, const std::string&, pid_t worker) {
     if (k == 2) ::kill(worker, SIGSEGV);

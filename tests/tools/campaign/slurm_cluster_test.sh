@@ -41,6 +41,8 @@ wait_for() {  # wait_for SECONDS WHAT COMMAND...: until COMMAND succeeds
 }
 rows() { local n=0; [[ -f $1/cases.csv ]] && n=$(($(wc -l <"$1/cases.csv") - 1)); echo "$n"; }
 queue_empty() { [[ -z $(squeue -h -o %i) ]]; }
+shard_1_flying() { (($(rows "$out/shard_1") >= 1)); }
+task_1_cancelled() { scontrol -o show job "${array}_1" | grep -q JobState=CANCELLED; }
 
 "$gnc" mc "$scenario" --cases "$cases" "${options[@]}" --jobs 2 --no-plots --out "$work/local" >"$work/local.log" 2>&1 ||
   fail "the local campaign failed: $(tail -n 3 "$work/local.log")"
@@ -50,9 +52,9 @@ submitted=$(GNC=$gnc CPUS_PER_TASK=1 RETRIES=2 "$src/scripts/slurm/mc_array.sh" 
 echo "$submitted"
 array=$(sed -n 's/.*, array \([0-9]*\) .*/\1/p' <<<"$submitted")
 [[ -n $array ]] || fail "no array job id in: $submitted"
-wait_for 120 "shard 1 writing its first row" test "$(rows "$out/shard_1")" -ge 1
+wait_for 120 "shard 1 writing its first row" shard_1_flying
 scancel "${array}_1"
-wait_for 60 "array task 1 cancelled" bash -c "scontrol -o show job ${array}_1 | grep -q JobState=CANCELLED"
+wait_for 60 "array task 1 cancelled" task_1_cancelled
 echo "cancelled array task ${array}_1 after $(rows "$out/shard_1") of 16 runs"
 wait_for 240 "the campaign (retry and merge)" queue_empty
 

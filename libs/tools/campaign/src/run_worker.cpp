@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
@@ -158,6 +159,9 @@ void RunWorker::start() {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // Descendants of a worker that outlive it (the node processes of a dds launch) become children
+  // of this process, which ends and reaps them with the worker's group.
+  ::prctl(PR_SET_CHILD_SUBREAPER, 1);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -201,6 +205,17 @@ std::string RunWorker::stop(bool kill_now) {
   while (::wait4(pid_, &status, 0, &ru) < 0 && errno == EINTR) {
   }
   peak_rss_kb_ = std::max(peak_rss_kb_, static_cast<long>(ru.ru_maxrss));
+  // Processes of the group that outlived the worker were handed to this process (a subreaper,
+  // see start): reaped here, so that none is left to init.
+  const auto until = Clock::now() + std::chrono::seconds(2);
+  for (int st = 0;;) {
+    const pid_t p = ::waitpid(-pid_, &st, WNOHANG);
+    if (p < 0 && errno != EINTR) break;  // ECHILD: none left
+    if (p == 0) {
+      if (Clock::now() > until) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
   pid_ = -1;
   return how_ended(status);
 }
@@ -236,6 +251,8 @@ WorkerResult RunWorker::fly(const std::string& scenario_yaml, double timeout_s, 
     r.summary_json.clear();
     r.trajectory_csv.clear();
   }
+  // Node processes killed with their worker leave their shared-memory files: the stale ones go.
+  if (setup_.dds && end != FrameReader::End::Frame) dds::clean_stale_shm();
   return r;
 }
 
