@@ -214,3 +214,21 @@ TEST(ResumeFolder, RefusesAnotherCampaignNamingTheDifference) {
   EXPECT_EQ(message(m), "accepted");  // a new folder
   EXPECT_TRUE(gc::resume_folder(d.string(), m, 0).kept.empty());
 }
+
+TEST(FolderLock, ASecondWriterOfTheSameFolderIsRefused) {
+  const fs::path d = dir("lock");
+  fs::remove_all(d);
+  {
+    const gc::FolderLock first(d.string());  // creates the folder
+    EXPECT_TRUE(fs::is_directory(d));
+    try {
+      const gc::FolderLock second(d.string());
+      FAIL() << "a second lock was granted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), d.string() + ": another gnc mc is writing this folder");
+    }
+    EXPECT_TRUE(fs::is_empty(d));  // nothing written into the folder
+  }
+  EXPECT_NO_THROW(gc::FolderLock again(d.string()));  // released with the first
+  fs::remove_all(d);
+}

@@ -178,6 +178,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   CampaignOptions c;
   CampaignManifest manifest;
   Resume resume;
+  std::optional<FolderLock> lock;  // held until the campaign is written
   try {
     base = nodes::load_run_scenario(o.scenario_path);
     if (o.cases == 0) throw std::invalid_argument("--cases: must be at least 1");
@@ -203,6 +204,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
     modes = make_modes(split(o.modes, ','), base, &err);
     for (const GuidanceMode& m : modes) names.push_back(m.name);
     manifest.identity = make_identity(scenario::dump_scenario(base), c.seed, names);
+    lock.emplace(o.out_dir);
     resume = resume_folder(o.out_dir, manifest, o.histories);
   } catch (const scenario::ScenarioError& e) {
     err << e.what() << "\n";

@@ -1,5 +1,11 @@
 #include "gnc/campaign/campaign_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -262,6 +268,23 @@ Resume resume_folder(const std::string& dir, const CampaignManifest& here, uint6
     if (h.index < histories && kept.count({h.index, h.mode})) r.kept_histories.push_back(std::move(h));
   r.torn_lines = f.torn_lines;
   return r;
+}
+
+FolderLock::FolderLock(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::invalid_argument(dir + ": cannot create the folder: " + ec.message());
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) throw std::invalid_argument(dir + ": cannot open: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw std::invalid_argument(dir + ": another gnc mc is writing this folder");
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 std::vector<RunKey> missing_runs(const CampaignPlan& plan, const std::vector<std::string>& modes,

@@ -228,8 +228,9 @@ WorkerResult RunWorker::fly(const std::string& scenario_yaml, double timeout_s, 
     r.failure = std::string("crashed: the worker could not start: ") + e.what();
     return r;
   }
+  const bool limited = timeout_s > 0 && timeout_s < 1e9;  // beyond 30 years: no limit
   const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limited ? timeout_s : 0.0));
   const bool sent = write_all(fd_, frame(scenario_yaml), true);
   if (sent && started) started(pid_);
   FrameReader reader(fd_);
@@ -237,7 +238,7 @@ WorkerResult RunWorker::fly(const std::string& scenario_yaml, double timeout_s, 
   FrameReader::End end = sent ? FrameReader::End::Frame : FrameReader::End::Eof;
   for (std::string* part : {&status, &r.summary_json, &r.trajectory_csv}) {
     if (end != FrameReader::End::Frame) break;
-    end = reader.next(*part, timeout_s > 0 ? &deadline : nullptr);
+    end = reader.next(*part, limited ? &deadline : nullptr);
   }
   if (end == FrameReader::End::Timeout) {
     stop(true);

@@ -89,6 +89,20 @@ struct Resume {
 };
 Resume resume_folder(const std::string& dir, const CampaignManifest& here, uint64_t histories);
 
+// Exclusive use of a campaign folder while a command writes it (flock on the folder itself, so
+// nothing is created in it): a second gnc mc on the same folder is refused instead of writing
+// rows twice. Creates the folder when it does not exist. Throws std::invalid_argument.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // "cases 3, 11 (two_dof), 19 and 40 more": the cases of RUNS (a case that misses only some of the
 // modes of RUNS with them), at most `show` of them.
 std::string runs_text(const std::vector<RunKey>& runs, size_t show = 12);
