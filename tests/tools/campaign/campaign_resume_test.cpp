@@ -233,7 +233,7 @@ TEST_F(CampaignResume, AHungRunAndACrashedWorkerCostTheirRunsOnly) {
   ASSERT_EQ(rc_, 0);
   const fs::path d = dir("faults");
   fs::remove_all(d);
-  gc::McOptions o = options(d, 4, 2, "open_loop", 2.0);
+  gc::McOptions o = options(d, 4, 2, "open_loop", 5.0);  // the other runs well within, even on a loaded machine
   o.case_hook = [](uint64_t k, const std::string&, gnc::scenario::Scenario& s) {
     if (k == 1) make_hang(s);
   };
@@ -244,7 +244,7 @@ TEST_F(CampaignResume, AHungRunAndACrashedWorkerCostTheirRunsOnly) {
   EXPECT_EQ(gc::run_mc(o, out, err), 1) << err.str();
   const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(d / "cases.csv"), "cases.csv");
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_EQ(rows[1].message, "timeout: no result within 2 s (--run-timeout); the run was ended");
+  EXPECT_EQ(rows[1].message, "timeout: no result within 5 s (--run-timeout); the run was ended");
   EXPECT_EQ(rows[2].message, "crashed: the worker was killed by signal 11 (Segmentation fault) during the run");
   EXPECT_FALSE(rows[1].completed);
   EXPECT_FALSE(rows[2].completed);

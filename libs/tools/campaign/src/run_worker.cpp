@@ -35,6 +35,8 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+constexpr int kStartLimitS = 120;  // a worker's start-up, however loaded the machine
+
 std::string frame(const std::string& bytes) { return std::to_string(bytes.size()) + "\n" + bytes; }
 
 bool write_all(int fd, const std::string& s, bool socket) {
@@ -182,6 +184,14 @@ void RunWorker::start() {
   ::close(sv[1]);
   pid_ = pid;
   fd_ = sv[0];
+  // The worker says when it is ready, so that its start-up (loading the program) does not count
+  // against the first run's limit.
+  const Clock::time_point deadline = Clock::now() + std::chrono::seconds(kStartLimitS);
+  std::string ready;
+  if (FrameReader(fd_).next(ready, &deadline) != FrameReader::End::Frame || ready != "ready") {
+    const std::string how = stop(true);
+    throw std::runtime_error("no answer within " + std::to_string(kStartLimitS) + " s (the worker " + how + ")");
+  }
 }
 
 std::string RunWorker::stop(bool kill_now) {
@@ -225,7 +235,7 @@ WorkerResult RunWorker::fly(const std::string& scenario_yaml, double timeout_s, 
   try {
     if (pid_ < 0) start();
   } catch (const std::exception& e) {
-    r.failure = std::string("crashed: the worker could not start: ") + e.what();
+    r.failure = std::string("crashed: the worker did not start: ") + e.what();
     return r;
   }
   const bool limited = timeout_s > 0 && timeout_s < 1e9;  // beyond 30 years: no limit
@@ -265,6 +275,7 @@ int worker_main(bool dds, const std::string& bin_dir) {
   const int null = ::open("/dev/null", O_RDONLY);
   if (in_fd < 0 || out < 0 || null < 0 || ::dup2(null, 0) < 0 || ::dup2(2, 1) < 0) return 1;
   ::close(null);
+  if (!write_all(out, frame("ready"), false)) return 1;
   FrameReader in(in_fd);
   for (;;) {
     std::string yaml;

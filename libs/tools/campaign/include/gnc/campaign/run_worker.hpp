@@ -5,9 +5,11 @@
 // fresh worker. A worker flies one run at a time; it dies with the thread that started it.
 //
 // Protocol over a Unix socket pair (the worker's stdin and stdout; the run's own output on
-// stdout goes to stderr): the campaign sends a frame with the case's scenario YAML, the worker
-// answers three frames: "ok" or the error, the run's summary.json, its trajectory.csv. A frame is
-// its length in decimal, a newline, and the bytes.
+// stdout goes to stderr): the worker sends the frame "ready" once started; then, per run, the
+// campaign sends a frame with the case's scenario YAML and the worker answers three frames: "ok"
+// or the error, the run's summary.json, its trajectory.csv. A frame is its length in decimal, a
+// newline, and the bytes. A run's wall-clock limit counts from its request, not from the
+// worker's start-up.
 #pragma once
 
 #include <functional>
