@@ -1,5 +1,6 @@
 // gnc record --domain D [--topics T...] [--regex R] --out FILE.mcap [--compression none|lz4|zstd]
-//            [--scenario S.yaml] [--extra-topic NAME=TYPE ...]
+//            [--scenario S.yaml] [--extra-topic NAME=TYPE ...] [--chunk-s S] [--chunk-messages N]
+//            [--progress-s S]
 // Records the project topics of DDS domain D to an MCAP file until SIGINT or SIGTERM, then
 // finalises the file (FILE.mcap.tmp renamed to FILE.mcap) and prints the per-topic counts.
 // --scenario stores the resolved scenario of the recorded run (metadata "gnc.scenario"), which
@@ -37,7 +38,14 @@ struct RecordArgs {
   std::string scenario;
   std::vector<std::string> extra_topics;
   gnc::mcap::Compression compression = gnc::mcap::Compression::Zstd;
+  gnc::mcap::ChunkLimits chunk;
+  double progress_s = 0.0;
 };
+
+std::string progress_text(const gnc::recorder::RecorderProgress& p) {
+  return std::to_string(p.written) + " messages in " + std::to_string(p.chunks) + " chunks, " + std::to_string(p.lost) +
+         " lost, " + std::to_string(p.matched) + " writers matched";
+}
 
 int run_record(const RecordArgs& a) {
   gnc::recorder::RecorderOptions o;
@@ -54,6 +62,7 @@ int run_record(const RecordArgs& a) {
   }
   o.out_path = a.out;
   o.compression = a.compression;
+  o.chunk = a.chunk;
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   ::sigaction(SIGINT, &sa, nullptr);
@@ -64,7 +73,16 @@ int run_record(const RecordArgs& a) {
     std::cerr << "gnc record: recording " << o.topics.size() << " topics of domain " << a.domain << " to " << a.out
               << " (SIGINT or SIGTERM ends)\n";
     // A write error (full disk) ends the recording at once: stop() reports it.
-    while (!g_signal && !r.failed()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const auto t0 = std::chrono::steady_clock::now();
+    auto next = t0 + std::chrono::duration<double>(a.progress_s);
+    while (!g_signal && !r.failed()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (a.progress_s > 0 && std::chrono::steady_clock::now() >= next) {
+        next += std::chrono::duration<double>(a.progress_s);
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cerr << "gnc record: " << static_cast<long>(t) << " s: " << progress_text(r.progress()) << std::endl;
+      }
+    }
     const gnc::recorder::TopicCounts c = r.stop();
     std::uint64_t total = 0;
     for (auto n : c) total += n;
@@ -73,6 +91,8 @@ int run_record(const RecordArgs& a) {
               << "  " << gnc::recorder::counts_text(c, o.topics) << '\n';
     for (std::size_t i = 0; i < o.extra_topics.size(); ++i)
       std::cout << "  " << o.extra_topics[i].name << " " << r.extra_counts()[i] << '\n';
+    if (r.progress().lost > 0)
+      std::cout << "  lost " << r.progress().lost << " samples: the writing thread fell behind its readers\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "gnc record: " << e.what() << '\n';
@@ -93,6 +113,15 @@ gnc::cli::Registrar reg{"record", [](CLI::App& app, int& rc) {
       {"none", gnc::mcap::Compression::None}, {"lz4", gnc::mcap::Compression::Lz4}, {"zstd", gnc::mcap::Compression::Zstd}};
   c->add_option("--compression", args->compression, "Chunk compression (default zstd)")
       ->transform(CLI::CheckedTransformer(codecs, CLI::ignore_case));
+  c->add_option("--chunk-s", args->chunk.seconds,
+                 "Close a chunk when it is this old: a kill loses at most this much (0: no limit)")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+  c->add_option("--chunk-messages", args->chunk.messages,
+                "Close a chunk after this many messages (0: no limit)")
+      ->capture_default_str();
+  c->add_option("--progress-s", args->progress_s, "Print the messages written so far this often (0: never)")
+      ->check(CLI::Range(0.0, 3600.0));
   c->callback([args, &rc] { rc = run_record(*args); });
 }};
 

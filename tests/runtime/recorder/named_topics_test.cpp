@@ -1,5 +1,5 @@
 // Named topics of project types (gnc record --extra-topic): parsing, and the recorder taking
-// every sample of three named topics from NamedTopicEndpoints writers (own channels with the
+// every sample of three named topics from NamedTopicWriters (own channels with the
 // type's schema and QoS, sequence numbers 1..N, payloads that decode to what was written).
 #include <gtest/gtest.h>
 
@@ -44,7 +44,7 @@ TEST(NamedTopics, RecorderTakesEverySampleOfEachNamedTopic) {
   recorder::Recorder rec(o);
   rec.start();
   {
-    recorder::NamedTopicEndpoints w(cfg, topics, false, "test-named-writer");
+    recorder::NamedTopicWriters w(cfg, topics, "test-named-writer");
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     for (std::size_t i = 0; i < topics.size(); ++i)
       while ((w.matched(i) < 1 || rec.matched_extra_writers(i) < 1) && std::chrono::steady_clock::now() < end)

@@ -72,11 +72,13 @@ std::string record_file(const LaunchOptions& o, const scenario::Scenario& s, con
   return (p.is_absolute() ? p : dir / p).string();
 }
 
-std::string recording_line(const std::string& path, const recorder::TopicCounts& c) {
+// lost: samples the recorder could not take in time (it never slows the run instead).
+std::string recording_line(const std::string& path, const recorder::TopicCounts& c, std::uint64_t lost = 0) {
   std::uint64_t total = 0;
   for (std::uint64_t n : c) total += n;
   return "  recording  " + path + "   " + std::to_string(total) + " messages (" +
-         recorder::counts_text(c, recorder::select_topics({}, "")) + ")\n";
+         recorder::counts_text(c, recorder::select_topics({}, "")) + ")" +
+         (lost ? ", " + std::to_string(lost) + " LOST" : "") + "\n";
 }
 
 // The launch's domain: transport.domain_id, or a free one of the lease range (auto); held alone
@@ -123,7 +125,8 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
                                       picked && !rec, s.transport.timeout_s, err, executables);
   std::string recorded;
   if (rec) {
-    recorded = recording_line(record, rec->stop());
+    const recorder::TopicCounts counts = rec->stop();
+    recorded = recording_line(record, counts, rec->progress().lost);
     rec.reset();
     if (picked) dds::remove_domain_ports(domain);
   }

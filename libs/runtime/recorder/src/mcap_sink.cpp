@@ -32,15 +32,17 @@ std::uint64_t now_ns() {
 }
 
 void McapSink::open(const std::string& path, const std::vector<msg::Topic>& topics, mcap::Compression compression,
-                    const std::vector<NamedTopic>& named) {
+                    const std::vector<NamedTopic>& named, const mcap::ChunkLimits& chunk) {
   mcap::WriterOptions o;
   o.compression = compression;
+  o.chunk = chunk;
   // A device or pipe (e.g. /dev/full) cannot take a temporary name and a rename.
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
   o.write_in_place = !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
                      !std::filesystem::is_directory(st);
   writer_.open(path, o);
+  topics_ = topics;
   for (msg::Topic t : topics) {
     const std::uint16_t schema = writer_.add_schema(dds::type_name(t), "omgidl", std::string(dds::idl_text(t)));
     channel_[static_cast<int>(t)] = writer_.add_channel(msg::topic_name(t), "cdr", schema, qos_metadata(t));
@@ -52,11 +54,21 @@ void McapSink::open(const std::string& path, const std::vector<msg::Topic>& topi
   named_counts_.assign(named.size(), 0);
 }
 
-void McapSink::write_named(std::size_t i, const msg::Message& m, std::uint64_t log_time_ns) {
-  const std::vector<std::uint8_t> bytes = dds::serialize(m);
-  writer_.write(named_channel_.at(i), static_cast<std::uint32_t>(named_counts_[i] + 1), log_time_ns, log_time_ns,
-                bytes.data(), bytes.size());
-  ++named_counts_[i];
+void McapSink::put(std::uint16_t channel, std::uint64_t& count, const std::uint8_t* data, std::size_t size,
+                   std::uint64_t log_time_ns, std::uint64_t publish_time_ns) {
+  writer_.write(channel, static_cast<std::uint32_t>(count + 1), log_time_ns, publish_time_ns, data, size);
+  ++count;
+}
+
+void McapSink::write_raw(std::size_t slot, const std::uint8_t* data, std::size_t size, std::uint64_t log_time_ns,
+                         std::uint64_t publish_time_ns) {
+  if (slot < topics_.size()) {
+    const int t = static_cast<int>(topics_[slot]);
+    put(channel_[t], counts_[t], data, size, log_time_ns, publish_time_ns);
+  } else {
+    const std::size_t i = slot - topics_.size();
+    put(named_channel_.at(i), named_counts_[i], data, size, log_time_ns, publish_time_ns);
+  }
 }
 
 void McapSink::add_metadata(const mcap::Metadata& m) { writer_.add_metadata(m.name, m.metadata); }
@@ -65,9 +77,7 @@ void McapSink::write(const msg::Message& m, std::uint64_t log_time_ns) {
   const int i = static_cast<int>(msg::topic_of(m));
   if (channel_[i] == 0) return;
   const std::vector<std::uint8_t> bytes = dds::serialize(m);
-  writer_.write(channel_[i], static_cast<std::uint32_t>(counts_[i] + 1), log_time_ns, log_time_ns, bytes.data(),
-                bytes.size());
-  ++counts_[i];
+  put(channel_[i], counts_[i], bytes.data(), bytes.size(), log_time_ns, log_time_ns);
 }
 
 void McapSink::close() {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "gnc/dds/dds_bus.hpp"
+#include "raw_readers.hpp"
 
 namespace gnc::recorder {
 
@@ -17,45 +17,43 @@ Recorder::~Recorder() {
 }
 
 void Recorder::start() {
-  sink_.open(o_.out_path, o_.topics, o_.compression, o_.extra_topics);
+  sink_.open(o_.out_path, o_.topics, o_.compression, o_.extra_topics, o_.chunk);
   for (const mcap::Metadata& m : o_.metadata) sink_.add_metadata(m);
-  bus_ = std::make_unique<dds::DdsBus>(o_.dds, "gnc-recorder");
-  // The handler runs on the writing thread (the bus's poll()).
-  for (msg::Topic t : o_.topics) bus_->subscribe(t, [this](const msg::Message& m) { sink_.write(m, now_ns()); });
-  if (!o_.extra_topics.empty())
-    extra_ = std::make_unique<NamedTopicEndpoints>(o_.dds, o_.extra_topics, true, "gnc-recorder-extra");
+  // One reader per channel slot of the sink: the project topics, then the named ones.
+  std::vector<NamedTopic> all;
+  for (msg::Topic t : o_.topics) all.push_back({msg::topic_name(t), t});
+  all.insert(all.end(), o_.extra_topics.begin(), o_.extra_topics.end());
+  readers_ = std::make_unique<detail::RawReaders>(o_.dds, all, detail::RawReaderSettings{o_.lease_s, o_.shm_port_queue});
   stop_ = false;
   thread_ = std::thread([this] { loop(); });
 }
 
-// Writes what has arrived (waiting up to timeout_s for the first sample); true if anything did.
-bool Recorder::drain(double timeout_s) {
-  if (!extra_) return bus_->poll(timeout_s);
-  bool any = false;
-  while (bus_->poll(0.0)) any = true;
-  std::pair<std::size_t, msg::Message> s;
-  while (extra_->take(s, any ? 0.0 : timeout_s)) {
-    sink_.write_named(s.first, s.second, now_ns());
-    any = true;
-  }
-  return any;
+bool Recorder::drain() {
+  std::vector<detail::RawSample> batch;
+  readers_->take(batch);
+  for (const detail::RawSample& s : batch) sink_.write_raw(s.topic, s.bytes.data(), s.bytes.size(), s.log_ns, s.publish_ns);
+  sink_.flush_due();
+  written_ = sink_.total();
+  chunks_ = sink_.chunks();
+  lost_ = readers_->lost();
+  matched_ = readers_->matched_total();
+  return !batch.empty();
 }
 
 void Recorder::loop() {
   try {
-    while (!stop_) drain(extra_ ? 0.002 : 0.05);
+    const auto period = std::chrono::duration<double>(o_.poll_s);
+    while (!stop_)
+      if (!drain()) std::this_thread::sleep_for(period);
     const auto limit = std::chrono::steady_clock::now() + std::chrono::duration<double>(o_.drain_limit_s);
     auto last = std::chrono::steady_clock::now();
     while (std::chrono::steady_clock::now() < limit &&
            std::chrono::steady_clock::now() - last < std::chrono::duration<double>(o_.quiet_s)) {
-      if (drain(0.01)) last = std::chrono::steady_clock::now();
+      if (drain())
+        last = std::chrono::steady_clock::now();
+      else
+        std::this_thread::sleep_for(period);
     }
-    // What had arrived by then is written too (a backlog of a slow disk); later arrivals are not.
-    for (std::size_t n = bus_->pending(); n > 0 && bus_->poll(0.0); --n) {
-    }
-    std::pair<std::size_t, msg::Message> s;
-    for (std::size_t n = extra_ ? extra_->pending() : 0; n > 0 && extra_->take(s, 0.0); --n)
-      sink_.write_named(s.first, s.second, now_ns());
   } catch (...) {
     error_ = std::current_exception();
     failed_ = true;
@@ -65,18 +63,23 @@ void Recorder::loop() {
 TopicCounts Recorder::stop() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
-  extra_.reset();
-  bus_.reset();
+  readers_.reset();
   if (error_) std::rethrow_exception(error_);
   sink_.close();
+  chunks_ = sink_.chunks();
   return sink_.counts();
 }
 
-int Recorder::matched_extra_writers(std::size_t i) const { return extra_ ? extra_->matched(i) : 0; }
+RecorderProgress Recorder::progress() const { return {written_, chunks_, lost_, matched_}; }
+
+int Recorder::matched_extra_writers(std::size_t i) const {
+  return readers_ && i < o_.extra_topics.size() ? readers_->matched(o_.topics.size() + i) : 0;
+}
 
 int Recorder::matched_writers(msg::Topic t) const {
-  if (!bus_ || std::find(o_.topics.begin(), o_.topics.end(), t) == o_.topics.end()) return 0;
-  return bus_->matched_writers(t);
+  const auto it = std::find(o_.topics.begin(), o_.topics.end(), t);
+  if (!readers_ || it == o_.topics.end()) return 0;
+  return readers_->matched(static_cast<std::size_t>(it - o_.topics.begin()));
 }
 
 }  // namespace gnc::recorder

@@ -68,7 +68,7 @@ LoadTestResult run_load_test(const LoadTestOptions& o) {
   r.published.assign(topics.size(), 0);
   {
     ChildProcess recorder(argv, r.file + ".log");
-    recorder::NamedTopicEndpoints writers(cfg, topics, false, "gnc-load-publisher");
+    recorder::NamedTopicWriters writers(cfg, topics, "gnc-load-publisher");
     const auto match_end = Clock::now() + std::chrono::duration<double>(o.timeout_s);
     for (std::size_t i = 0; i < topics.size(); ++i)
       while (writers.matched(i) < 1) {

@@ -1,20 +1,25 @@
-// The DDS recorder: its own DdsBus participant on a domain, one reader per selected topic
-// (the topic's own QoS, docs/topics.md), and a writing thread that takes the samples from the
-// bus's FIFO and writes them to an McapSink (log time = publish time = time of dispatch from
-// the FIFO, system clock; the bus does not expose the source timestamp).
+// The DDS recorder: its own participant on a domain, one reader per selected topic (the topic's
+// QoS, docs/topics.md) that takes the samples as the serialized bytes on the wire, and a writing
+// thread that polls the readers every `poll_s` and writes what they hold to an McapSink (log
+// time = reception time, publish time = the writer's source timestamp).
 //
 //   Recorder r({cfg, topics, "run.mcap", mcap::Compression::Zstd});
 //   r.start();                       // file open (run.mcap.tmp), readers created
 //   ... publishers write ...
-//   TopicCounts c = r.stop();        // drains the FIFO, finalises run.mcap
+//   TopicCounts c = r.stop();        // drains the readers, finalises run.mcap
+//
+// The recorder never slows the run it records (docs/recording.md): its readers acknowledge every
+// sample they accept (a sample overwritten before the writing thread took it is counted in
+// lost()), and its participant announces a short liveliness lease, so the run's writers drop it
+// within lease_s when it dies or stops. A killed recorder loses at most the open chunk.
 //
 // stop() ends once no sample arrived for `quiet_s` (at most `drain_limit_s` after the call, so
 // that a publisher that never pauses cannot hold it), so samples still in flight when it is
-// called (acknowledged, not yet taken by the listener) are written too; so is every sample
-// already queued when that wait ends (a backlog behind a slow disk is not dropped).
+// called (acknowledged, not yet taken) are written too.
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <exception>
 #include <memory>
 #include <string>
@@ -24,21 +29,39 @@
 #include "gnc/dds/dds_config.hpp"
 #include "gnc/recorder/mcap_sink.hpp"
 
-namespace gnc::dds {
-class DdsBus;
-}
-
 namespace gnc::recorder {
+
+namespace detail {
+class RawReaders;
+}
 
 struct RecorderOptions {
   dds::DdsConfig dds;
   std::vector<msg::Topic> topics;  // select_topics()
   std::string out_path;
   mcap::Compression compression = mcap::Compression::Zstd;
+  // Chunks are closed by size, message count and age (checked at every poll), so a killed
+  // recorder loses at most one chunk's worth: 1 s by default.
+  mcap::ChunkLimits chunk;
   std::vector<mcap::Metadata> metadata;  // written right after the schemas and channels
-  std::vector<NamedTopic> extra_topics;    // named topics of project types (named_topics.hpp)
+  std::vector<NamedTopic> extra_topics;  // named topics of project types (named_topics.hpp)
+  // Liveliness lease the recorder's participant announces: the run's writers drop a recorder
+  // that died or stopped within it (and stop keeping samples and waiting for it).
+  double lease_s = 2.0;
+  // Messages its shared-memory port queues before it drops (Fast DDS's default is 512: 25 ms of
+  // a 20 kHz stream; a descheduled recorder then loses samples that reliability must repair).
+  std::uint32_t shm_port_queue = 4096;
+  double poll_s = 0.005;       // the writing thread takes what has arrived this often
   double quiet_s = 0.2;        // stop(): drain until nothing arrives for this long ...
   double drain_limit_s = 2.0;  // ... or this long has passed since stop()
+};
+
+// What the writing thread has done so far (any thread may ask).
+struct RecorderProgress {
+  std::uint64_t written = 0;  // messages in the file (closed chunks and the open one)
+  std::uint64_t chunks = 0;   // chunks written
+  std::uint64_t lost = 0;     // samples overwritten in a reader before they were taken
+  int matched = 0;            // remote writers matched with the readers (all topics)
 };
 
 class Recorder {
@@ -57,6 +80,7 @@ class Recorder {
   bool running() const { return thread_.joinable(); }
   // The writing thread hit an error (e.g. disk full) and stopped; stop() rethrows it.
   bool failed() const { return failed_; }
+  RecorderProgress progress() const;
 
   // Remote writers matched with the reader of t (0 for a topic not recorded).
   int matched_writers(msg::Topic t) const;
@@ -69,16 +93,17 @@ class Recorder {
 
  private:
   void loop();
-  bool drain(double timeout_s);
+  bool drain();  // writes what the readers hold; true if anything
 
   RecorderOptions o_;
   McapSink sink_;
-  std::unique_ptr<dds::DdsBus> bus_;
-  std::unique_ptr<NamedTopicEndpoints> extra_;
+  std::unique_ptr<detail::RawReaders> readers_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
   std::exception_ptr error_;
   std::atomic<bool> failed_{false};
+  std::atomic<std::uint64_t> written_{0}, chunks_{0}, lost_{0};
+  std::atomic<int> matched_{0};
 };
 
 }  // namespace gnc::recorder
