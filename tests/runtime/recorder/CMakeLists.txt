@@ -14,7 +14,7 @@ gtest_discover_tests(gnc_recorder_tests PROPERTIES TIMEOUT 120)
 
 if(TARGET gnc)
   add_executable(gnc_recorder_cli_tests cli_util.cpp record_cli_test.cpp record_errors_test.cpp record_load_test.cpp
-    launch_record_test.cpp record_crash_test.cpp)
+    launch_record_test.cpp record_crash_test.cpp record_liveliness_test.cpp)
   target_link_libraries(gnc_recorder_cli_tests PRIVATE gnc_recorder gnc_mcap gnc_dds GTest::gtest_main
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(gnc_recorder_cli_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
