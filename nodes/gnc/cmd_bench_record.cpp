@@ -1,7 +1,9 @@
 // gnc bench record [--topics N] [--rate-hz R] [--duration-s S] [--compression none|lz4|zstd|all] [--keep DIR]
+//                  [--progress-s S]
 // The recorder load test over DDS (libs/tools/replay record_load_test.hpp): N topics at R Hz for S s,
-// recorded by `gnc record` in another process; prints per codec the published and recorded
-// counts, the reliability and the recorder throughput (samples/s, MB/s).
+// recorded by `gnc record` in another process; prints progress while it runs, then per codec
+// the published and recorded counts, the offered, written and recorded rates, percentiles of the
+// delay from the writer to the recorder, the recorder's peak memory and the file size.
 // Exit codes: 0 every published sample recorded, 1 samples lost or the test failed, 2 bad usage.
 #include <CLI/CLI.hpp>
 #include <stdlib.h>
@@ -31,6 +33,9 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
   c->add_option("--compression", o->compression, "none, lz4, zstd or all (default)")
       ->check(CLI::IsMember({"none", "lz4", "zstd", "all"}));
   c->add_option("--keep", o->keep, "Keep the recordings in this folder");
+  c->add_option("--progress-s", o->test.progress_s, "Print a progress line this often (0: none)")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
   c->callback([o, &rc] {
     const std::map<std::string, gnc::mcap::Compression> codecs = {
         {"none", gnc::mcap::Compression::None}, {"lz4", gnc::mcap::Compression::Lz4}, {"zstd", gnc::mcap::Compression::Zstd}};
@@ -53,7 +58,8 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
       for (const auto& name : {"none", "lz4", "zstd"}) {
         if (o->compression != "all" && o->compression != name) continue;
         o->test.compression = codecs.at(name);
-        results.push_back(gnc::replay::run_load_test(o->test));
+        std::cout << "recording " << name << " ..." << std::endl;
+        results.push_back(gnc::replay::run_load_test(o->test, &std::cout));
       }
       std::cout << gnc::replay::load_test_text(o->test, results);
       rc = 0;

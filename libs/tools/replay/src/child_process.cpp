@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,11 +44,16 @@ ChildProcess::~ChildProcess() {
   if (!done_) terminate(2.0);
 }
 
-bool ChildProcess::running() {
-  if (done_) return false;
-  if (::waitpid(pid_, &status_, WNOHANG) == pid_) done_ = true;
-  return !done_;
+bool ChildProcess::reap(int options) {
+  struct rusage ru {};
+  if (::wait4(pid_, &status_, options, &ru) == pid_) {
+    done_ = true;
+    max_rss_kib_ = ru.ru_maxrss;
+  }
+  return done_;
 }
+
+bool ChildProcess::running() { return !done_ && !reap(WNOHANG); }
 
 bool ChildProcess::wait(double timeout_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
@@ -63,8 +69,7 @@ void ChildProcess::terminate(double grace_s) {
   ::kill(pid_, SIGTERM);
   if (wait(grace_s)) return;
   ::kill(pid_, SIGKILL);
-  ::waitpid(pid_, &status_, 0);
-  done_ = true;
+  reap(0);
 }
 
 bool ChildProcess::exited_cleanly() const { return done_ && WIFEXITED(status_) && WEXITSTATUS(status_) == 0; }

@@ -1,9 +1,13 @@
 #include "gnc/replay/record_load_test.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -27,6 +31,34 @@ std::string topic_name(int i) {
 }
 
 const char* codec(mcap::Compression c) { return *mcap::compression_name(c) ? mcap::compression_name(c) : "none"; }
+
+// The last progress line `gnc record --progress-s` wrote to its log ("" before the first).
+std::string recorder_progress(const std::string& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.rfind("gnc record: ", 0) == 0 && line.find(" s: ") != std::string::npos) last = line.substr(12);
+  return last;
+}
+
+// The writers the recorder's readers have matched, from its last progress line (-1 before it).
+int recorder_matched(const std::string& log) {
+  const std::string p = recorder_progress(log);
+  const auto at = p.rfind(" writers matched");
+  if (at == std::string::npos) return -1;
+  const auto from = p.rfind(' ', at - 1);
+  return std::atoi(p.c_str() + (from == std::string::npos ? 0 : from + 1));
+}
+
+// Percentiles p (0..100) of v (sorted in place).
+std::vector<double> percentiles(std::vector<double>& v) {
+  std::vector<double> out;
+  if (v.empty()) return out;
+  std::sort(v.begin(), v.end());
+  for (double p : kDelayPercentiles)
+    out.push_back(v[std::min(v.size() - 1, static_cast<std::size_t>(p / 100.0 * static_cast<double>(v.size())))]);
+  return out;
+}
 }  // namespace
 
 std::uint64_t LoadTestResult::total_published() const {
@@ -42,13 +74,11 @@ std::uint64_t LoadTestResult::total_recorded() const {
 double LoadTestResult::reliability() const {
   return total_published() ? static_cast<double>(total_recorded()) / static_cast<double>(total_published()) : 1.0;
 }
-double LoadTestResult::samples_per_s() const { return publish_s > 0 ? total_recorded() / publish_s : 0.0; }
-double LoadTestResult::mb_per_s() const {
-  const double per_sample = total_published() ? static_cast<double>(payload_bytes) / total_published() : 0.0;
-  return publish_s > 0 ? total_recorded() * per_sample / publish_s / 1e6 : 0.0;
-}
+double LoadTestResult::offered_per_s(const LoadTestOptions& o) const { return o.topics * o.rate_hz; }
+double LoadTestResult::written_per_s() const { return write_s > 0 ? total_published() / write_s : 0.0; }
+double LoadTestResult::recorded_per_s() const { return record_s > 0 ? total_recorded() / record_s : 0.0; }
 
-LoadTestResult run_load_test(const LoadTestOptions& o) {
+LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
   if (o.topics < 1 || o.duration_s <= 0 || o.rate_hz < 0) throw std::invalid_argument("load test: bad topics, rate or duration");
   LoadTestResult r;
   r.compression = o.compression;
@@ -56,7 +86,7 @@ LoadTestResult run_load_test(const LoadTestOptions& o) {
   dds::DomainLease lease = dds::DomainLease::acquire();
   std::vector<recorder::NamedTopic> topics;
   std::vector<std::string> argv = {o.gnc_bin, "record", "--domain", std::to_string(lease.domain_id()), "--out", r.file,
-                                   "--compression", codec(o.compression), "--topics", "gnc/tick"};
+                                   "--compression", codec(o.compression), "--topics", "gnc/tick", "--progress-s", "1"};
   for (int i = 0; i < o.topics; ++i) {
     topics.push_back({topic_name(i), msg::Topic::ImuSample});
     argv.push_back("--extra-topic");
@@ -69,6 +99,16 @@ LoadTestResult run_load_test(const LoadTestOptions& o) {
   {
     ChildProcess recorder(argv, r.file + ".log");
     recorder::NamedTopicWriters writers(cfg, topics, "gnc-load-publisher");
+    auto next_report = Clock::now() + std::chrono::duration<double>(o.progress_s);
+    auto report = [&](const char* what, Clock::time_point start) {
+      if (!progress || o.progress_s <= 0 || Clock::now() < next_report) return;
+      next_report += std::chrono::duration<double>(o.progress_s);
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-5s %s %5.0f s  published %-9llu  recorder: ", codec(o.compression), what,
+                    std::chrono::duration<double>(Clock::now() - start).count(),
+                    static_cast<unsigned long long>(r.total_published()));
+      *progress << line << recorder_progress(r.file + ".log") << std::endl;
+    };
     const auto match_end = Clock::now() + std::chrono::duration<double>(o.timeout_s);
     for (std::size_t i = 0; i < topics.size(); ++i)
       while (writers.matched(i) < 1) {
@@ -77,6 +117,14 @@ LoadTestResult run_load_test(const LoadTestOptions& o) {
                                    topics[i].name + " within " + std::to_string(o.timeout_s) + " s; see " + r.file + ".log");
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
+    // Discovery is not symmetric in time: the recorder's readers must have matched the writers
+    // too, else they treat what comes before as history they joined too late for.
+    while (recorder_matched(r.file + ".log") < o.topics) {
+      if (Clock::now() > match_end || !recorder.running())
+        throw std::runtime_error("load test: the recorder (" + recorder.status_text() + ") did not report its readers "
+                                 "matched within " + std::to_string(o.timeout_s) + " s; see " + r.file + ".log");
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     const auto start = Clock::now();
     const auto end = start + std::chrono::duration<double>(o.duration_s);
     msg::ImuSample s;
@@ -98,28 +146,48 @@ LoadTestResult run_load_test(const LoadTestOptions& o) {
         ++r.published[i];
         r.payload_bytes += sample_bytes;
       }
+      report("publishing", start);
     }
     r.write_s = std::chrono::duration<double>(Clock::now() - start).count();
     // A recorder behind a loaded machine may lag: allow it the timeout plus ten times the run.
-    if (!writers.flush(o.timeout_s + 10.0 * o.duration_s))
-      throw std::runtime_error("load test: samples not acknowledged by the recorder within the timeout");
+    const auto flush_end = Clock::now() + std::chrono::duration<double>(o.timeout_s + 10.0 * o.duration_s);
+    while (!writers.flush(std::min(1.0, std::max(0.0, std::chrono::duration<double>(flush_end - Clock::now()).count())))) {
+      if (Clock::now() >= flush_end)
+        throw std::runtime_error("load test: samples not acknowledged by the recorder within the timeout");
+      report("waiting   ", start);
+    }
     r.publish_s = std::chrono::duration<double>(Clock::now() - start).count();
     ::kill(recorder.pid(), SIGINT);
     if (!recorder.wait(o.timeout_s)) throw std::runtime_error("load test: the recorder did not end after SIGINT");
     if (!recorder.exited_cleanly())
       throw std::runtime_error("load test: the recorder ended with " + recorder.status_text() + "; see " + r.file + ".log");
+    r.recorder_rss_kib = recorder.max_rss_kib();
   }
   dds::remove_domain_ports(lease.domain_id());
   mcap::Reader reader(r.file);
   reader.verify();
   r.recorded.assign(topics.size(), 0);
+  std::set<std::uint16_t> load_channels;
   for (const auto& [id, ch] : reader.channels())
     for (std::size_t i = 0; i < topics.size(); ++i)
       if (ch.topic == topics[i].name) {
+        load_channels.insert(id);
         const auto n = reader.statistics().channel_message_counts.find(id);
         r.recorded[i] = n == reader.statistics().channel_message_counts.end() ? 0 : n->second;
       }
   r.file_bytes = reader.file_size();
+  std::vector<double> delays;
+  delays.reserve(r.total_recorded());
+  std::uint64_t first_publish = ~0ull, last_log = 0;
+  mcap::MessageStream st = reader.messages();
+  for (mcap::Message m; st.next(m);) {
+    if (!load_channels.count(m.channel_id)) continue;
+    delays.push_back(m.log_time > m.publish_time ? (m.log_time - m.publish_time) / 1e6 : 0.0);
+    first_publish = std::min(first_publish, m.publish_time);
+    last_log = std::max(last_log, m.log_time);
+  }
+  r.record_s = last_log > first_publish ? (last_log - first_publish) / 1e9 : 0.0;
+  r.delay_ms = percentiles(delays);
   if (!o.keep) {
     std::filesystem::remove(r.file);
     std::filesystem::remove(r.file + ".log");
@@ -131,18 +199,23 @@ std::string load_test_text(const LoadTestOptions& o, const std::vector<LoadTestR
   std::ostringstream s;
   s << "recorder load test: " << o.topics << " topics x " << (o.rate_hz > 0 ? std::to_string(o.rate_hz) + " Hz" : "max rate")
     << " x " << o.duration_s << " s over DDS (loopback), recorded by `gnc record` in another process\n";
-  s << "codec  published  recorded   reliability  samples/s    MB/s     file MB  writes/s (offered)\n";
+  s << "codec  published  recorded   complete %  offered/s  written/s  recorded/s  delay ms p50   p95    p99    "
+       "max      peak RSS MiB  file MB\n";
   for (const LoadTestResult& r : results) {
-    char line[200];
-    std::snprintf(line, sizeof line, "%-6s %-10llu %-10llu %-12.6f %-12.0f %-8.3f %-8.3f %.0f%s\n", codec(r.compression),
-                  static_cast<unsigned long long>(r.total_published()), static_cast<unsigned long long>(r.total_recorded()),
-                  100.0 * r.reliability(), r.samples_per_s(), r.mb_per_s(), r.file_bytes / 1e6,
-                  r.write_s > 0 ? r.total_published() / r.write_s : 0.0,
-                  r.complete() ? "" : "   INCOMPLETE");
+    std::vector<double> d = r.delay_ms;
+    d.resize(std::size(kDelayPercentiles), 0.0);
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "%-6s %-10llu %-10llu %-11.6f %-10.0f %-10.0f %-11.0f %-13.3f %-6.2f %-6.2f %-8.1f %-13.1f %.3f%s\n",
+                  codec(r.compression), static_cast<unsigned long long>(r.total_published()),
+                  static_cast<unsigned long long>(r.total_recorded()), 100.0 * r.reliability(), r.offered_per_s(o),
+                  r.written_per_s(), r.recorded_per_s(), d[0], d[1], d[2], d[3], r.recorder_rss_kib / 1024.0,
+                  r.file_bytes / 1e6, r.complete() ? "" : "   INCOMPLETE");
     s << line;
   }
-  s << "(reliability in %: recorded / published, every topic compared; samples/s and MB/s: recorded samples and their "
-       "CDR bytes per second of publishing, first write to last acknowledgement; writes/s: what the publisher achieved against the offered rate)\n";
+  s << "(complete: recorded / published, every topic compared; offered: topics x rate; written: what the publisher "
+       "achieved; recorded: samples in the file per second from the first write to the last reception; delay: log time "
+       "(reception) - publish time (the writer's timestamp); peak RSS: the recorder process)\n";
   return s.str();
 }
 

@@ -1,10 +1,13 @@
 // The recorder load test (`gnc bench record`): N named topics of type gnc/imu
 // ("gnc/load/00" ...) published at a fixed rate for a duration on a leased loopback domain, and
 // recorded by `gnc record --extra-topic ...` in another process. Every published sample must be
-// in the file: the counts per topic are compared (mcap::Reader, after verify()).
+// in the file: the counts per topic are compared (mcap::Reader, after verify()). The delay of
+// each sample is its log time (reception by the recorder) minus its publish time (the writer's
+// source timestamp), both read from the file.
 #pragma once
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,7 @@ struct LoadTestOptions {
   std::string out_dir;      // where load_<codec>.mcap is written (and removed unless keep)
   bool keep = false;
   double timeout_s = 30.0;  // discovery and shutdown waits
+  double progress_s = 5.0;  // a progress line this often (0: none)
 };
 
 struct LoadTestResult {
@@ -29,19 +33,26 @@ struct LoadTestResult {
   std::uint64_t payload_bytes = 0;  // serialised bytes of every published sample
   double write_s = 0.0;             // first write to last write
   double publish_s = 0.0;           // first write to last acknowledgement
+  double record_s = 0.0;            // first publish time to last log time in the file
+  std::vector<double> delay_ms;     // percentiles of log time - publish time: 50, 95, 99, 100
+  long recorder_rss_kib = 0;        // the recorder's peak resident memory
   std::uint64_t file_bytes = 0;
   std::string file;
   std::uint64_t total_published() const;
   std::uint64_t total_recorded() const;
   bool complete() const { return published == recorded; }
-  double reliability() const;       // recorded / published
-  double samples_per_s() const;     // recorded / publish_s
-  double mb_per_s() const;          // payload MB (1e6 bytes) recorded per second
+  double reliability() const;         // recorded / published
+  double offered_per_s(const LoadTestOptions& o) const;  // topics x rate (0: as fast as possible)
+  double written_per_s() const;       // published / write_s: what the publisher achieved
+  double recorded_per_s() const;      // recorded / record_s
 };
 
-// Throws std::runtime_error when the recorder cannot be started, does not match in time or
-// does not finalise its file.
-LoadTestResult run_load_test(const LoadTestOptions& o);
+inline constexpr double kDelayPercentiles[] = {50.0, 95.0, 99.0, 100.0};
+
+// Prints a progress line to `progress` (if given) every o.progress_s while it publishes and
+// while it waits for the recorder. Throws std::runtime_error when the recorder cannot be
+// started, does not match in time or does not finalise its file.
+LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress = nullptr);
 
 std::string load_test_text(const LoadTestOptions& o, const std::vector<LoadTestResult>& results);
 
