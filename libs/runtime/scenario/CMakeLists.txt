@@ -5,13 +5,15 @@ add_library(gnc_scenario STATIC
   src/derived.cpp
   src/dump.cpp
   src/enum_names.cpp
+  src/keys.cpp
   src/load.cpp
   src/parse_sections.cpp
   src/scalar_text.cpp
   src/scenario_error.cpp
   src/section_reader.cpp
   src/suggest.cpp
-  src/validate.cpp)
+  src/validate.cpp
+  src/value_kinds.cpp)
 target_include_directories(gnc_scenario PUBLIC include PRIVATE src)
 target_link_libraries(gnc_scenario PUBLIC yaml-cpp PRIVATE gnc_models)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_scenario)

@@ -2,6 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gnc_scenario_tests
+  docs_keys_test.cpp
   bad_input_files_test.cpp
   bad_input_text_test.cpp
   defaults_test.cpp

@@ -241,19 +241,16 @@ TEST(BadInputText, MessagesStayOneLineAndShort) {
             "t.yaml:2:12: vehicle.mass_kg: expected a number, got \"" + std::string(40, 'x') + "...\"");
 }
 
-TEST(BadInputText, TrackingParameterNamesFromTheOptions) {
-  LoadOptions o;
-  o.tracking_parameter_names = {"damping", "omega_per_jkg"};
-  const std::string text = "guidance:\n  tracking:\n    parameters:\n      damping: 0.8\n      omega_jkg: 1e-6\n";
-  ScenarioError e = error_of([&] { parse_scenario(text, "t.yaml", ".", o); });
-  EXPECT_EQ(std::string(e.what()),
-            "t.yaml:5:7: guidance.tracking.parameters.omega_jkg: unknown key (did you mean 'omega_per_jkg'?)");
-  EXPECT_EQ(parse_scenario(text, "t.yaml", ".").guidance.tracking.parameters.at("omega_jkg"), 1e-6);  // no list: any
-  EXPECT_EQ(parse_scenario("guidance: {tracking: {parameters: {damping: 0.8}}}", "t.yaml", ".", o)
-                .guidance.tracking.parameters.at("damping"),
-            0.8);
+TEST(BadInputText, TrackingParametersAreTypedKeys) {
+  expect_error("guidance:\n  tracking:\n    parameters:\n      damping: 0.8\n      omega_jkg: 1e-6\n", 5, 7,
+               "guidance.tracking.parameters.omega_jkg", "unknown key (did you mean 'omega_per_jkg'?)");
+  EXPECT_EQ(parse_text("guidance: {tracking: {parameters: {damping: 0.8}}}").guidance.tracking.parameters.damping, 0.8);
   expect_error("guidance:\n  tracking:\n    parameters:\n      damping: .nan\n", 4, 16,
                "guidance.tracking.parameters.damping", "must be a finite number, got .nan");
+  expect_error("guidance:\n  tracking:\n    parameters:\n      relative_error: 1\n", 4, 23,
+               "guidance.tracking.parameters.relative_error", "expected true or false, got 1");
+  // null: the tracker's default, as when the key is not given.
+  EXPECT_FALSE(parse_text("guidance: {tracking: {parameters: {damping: null}}}").guidance.tracking.parameters.damping);
 }
 
 TEST(BadInputText, TabIndentationIsASyntaxError) {

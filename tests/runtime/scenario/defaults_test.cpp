@@ -76,7 +76,8 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.guidance.open_loop.constant_bank_deg, 0.0);
   EXPECT_TRUE(s.guidance.open_loop.schedule.empty());
   EXPECT_EQ(s.guidance.tracking.rate_hz, 10.0);
-  EXPECT_TRUE(s.guidance.tracking.parameters.empty());
+  EXPECT_FALSE(s.guidance.tracking.parameters.damping.has_value());  // the tracker's default
+  EXPECT_FALSE(s.guidance.tracking.parameters.relative_error.has_value());
   EXPECT_EQ(s.simulation.rate_hz, 10.0);
   EXPECT_EQ(s.simulation.rtol, 1e-12);
   EXPECT_EQ(s.simulation.atol, 1e-10);
@@ -118,7 +119,7 @@ TEST(Defaults, ValuesOfEveryShape) {
       "guidance:\n"
       "  target: leon2-qemu\n"
       "  open_loop: {bank_deg: [[0, 40], [100.5, -60]]}\n"
-      "  tracking: {rate_hz: 5, parameters: {omega: 0.1, zeta: 0.7}}\n"
+      "  tracking: {rate_hz: 5, parameters: {omega_per_jkg: 1.0e-6, damping: 0.8, relative_error: true}}\n"
       "transport: {domain_id: 232, interfaces: [127.0.0.1], peers: [192.168.1.2]}\n"
       "output: {record: run.mcap}\n");
   EXPECT_EQ(s.seed, UINT64_MAX);
@@ -134,8 +135,10 @@ TEST(Defaults, ValuesOfEveryShape) {
   EXPECT_EQ(s.guidance.open_loop.schedule[1].time_s, 100.5);
   EXPECT_EQ(s.guidance.open_loop.schedule[1].bank_deg, -60.0);
   EXPECT_EQ(s.guidance.tracking.rate_hz, 5.0);
-  EXPECT_EQ(s.guidance.tracking.parameters.at("omega"), 0.1);
-  EXPECT_EQ(s.guidance.tracking.parameters.at("zeta"), 0.7);
+  EXPECT_EQ(s.guidance.tracking.parameters.omega_per_jkg, 1.0e-6);
+  EXPECT_EQ(s.guidance.tracking.parameters.damping, 0.8);
+  EXPECT_EQ(s.guidance.tracking.parameters.relative_error, true);
+  EXPECT_FALSE(s.guidance.tracking.parameters.feedback_limit.has_value());
   ASSERT_TRUE(s.transport.domain_id.has_value());
   EXPECT_EQ(*s.transport.domain_id, 232u);
   EXPECT_EQ(s.transport.interfaces, std::vector<std::string>{"127.0.0.1"});

@@ -44,7 +44,7 @@ TEST(Dump, EveryKeyChangedRoundTrips) {
       " catalog: cat.gnccat, fixed_reference: catalog,"
       " asynchronous: {enabled: true, position_error_km: 3.5, drag_error_fraction: 0.125},"
       " sensitivity: {keep_reference_crossrange: false, activate_bounds: false, partial_steps: false}},"
-      " open_loop: {bank_deg: [[0, 40], [60.5, 70.25]]}, tracking: {rate_hz: 5, drag_feedback: false, parameters: {k_1: 0.3, w: 1e-3}}}\n"
+      " open_loop: {bank_deg: [[0, 40], [60.5, 70.25]]}, tracking: {rate_hz: 5, drag_feedback: false, parameters: {damping: 0.3, bank_max_deg: 160.5, relative_error: false}}}\n"
       "simulation: {rate_hz: 10, rtol: 1e-9, atol: 1e-7, realtime_factor: 1}\n"
       "transport: {domain_id: 17, interfaces: [127.0.0.1], peers: [127.0.0.2, 10.1.2.3], timeout_s: 12.5}\n"
       "output: {dir: \"runs/a \\\"quoted\\\" dir\", record: rec.mcap}\n",

@@ -33,7 +33,7 @@ TEST(PrepareScenario, OverrideReachesTheScenarioAndBadKeyIsReported) {
   gnc_test::TempDir d;
   const PreparedScenario p =
       prepare_scenario(gnc_test::scenario_file("mpl_nominal"), nullptr, {"guidance.tracking.parameters.damping=0.9"}, d.path());
-  EXPECT_DOUBLE_EQ(p.scenario.guidance.tracking.parameters.at("damping"), 0.9);
+  EXPECT_DOUBLE_EQ(*p.scenario.guidance.tracking.parameters.damping, 0.9);
   try {
     prepare_scenario(gnc_test::scenario_file("mpl_nominal"), nullptr, {"guidance.tracking.parameters.dampng=0.9"}, d.path());
     FAIL();

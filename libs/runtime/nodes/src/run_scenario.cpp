@@ -11,13 +11,12 @@
 namespace gnc::nodes {
 
 scenario::Scenario load_run_scenario(const std::string& path) {
-  scenario::LoadOptions options;
-  options.tracking_parameter_names = tracking_parameter_names();
-  scenario::Scenario s = scenario::load_scenario(path, options);
+  scenario::KeyPlaces places;
+  scenario::Scenario s = scenario::load_scenario(path, &places);
   try {
     make_tracker_config(s);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
+    throw places.error("guidance.tracking.parameters", e.what());
   }
   // A catalog `auto` is prepared here (once, cached), before any node process starts.
   if (scenario::uses_catalog(s.guidance.trajectory_update)) {

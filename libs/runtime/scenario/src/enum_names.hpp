@@ -17,4 +17,13 @@ const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names();
 const std::vector<std::pair<std::string, FixedReference>>& fixed_reference_names();
 const std::vector<std::pair<std::string, ReversalPath>>& reversal_path_names();
 
+// The same lists chosen by the enumeration's type (value_kinds.hpp: Choice<E>).
+inline const auto& names_of(AtmosphereVariant) { return variant_names(); }
+inline const auto& names_of(WindModel) { return wind_model_names(); }
+inline const auto& names_of(GuidanceTarget) { return guidance_target_names(); }
+inline const auto& names_of(GuestLoss) { return guest_loss_names(); }
+inline const auto& names_of(UpdateMode) { return update_mode_names(); }
+inline const auto& names_of(FixedReference) { return fixed_reference_names(); }
+inline const auto& names_of(ReversalPath) { return reversal_path_names(); }
+
 }  // namespace gnc::scenario

@@ -93,25 +93,37 @@ YAML::Node one_document(const std::string& text, const std::string& file) {
 
 }  // namespace
 
+ScenarioError KeyPlaces::error(const std::string& key, const std::string& message) const {
+  detail::Context ctx(file_, "");
+  for (const auto& [k, p] : places_) ctx.places()[k] = detail::Place{p.first, p.second};
+  return ctx.key_error(key, message);
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name_for_messages,
-                        const std::string& base_dir, const LoadOptions& options) {
+                        const std::string& base_dir, KeyPlaces* places) {
   const YAML::Node document = one_document(yaml_text, file_name_for_messages);
   std::error_code ec;
   std::filesystem::path base = std::filesystem::absolute(base_dir.empty() ? "." : base_dir, ec);
-  detail::Context ctx(file_name_for_messages, base.lexically_normal().string(), options.tracking_parameter_names);
+  detail::Context ctx(file_name_for_messages, base.lexically_normal().string());
   Scenario s = detail::read_sections(ctx, document, default_name(file_name_for_messages));
   detail::validate(ctx, s);
+  detail::resolve(s);
+  if (places) {
+    std::map<std::string, std::pair<int, int>> given;
+    for (const auto& [k, p] : ctx.places()) given[k] = {p.line, p.column};
+    *places = KeyPlaces(file_name_for_messages, std::move(given));
+  }
   return s;
 }
 
-Scenario load_scenario(const std::string& path, const LoadOptions& options) {
+Scenario load_scenario(const std::string& path, KeyPlaces* places) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, 0, 0, "", "cannot open the scenario file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read the scenario file");
   std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scenario(text.str(), path, dir, options);
+  return parse_scenario(text.str(), path, dir, places);
 }
 
 }  // namespace gnc::scenario

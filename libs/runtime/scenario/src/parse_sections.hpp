@@ -1,5 +1,5 @@
-// Reading the scenario document section by section: names, types and per-key ranges, plus the
-// rules between keys of one section (docs/scenario.md). Cross-section rules: validate.hpp.
+// Reading the scenario document section by section (fields.hpp): names, types and per-key
+// ranges. The rules between keys: validate.hpp.
 #pragma once
 
 #include <string>
@@ -11,8 +11,12 @@
 
 namespace gnc::scenario::detail {
 
-// root: the document (a mapping, or null for an all-defaults scenario). Relative table paths
-// resolve against ctx.base_dir(); default_name is used when the document gives no name.
+// root: the document (a mapping, or null for an all-defaults scenario). Relative paths resolve
+// against ctx.base_dir(); default_name is used when the document gives no name.
 Scenario read_sections(Context& ctx, const YAML::Node& root, const std::string& default_name);
+
+// The defaults that depend on other keys: atmosphere.blend from a non-nominal variant,
+// output.dir from the name (after validate).
+void resolve(Scenario& s);
 
 }  // namespace gnc::scenario::detail

@@ -17,6 +17,10 @@ bool is_nonfinite_text(const std::string& text);
 // Digits only, within uint64_t; nullopt otherwise.
 std::optional<uint64_t> parse_unsigned(const std::string& text);
 
+// Control characters written as \n, \t or \xNN, so that the text stays one line; with
+// for_yaml_quotes also '"' and '\' escaped, for a double-quoted YAML string.
+std::string escape_controls(const std::string& text, bool for_yaml_quotes = false);
+
 // text cut to at most max characters ("..." marks the cut), for quoting input in messages.
 std::string shorten(const std::string& text, size_t max = 40);
 

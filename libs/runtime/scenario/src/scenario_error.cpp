@@ -1,37 +1,18 @@
 #include "gnc/scenario/scenario_error.hpp"
 
-#include <cstdio>
+#include "scalar_text.hpp"
 
 namespace gnc::scenario {
 namespace {
 
-// Control characters written as \n, \t or \xNN, so that the message stays one line.
-std::string one_line(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
-}
-
 // file:line:column: key: message, leaving out the parts that are missing.
 std::string format(const std::string& file, int line, int column, const std::string& key,
                    const std::string& message) {
-  std::string text = one_line(file);
+  std::string text = detail::escape_controls(file);
   if (line > 0) text += ":" + std::to_string(line) + ":" + std::to_string(column);
   text += ": ";
-  if (!key.empty()) text += one_line(key) + ": ";
-  return text + one_line(message);
+  if (!key.empty()) text += detail::escape_controls(key) + ": ";
+  return text + detail::escape_controls(message);
 }
 
 }  // namespace

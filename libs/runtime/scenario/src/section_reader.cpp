@@ -16,6 +16,18 @@ void Context::fail(Place at, const std::string& key, const std::string& message)
   throw ScenarioError(file_, at.line, at.column, key, message);
 }
 
+ScenarioError Context::key_error(const std::string& key, const std::string& message) const {
+  for (std::string k = key;;) {
+    auto it = places_.find(k);
+    if (it != places_.end()) return ScenarioError(file_, it->second.line, it->second.column, key, message);
+    const size_t dot = k.rfind('.');
+    if (dot == std::string::npos) return ScenarioError(file_, 1, 1, key, message);
+    k.resize(dot);
+  }
+}
+
+void Context::fail_key(const std::string& key, const std::string& message) const { throw key_error(key, message); }
+
 bool Range::contains(double v) const {
   bool above = lo_open ? v > lo : v >= lo;
   bool below = hi_open ? v < hi : v <= hi;
@@ -30,6 +42,15 @@ std::string Range::describe() const {
   if (has_lo) text = std::string("must be ") + (lo_open ? "> " : ">= ") + l;
   if (has_hi) text += (has_lo ? " and " : "must be ") + std::string(hi_open ? "< " : "<= ") + h;
   return text;
+}
+
+std::string Range::doc() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  const std::string l = format_number(lo), h = format_number(hi);
+  if (has_lo && has_hi) return (lo_open ? "(" : "[") + l + ", " + h + (hi_open ? ")" : "]");
+  if (has_lo) return (lo_open ? "> " : ">= ") + l;
+  if (has_hi) return (hi_open ? "< " : "<= ") + h;
+  return "any";
 }
 
 Range any_value() { return {}; }

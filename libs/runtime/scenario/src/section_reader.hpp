@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "gnc/scenario/scenario_error.hpp"
 #include "scalar_text.hpp"
 #include "suggest.hpp"
 
@@ -27,23 +28,25 @@ Place place_of(const YAML::Mark& m);
 // The places of the keys and sections a scenario gave, by key path ("vehicle.mass_kg").
 using SourceMap = std::map<std::string, Place>;
 
-// The file being read: its name for messages, the folder relative paths resolve against, the
-// allowed drag-tracker parameter names (empty = any), and the places found so far.
+// The file being read: its name for messages, the folder relative paths resolve against, and
+// the places found so far.
 class Context {
  public:
-  Context(std::string file, std::string base_dir, std::vector<std::string> tracking_names = {})
-      : file_(std::move(file)), base_dir_(std::move(base_dir)), tracking_names_(std::move(tracking_names)) {}
+  Context(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
   [[noreturn]] void fail(Place at, const std::string& key, const std::string& message) const;
+  // At the place of the key path if the scenario gave it, else of its nearest given parent
+  // section, else line 1.
+  [[noreturn]] void fail_key(const std::string& key, const std::string& message) const;
+  ScenarioError key_error(const std::string& key, const std::string& message) const;
+  bool given(const std::string& key) const { return places_.count(key) > 0; }
   const std::string& file() const { return file_; }
   const std::string& base_dir() const { return base_dir_; }
-  const std::vector<std::string>& tracking_names() const { return tracking_names_; }
   SourceMap& places() { return places_; }
   const SourceMap& places() const { return places_; }
 
  private:
   std::string file_;
   std::string base_dir_;
-  std::vector<std::string> tracking_names_;
   SourceMap places_;
 };
 
@@ -54,7 +57,8 @@ struct Range {
   bool lo_open = false;
   bool hi_open = false;
   bool contains(double v) const;
-  std::string describe() const;
+  std::string describe() const;  // for messages: "must be > 0 and <= 200000"
+  std::string doc() const;       // for the key table: "(0, 200000]", "> 0", "any"
 };
 Range any_value();
 Range greater_than(double lo);

@@ -1,8 +1,8 @@
 #include "validate.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 
 #include "gnc/scenario/derived.hpp"
 #include "scalar_text.hpp"
@@ -18,29 +18,20 @@ class Checker {
   // parent).
   std::string pick(std::initializer_list<const char*> keys) const {
     for (const char* k : keys)
-      if (ctx_.places().count(k)) return k;
+      if (ctx_.given(k)) return k;
     return *keys.begin();
   }
 
-  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-    ctx_.fail(place(key), key, message);
-  }
+  bool given(const std::string& key) const { return ctx_.given(key); }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const { ctx_.fail_key(key, message); }
 
   // The value's text, marked " (default)" when the scenario did not give the key.
   std::string value(const std::string& key, const std::string& text) const {
-    return text + (ctx_.places().count(key) ? "" : " (default)");
+    return text + (ctx_.given(key) ? "" : " (default)");
   }
 
  private:
-  Place place(std::string key) const {
-    while (true) {
-      auto it = ctx_.places().find(key);
-      if (it != ctx_.places().end()) return it->second;
-      size_t dot = key.rfind('.');
-      if (dot == std::string::npos) return Place{1, 1};
-      key.resize(dot);
-    }
-  }
   const Context& ctx_;
 };
 
@@ -51,6 +42,37 @@ long whole_steps(double x) {
 }
 
 std::string num(double v) { return format_number(v); }
+
+// Rules between the keys of one section.
+void check_sections(const Checker& c, const Scenario& s) {
+  const Atmosphere& a = s.atmosphere;
+  if (a.table != "builtin") {
+    if (a.variant != AtmosphereVariant::Nominal) c.fail("atmosphere.variant", "applies to table: builtin only");
+    if (a.blend != 0.0) c.fail("atmosphere.blend", "applies to table: builtin only");
+  }
+  if (a.variant != AtmosphereVariant::Nominal && c.given("atmosphere.blend"))
+    c.fail("atmosphere.blend", std::string("cannot be combined with atmosphere.variant: ") + to_string(a.variant) +
+                                   "; give one of them");
+  const Wind& w = s.wind;
+  const std::string model = std::string(" (model is ") + to_string(w.model) + ")";
+  if (w.model != WindModel::Constant) {  // non-zero components would be silently ignored
+    if (w.north_mps != 0.0) c.fail("wind.north_mps", "is used with wind.model: constant only" + model);
+    if (w.east_mps != 0.0) c.fail("wind.east_mps", "is used with wind.model: constant only" + model);
+  }
+  if (w.model == WindModel::Table && w.table.empty())
+    c.fail("wind.model", "table needs wind.table: a CSV file (altitude_m, north_mps, east_mps)");
+  if (w.model != WindModel::Table && !w.table.empty())
+    c.fail("wind.table", "is used with wind.model: table only" + model);
+  if (w.model != WindModel::Sine && c.given("wind.sine"))
+    c.fail("wind.sine", "is used with wind.model: sine only" + model);
+  const Guidance& g = s.guidance;
+  if (g.trajectory_update.sensitivity.predictor_corrector_fallback && g.target == GuidanceTarget::Leon2Qemu)
+    c.fail("guidance.trajectory_update.sensitivity.predictor_corrector_fallback",
+           "true is not available with guidance.target leon2-qemu: the guest runs Theta only (the predictor-corrector is host code)");
+  if (!g.tracking.drag_feedback && g.tracking.parameters.engage_drag_mps2)
+    c.fail("guidance.tracking.drag_feedback",
+           "false never engages the feedback; parameters.engage_drag_mps2 would be ignored, remove one of them");
+}
 
 void check_timing(const Checker& c, const Scenario& s) {
   const double rate = s.simulation.rate_hz;
@@ -117,6 +139,7 @@ void check_file(const Checker& c, const std::string& key, const std::string& pat
 
 void validate(const Context& ctx, const Scenario& s) {
   Checker c(ctx);
+  check_sections(c, s);
   check_timing(c, s);
   check_states(c, s);
   check_file(c, "atmosphere.table", s.atmosphere.table);

@@ -25,7 +25,6 @@
 #include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
-#include "gnc/nodes/tracker_config_factory.hpp"
 #include "gnc/scenario/load.hpp"
 
 namespace gnc::campaign {
@@ -136,9 +135,7 @@ void fly_dds(const std::string& yaml, const std::string& bin_dir, std::string& s
 }
 
 void fly_in_process(const std::string& yaml, std::string& summary, std::string& trajectory) {
-  scenario::LoadOptions options;
-  options.tracking_parameter_names = nodes::tracking_parameter_names();
-  const launch::InProcessRun r = launch::run_in_process(scenario::parse_scenario(yaml, "case.yaml", ".", options));
+  const launch::InProcessRun r = launch::run_in_process(scenario::parse_scenario(yaml, "case.yaml", "."));
   summary = r.summary_json;
   trajectory = r.trajectory_csv;
 }

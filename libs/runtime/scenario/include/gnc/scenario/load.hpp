@@ -2,28 +2,39 @@
 // (docs/scenario.md). Any problem throws one ScenarioError.
 #pragma once
 
+#include <map>
 #include <string>
-#include <vector>
+#include <utility>
 
 #include "gnc/scenario/scenario.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
 namespace gnc::scenario {
 
-// Checks that need knowledge from libraries the scenario library cannot depend on.
-struct LoadOptions {
-  // The drag tracker's parameter names (e.g. gnc::nodes::tracking_parameter_names()): an
-  // unknown name in guidance.tracking.parameters is then an error at its place, with a "did
-  // you mean". Empty: any name is accepted.
-  std::vector<std::string> tracking_parameter_names;
+// Where the keys of a loaded scenario were given, so that a check made later (e.g. of the
+// catalog, in gnc::nodes) reports file:line:column: key like the loader does.
+class KeyPlaces {
+ public:
+  KeyPlaces() = default;
+  KeyPlaces(std::string file, std::map<std::string, std::pair<int, int>> places)
+      : file_(std::move(file)), places_(std::move(places)) {}
+  bool given(const std::string& key) const { return places_.count(key) > 0; }
+  // The error at the key if the scenario gave it, else at its nearest given parent section,
+  // else at line 1.
+  ScenarioError error(const std::string& key, const std::string& message) const;
+
+ private:
+  std::string file_;
+  std::map<std::string, std::pair<int, int>> places_;  // key path -> (line, column)
 };
 
 // Reads and validates the file; relative table paths resolve against the file's folder.
-Scenario load_scenario(const std::string& path, const LoadOptions& options = {});
+// places (may be null) receives where each key was given.
+Scenario load_scenario(const std::string& path, KeyPlaces* places = nullptr);
 
 // Same from text: file_name_for_messages prefixes every error and gives the default name (its
 // stem); relative table paths resolve against base_dir.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name_for_messages,
-                        const std::string& base_dir, const LoadOptions& options = {});
+                        const std::string& base_dir, KeyPlaces* places = nullptr);
 
 }  // namespace gnc::scenario

@@ -1,9 +1,9 @@
-// A run described by a scenario YAML (docs/scenario.md): plain structs with the documented
-// defaults. SI units as the field names say; angles in degrees where the name says _deg.
+// A run described by a scenario YAML (docs/scenario.md): plain structs whose member initialisers
+// are the defaults. SI units as the field names say; angles in degrees where the name says _deg.
+// Each section's keys, units and allowed ranges are described once, in libs/runtime/scenario/src/fields.hpp.
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -214,12 +214,32 @@ struct OpenLoop {
   std::vector<BankPoint> schedule;
 };
 
+// The drag tracker's parameters (docs/drag_tracking.md, gnc::guidance::DragTrackerConfig); a
+// parameter not given keeps the tracker's default (gnc::nodes::make_tracker_config).
+struct TrackingParameters {
+  std::optional<double> omega_per_jkg;
+  std::optional<double> damping;
+  std::optional<double> integral_pole_ratio;
+  std::optional<bool> relative_error;
+  std::optional<double> feedback_limit;
+  std::optional<double> max_time_frequency_rad_s;
+  std::optional<double> bank_min_deg;
+  std::optional<double> bank_max_deg;
+  std::optional<double> engage_drag_mps2;
+  std::optional<double> blend_full_fraction;
+  std::optional<double> blend_start_fraction;
+  std::optional<double> deadband_high_deg;
+  std::optional<double> deadband_low_deg;
+  std::optional<double> deadband_velocity_high_mps;
+  std::optional<double> deadband_velocity_low_mps;
+};
+
 struct Tracking {
   double rate_hz = 10.0;
   // false: the drag feedback never engages and the tracker flies the reference's vertical L/D
   // u_ref(E) with its bank law and reversal logic (the plan flown directly, predictor_corrector).
   bool drag_feedback = true;
-  std::map<std::string, double> parameters;  // drag-tracker parameters (docs/drag_tracking.md)
+  TrackingParameters parameters;
 };
 
 // target leon2-qemu: what the bridge does when the LEON2 guest stops answering (docs/leon2.md):
@@ -253,7 +273,7 @@ struct Transport {
 };
 
 struct Output {
-  std::string dir;     // default "out/<name>"; relative to the working directory
+  std::string dir;     // default "out/<name>" (set at load); relative to the working directory
   std::string record;  // empty = no recording; a relative path is relative to dir
 };
 
