@@ -45,6 +45,12 @@ void apply(Qos& q, msg::Topic t) {
 fdds::DataWriterQos writer_qos(msg::Topic t, double timeout_s) {
   fdds::DataWriterQos q;
   apply(q, t);
+  // A KEEP_ALL writer keeps, per matched reader, the list of its unacknowledged samples; Fast DDS
+  // 2.9 grows that list by one element (a copy of the whole list) at a time beyond
+  // allocated_samples, so a reader whose acknowledgements lag made every write slower the
+  // longer the backlog: reserve the limit at once (docs/topics.md).
+  if (q.history().kind == fdds::KEEP_ALL_HISTORY_QOS)
+    q.resource_limits().allocated_samples = q.resource_limits().max_samples;
   q.reliability().max_blocking_time = detail::dds_duration(timeout_s);
   q.reliable_writer_qos().times.heartbeatPeriod = detail::dds_duration(kHeartbeatPeriod_s);
   return q;
