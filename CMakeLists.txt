@@ -37,15 +37,33 @@ endif()
 find_package(Threads REQUIRED)
 enable_testing()
 
+# GNC_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer on every target, halting at the
+# first error. GNC_FUZZ (clang only; implies GNC_SANITIZE): also libFuzzer's coverage
+# instrumentation and the harnesses of tests/fuzz, so one build tree serves both the sanitized
+# unit tests and the fuzzers (scripts/sanitize.sh, scripts/fuzz.sh, docs/testing.md).
+option(GNC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GNC_FUZZ "Build the libFuzzer harnesses (clang), with the sanitizers" OFF)
+if(GNC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GNC_FUZZ needs clang (Debian package clang): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
+if(GNC_SANITIZE OR GNC_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GNC_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Every library, node and test folder carries its own CMakeLists.txt; they are added in
 # sorted order within each area: the libraries layer by layer, the nodes, the tests
-# (tests/<layer>/<lib> mirrors libs/), the LEON2 tests, and last the benchmarks (tests/bench
-# links test kits of the folders before it). Targets may link targets defined in a later
-# folder (CMake resolves them at generate time).
+# (tests/<layer>/<lib> mirrors libs/), the LEON2 tests, the fuzz harnesses (tests/fuzz, empty
+# unless GNC_SANITIZE or GNC_FUZZ), and last the benchmarks (tests/bench links test kits of the
+# folders before it). Targets may link targets defined in a later folder (CMake resolves them
+# at generate time).
 foreach(layer flight runtime offline tools)
   gnc_add_layer(${layer})
 endforeach()
-foreach(area nodes tests/flight tests/runtime tests/offline tests/tools tests/layers tests/leon2 tests/bench)
+foreach(area nodes tests/flight tests/runtime tests/offline tests/tools tests/layers tests/leon2 tests/fuzz tests/bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${area}/CMakeLists.txt)
     set(children ${area}/CMakeLists.txt)
   else()
