@@ -18,21 +18,14 @@ namespace {
 const std::string kName = "fuzz.yaml";
 const std::string kBase = GNC_SOURCE_DIR "/scenarios";
 
-gnc::scenario::LoadOptions options() {
-  gnc::scenario::LoadOptions o;
-  o.tracking_parameter_names = gnc::nodes::tracking_parameter_names();
-  return o;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gnc;
-  static const scenario::LoadOptions opts = options();
   const std::string text(reinterpret_cast<const char*>(data), size);
   scenario::Scenario s;
   try {
-    s = scenario::parse_scenario(text, kName, kBase, opts);
+    s = scenario::parse_scenario(text, kName, kBase);
   } catch (const scenario::ScenarioError& e) {
     fuzz::check(e.file() == kName, std::string("the error names another file: ") + e.what());
     return 0;
@@ -40,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string dumped = scenario::dump_scenario(s);
   scenario::Scenario back;
   try {
-    back = scenario::parse_scenario(dumped, kName, kBase, opts);
+    back = scenario::parse_scenario(dumped, kName, kBase);
   } catch (const scenario::ScenarioError& e) {
     fuzz::fail(std::string("the dump of a valid scenario does not parse: ") + e.what() + "\n" + dumped);
   }

@@ -76,3 +76,22 @@ TEST(Layout, ValidateNamesTheProblem) {
   L.nu = 0;
   EXPECT_NE(L.validate().find("nu"), std::string::npos);
 }
+
+// Counts from a file (a catalog's header) whose nz() or ng() would overflow int are refused
+// before anything multiplies them (found by fuzzing the catalog decoder: 805306370 states on 3
+// nodes).
+TEST(Layout, ValidateRefusesCountsBeyondInt) {
+  Layout L = make(5, 2, false);
+  L.nx = 805306370;
+  EXPECT_NE(L.validate().find("more variables or constraints than an int counts"), std::string::npos);
+  L = make(5, 2, false);
+  L.nc = 1 << 30;
+  EXPECT_NE(L.validate().find("than an int counts"), std::string::npos);
+  L = make(5, 2, false);
+  L.n_initial = L.n_final = (1 << 30) + 1;
+  EXPECT_NE(L.validate().find("than an int counts"), std::string::npos);
+  L = make(5, 2, false);
+  L.nx = (2147483647 - 5 * 2 - 1) / 3;  // nz = nu lu + nx lx + 1 just inside int
+  L.n_initial = L.n_final = L.nc = 0;
+  EXPECT_EQ(L.validate(), "");
+}

@@ -1,5 +1,7 @@
 #include "gnc/sensitivity/layout.hpp"
 
+#include <climits>
+
 namespace gnc::sensitivity {
 
 std::string Layout::validate() const {
@@ -15,6 +17,13 @@ std::string Layout::validate() const {
     return "layout: nodes must start at 0 and end at lu-1";
   for (int k = 1; k < lx(); ++k)
     if (nodes[k] <= nodes[k - 1]) return "layout: nodes must be strictly increasing";
+  // nz() and ng() count in int: counts whose variables or constraints do not fit are refused
+  // (a decoded catalog's counts come from its file).
+  const long long points = lu(), state_nodes = lx();
+  const long long variables = static_cast<long long>(nu) * points + static_cast<long long>(nx) * state_nodes + 1;
+  const long long constraints = static_cast<long long>(nx) * (state_nodes - 1) + n_initial + n_final +
+                                static_cast<long long>(nc) * points;
+  if (variables > INT_MAX || constraints > INT_MAX) return "layout: more variables or constraints than an int counts";
   return {};
 }
 
