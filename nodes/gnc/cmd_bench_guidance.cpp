@@ -20,9 +20,9 @@ gnc::cli::Registrar reg{"bench guidance", [](CLI::App& app, int& rc) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* g = bench->add_subcommand(
-      "guidance", "Median and p99 time of one Theta update (Algorithm 3) with 15 corrector iterations, Table 6.6 breakdown");
+      "guidance", "Median and p99 time of one Theta update (Algorithm 3): with 15 corrector iterations (Table 6.6 breakdown) and as flown");
   g->add_option("catalog", o->catalog, "Sensitivity catalog (gnc prepare --out)")->required();
-  g->add_flag("--json", o->json, "JSON output (update_median_ms, update_p99_ms, breakdown_ms{...})");
+  g->add_flag("--json", o->json, "JSON output (update_median_ms, update_p99_ms, breakdown_ms{...}, flown{...})");
   g->add_option("--samples", o->bench.samples, "Updates timed")->check(CLI::Range(1, 1000000));
   g->add_option("--scenario", o->context.scenario, "Scenario whose on-board model an entry catalog was prepared on");
   g->add_flag("--wall-clock", [o](std::int64_t) { o->bench.cpu_time = false; }, "Time with the wall clock instead of the thread CPU time");

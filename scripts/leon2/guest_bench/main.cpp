@@ -8,7 +8,8 @@
 // Input (big-endian, gnc::wire packing):
 //   u32 magic "GBN1"; u32 setup length + wire::TrackerSetup payload (0: no model, rocket car);
 //   f64 target velocity (entry problem, (6.16a)); u64 catalog length + catalog bytes;
-//   u32 corrector iterations; u32 samples; u32 np; samples x np f64.
+//   u32 corrector iterations; u32 options (0: fixed work, 1: as flown); u32 samples; u32 np;
+//   samples x np f64.
 // Output: u32 magic "GBR1"; u32 status (0 ok, else a message follows: u32 length + text);
 //   u32 heap after decoding; u32 samples, then per sample u32 clock readings, i32 iterations,
 //   u8 valid, u32 nz, nz f64 z; then u32 heap at the end.
@@ -123,12 +124,16 @@ int main() {
     return fail(5, "no guest support for the catalog's problem '" + catalog.problem + "'");
   }
 
-  // As gnc bench guidance: tolerance 0, contraction and defect criteria off, fixed iterations.
+  // As gnc bench guidance: fixed work (tolerance 0, contraction and defect criteria off, fixed
+  // iterations) or as flown (the trajectory update's options, ThetaOptions{}).
   gnc::feedback_law::ThetaOptions options;
-  options.realtime.tolerance = 0.0;
-  options.realtime.check_contraction = false;
-  options.realtime.check_defects = false;
-  options.realtime.max_iterations = static_cast<int>(read_u32()) + 1;
+  const int iterations = static_cast<int>(read_u32());
+  if (read_u32() == 0) {
+    options.realtime.tolerance = 0.0;
+    options.realtime.check_contraction = false;
+    options.realtime.check_defects = false;
+    options.realtime.max_iterations = iterations + 1;
+  }
   const std::uint32_t samples = read_u32();
   const std::uint32_t np = read_u32();
   if (static_cast<int>(np) != catalog.np) return fail(6, "samples do not have the catalog's parameter count");

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gnc_sensitivity_tests layout_test.cpp transcription_test.cpp realtime_update_test.cpp
-  realtime_update_inplace_test.cpp bound_activation_test.cpp)
+  realtime_update_inplace_test.cpp bound_activation_test.cpp multiplier_estimate_test.cpp)
 target_include_directories(gnc_sensitivity_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/offline/rocket_car/include)
 target_link_libraries(gnc_sensitivity_tests PRIVATE gnc_sensitivity GTest::gtest_main)
 gtest_discover_tests(gnc_sensitivity_tests)

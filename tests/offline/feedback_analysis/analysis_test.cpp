@@ -101,4 +101,12 @@ TEST(ThetaBenchmark, ReportsTheRequestedFigures) {
     EXPECT_TRUE(j["breakdown_ms"].contains(k)) << k;
   EXPECT_TRUE(j.contains("update_median_ms"));
   EXPECT_TRUE(j.contains("update_p99_ms"));
+  // As flown the corrector stops when converged: never more work than the fixed-work update.
+  EXPECT_LE(b.flown_iterations_max, 15);
+  EXPECT_LE(b.flown_iterations_median, b.flown_iterations_max);
+  EXPECT_GT(b.flown_valid, 0);
+  EXPECT_LE(b.flown_valid, b.samples);
+  EXPECT_LE(b.flown_median_ms, b.flown_max_ms);
+  EXPECT_EQ(j["flown"]["converged"], b.flown_valid);
+  EXPECT_EQ(j["flown"]["iterations_max"], b.flown_iterations_max);
 }

@@ -15,7 +15,7 @@ namespace {
 // A problem exercising every part of the transcription: free duration, Mayer term, path
 // constraints, parameter-dependent boundary conditions, many elementary functions.
 struct Toy {
-  int nx = 2, nu = 1, np = 2, nc = 1, n_initial = 2, n_final = 1;
+  static constexpr int nx = 2, nu = 1, np = 2, nc = 1, n_initial = 2, n_final = 1;
   bool free_duration = true;
   template <class T>
   void dynamics(const T* x, const T* u, const T* p, T* f) const {

@@ -11,7 +11,7 @@ using namespace gnc;
 namespace {
 
 struct SpeedLimited : rocket_car::RocketCar {
-  SpeedLimited() { nc = 1; }
+  static constexpr int nc = 1;
   template <class T>
   void path(const T* x, const T*, const T*, T* c) const { c[0] = x[1] - 0.4; }  // (5.1e)
 };

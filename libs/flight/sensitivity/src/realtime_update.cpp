@@ -93,13 +93,22 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
   r.clamped.clear();
   r.activated.clear();
   int n_history = 0;
+  bool multipliers = false;
+  int n_steps = 0;  // corrector steps taken
   auto finish = [&](RealtimeStatus s) {
     r.status = s;
     r.history.resize(static_cast<std::size_t>(n_history));
+    if (multipliers && n_steps > 0) {
+      // (5.18f) is linear in g_a: the rows that no criterion reads get the sum of all steps'
+      // corrections in one product instead of one per step (equal up to rounding).
+      w.dmu.noalias() = d.dmudq * w.ga_sum;
+      for (int a = 0; a < d.na(); ++a)
+        if (!w.inequality_row[static_cast<std::size_t>(a)]) r.mu[a] -= w.dmu[a];
+    }
   };
   if (!dimensions_ok(d, p)) return finish(RealtimeStatus::BadInput);
   const Eigen::Index nz = d.z0.size();
-  const bool multipliers = has_multipliers(d);
+  multipliers = has_multipliers(d);
 
   double t0 = clock();
   w.dp = p - d.p0;
@@ -120,6 +129,16 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
   w.constraint_active.clear();
   w.activations.clear();
   const int n_active_eq_or_ineq = static_cast<int>(d.active_constraints.size());
+  // Active inequalities (constraints m >= n_eq and bounds): their multipliers are updated at
+  // every step for the deactivation criterion, the others once at the end (finish).
+  w.inequality_row.assign(static_cast<std::size_t>(d.na()), 0);
+  w.inequality_rows.clear();
+  for (int a = 0; a < d.na(); ++a)
+    if (a >= n_active_eq_or_ineq || d.active_constraints[a] >= d.n_eq) {
+      w.inequality_row[static_cast<std::size_t>(a)] = 1;
+      w.inequality_rows.push_back(a);
+    }
+  if (multipliers) w.ga_sum.setZero(d.na());
 
   double prev_error = 0.0;
   int n_pairs = 0;  // Broyden pairs in use
@@ -185,9 +204,8 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
     }
     if (it.error <= opt.tolerance) return finish(RealtimeStatus::Converged);  // Algorithm 1, line 3
     if (multipliers && opt.stop_on_deactivation) {
-      for (int a = 0; a < d.na(); ++a) {
-        const bool inequality = a >= n_active_eq_or_ineq || d.active_constraints[a] >= d.n_eq;
-        if (inequality && r.mu[a] < 0.0) {
+      for (int a : w.inequality_rows) {
+        if (r.mu[a] < 0.0) {
           r.culprit = a < n_active_eq_or_ineq ? d.active_constraints[a]
                                               : d.active_bounds[a - n_active_eq_or_ineq].variable;
           r.culprit_is_variable = a >= n_active_eq_or_ineq;
@@ -238,7 +256,11 @@ void realtime_update(const SensitivityData& d, const ConstraintFunction& gf, con
     }
     if (opt.broyden) w.prev_ga = w.ga;
     r.z -= w.dz;
-    if (multipliers) r.mu.noalias() -= d.dmudq * w.ga;  // (5.18f)
+    if (multipliers) {  // (5.18f): the rows the deactivation criterion reads now, the rest in finish
+      w.ga_sum += w.ga;
+      for (int a : w.inequality_rows) r.mu[a] -= d.dmudq.row(a).dot(w.ga);
+    }
+    ++n_steps;
     t.q_step += clock() - t0;
     prev_error = it.error;
     w.prev_defects = it.defect_norms;

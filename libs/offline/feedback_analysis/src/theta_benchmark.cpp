@@ -59,9 +59,10 @@ ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity
   to.realtime.check_defects = false;
   to.realtime.max_iterations = o.corrector_iterations + 1;
   feedback_law::Theta theta(c, g, to);
+  feedback_law::Theta flown(c, g, feedback_law::ThetaOptions{});
   std::mt19937_64 rng(o.seed);
   const int nd = static_cast<int>(c.dense_tau.size());
-  std::vector<double> total, nearest, interp, pstep, qstep, cons;
+  std::vector<double> total, nearest, interp, pstep, qstep, cons, flown_total, flown_iterations;
   ThetaBenchmark b;
   for (int s = 0; s < o.samples; ++s) {
     Eigen::VectorXd p = c.dense_p.col(static_cast<Eigen::Index>(rng() % static_cast<unsigned long long>(nd)));
@@ -69,8 +70,12 @@ ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity
       const double u = static_cast<double>(rng() >> 11) * (2.0 / 9007199254740992.0) - 1.0;
       p[j] += u * o.relative_perturbation * std::max(std::fabs(p[j]), 1e-2);
     }
-    const feedback_law::ThetaResult& r =
-        theta.update(p, o.cpu_time ? feedback_law::thread_cpu_clock() : feedback_law::host_clock());
+    const sensitivity::RealtimeClock clock = o.cpu_time ? feedback_law::thread_cpu_clock() : feedback_law::host_clock();
+    const feedback_law::ThetaResult& f = flown.update(p, clock);
+    flown_total.push_back(1e3 * f.timings.total);
+    flown_iterations.push_back(f.iterations);
+    if (f.valid) ++b.flown_valid;
+    const feedback_law::ThetaResult& r = theta.update(p, clock);
     if (r.iterations == o.corrector_iterations) ++b.full_iteration_samples;
     total.push_back(1e3 * r.timings.total);
     nearest.push_back(1e3 * r.timings.nearest_search);
@@ -88,6 +93,12 @@ ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity
   b.p_step_ms = quantile(pstep, 0.5);
   b.q_step_ms = quantile(qstep, 0.5);
   b.constraints_ms = quantile(cons, 0.5);
+  b.flown_median_ms = quantile(flown_total, 0.5);
+  b.flown_p99_ms = quantile(flown_total, 0.99);
+  b.flown_max_ms = quantile(flown_total, 1.0);
+  b.flown_iterations_median = static_cast<int>(quantile(flown_iterations, 0.5));
+  b.flown_iterations_max = static_cast<int>(quantile(flown_iterations, 1.0));
+  for (double k : flown_iterations) b.flown_iterations_mean += k / static_cast<double>(flown_iterations.size());
   b.catalog_bytes = catalog_bytes;
   b.references = c.lp();
   b.nz = c.nz();
@@ -101,21 +112,27 @@ ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity
 }
 
 std::string to_text(const ThetaBenchmark& b) {
-  char buf[1024];
+  char buf[2048];
   std::snprintf(buf, sizeof buf,
                 "Theta update (Algorithm 3), %s: %d references, nz %d, na <= %d, np %d, |T_dense| %d\n"
                 "catalog size: %zu bytes (%.2f MB)\n"
                 "gnc prepare wall time: %s\n"
-                "%d samples, %d corrector iterations each (%d ran all of them), %s\n"
-                "update: median %.4f ms, p99 %.4f ms\n"
-                "breakdown (medians, ms): nearest search %.4f, sensitivity interpolation %.4f, p-step %.4f, "
-                "q-step %.4f, constraint evaluation G(z,p) %.4f\n",
+                "%d samples, %s\n"
+                "fixed work, %d corrector iterations each (%d ran all of them):\n"
+                "  update: median %.4f ms, p99 %.4f ms\n"
+                "  breakdown (medians, ms): nearest search %.4f, sensitivity interpolation %.4f, p-step %.4f, "
+                "q-step %.4f, constraint evaluation G(z,p) %.4f\n"
+                "as flown (tolerance 1e-6, criteria of Section 5.5.3, at most 15 iterates; same samples):\n"
+                "  update: median %.4f ms, p99 %.4f ms, max %.4f ms\n"
+                "  corrector iterations: median %d, mean %.2f, max %d; converged %d of %d\n",
                 b.problem.c_str(), b.references, b.nz, b.na_max, b.np, b.dense_points, b.catalog_bytes,
                 static_cast<double>(b.catalog_bytes) / 1e6,
                 b.prepare_wall_time.empty() ? "not recorded in the catalog" : (b.prepare_wall_time + " s").c_str(),
-                b.samples, b.corrector_iterations, b.full_iteration_samples,
-                b.cpu_time ? "thread CPU time" : "wall-clock time", b.update_median_ms, b.update_p99_ms,
-                b.nearest_search_ms, b.interpolation_ms, b.p_step_ms, b.q_step_ms, b.constraints_ms);
+                b.samples, b.cpu_time ? "thread CPU time" : "wall-clock time", b.corrector_iterations,
+                b.full_iteration_samples, b.update_median_ms, b.update_p99_ms, b.nearest_search_ms,
+                b.interpolation_ms, b.p_step_ms, b.q_step_ms, b.constraints_ms, b.flown_median_ms, b.flown_p99_ms,
+                b.flown_max_ms, b.flown_iterations_median, b.flown_iterations_mean, b.flown_iterations_max,
+                b.flown_valid, b.samples);
   return buf;
 }
 
@@ -133,6 +150,13 @@ std::string to_json(const ThetaBenchmark& b) {
                        {"p_step", b.p_step_ms},
                        {"q_step", b.q_step_ms},
                        {"constraints", b.constraints_ms}};
+  j["flown"] = {{"update_median_ms", b.flown_median_ms},
+                {"update_p99_ms", b.flown_p99_ms},
+                {"update_max_ms", b.flown_max_ms},
+                {"iterations_median", b.flown_iterations_median},
+                {"iterations_mean", b.flown_iterations_mean},
+                {"iterations_max", b.flown_iterations_max},
+                {"converged", b.flown_valid}};
   j["catalog_bytes"] = b.catalog_bytes;
   j["references"] = b.references;
   j["nz"] = b.nz;

@@ -1,5 +1,6 @@
 #include "leon2_theta_rows.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -31,6 +32,48 @@ void add(feedback_law::ThetaTimings& a, const feedback_law::ThetaTimings& b, dou
   a.q_step += w * b.q_step;
   a.constraints += w * b.constraints;
   a.total += w * b.total;
+}
+
+// The update as the trajectory update flies it (ThetaOptions{}: tolerance 1e-6, the criteria of
+// Section 5.5.3, at most 15 iterates), on the same samples: the median and the slowest sample.
+void add_flown_rows(ThetaGuestInput in, const feedback_law::Catalog& c, const sensitivity::ConstraintFunction& g,
+                    std::vector<Leon2BenchRow>& rows) {
+  in.as_flown = true;
+  const ThetaGuestRun run = run_theta_on_guest(in, true);
+  feedback_law::Theta theta(c, g, feedback_law::ThetaOptions{});
+  struct Sample {
+    double host_us, instructions, us;
+    int iterations;
+    bool valid;
+  };
+  std::vector<Sample> v;
+  int valid = 0;
+  for (std::size_t k = 0; k < in.samples.size(); ++k) {
+    Sample s{0.0, 0.0, 0.0, run.iterations[k], run.valid[k]};
+    const int passes = 3;
+    for (int i = 0; i < passes; ++i) s.host_us += 1e6 / passes * theta.update(in.samples[k], feedback_law::thread_cpu_clock()).timings.total;
+    if (theta.update(in.samples[k]).iterations != s.iterations)
+      throw std::runtime_error("as flown: the host update took another number of corrector iterations than the guest");
+    for (std::size_t i = 0; i < run.instructions[k].size(); ++i) {
+      s.instructions += run.instructions[k][i];
+      s.us += run.time_us[k][i];
+    }
+    valid += s.valid ? 1 : 0;
+    v.push_back(s);
+  }
+  std::sort(v.begin(), v.end(), [](const Sample& a, const Sample& b) { return a.us < b.us; });
+  const Sample& median = v[(v.size() - 1) / 2];
+  const Sample& slowest = v.back();
+  auto describe = [&](const Sample& s) {
+    std::ostringstream o;
+    o << s.iterations << " corrector iterations, " << (s.valid ? "converged" : "not converged") << "; " << valid << " of "
+      << v.size() << " samples converged";
+    return o.str();
+  };
+  rows.push_back({"Whole update as flown, median sample", median.host_us, median.instructions, median.us / 1e3, -1.0,
+                  describe(median)});
+  rows.push_back({"Whole update as flown, slowest sample", slowest.host_us, slowest.instructions, slowest.us / 1e3, -1.0,
+                  describe(slowest)});
 }
 
 }  // namespace
@@ -85,6 +128,7 @@ ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalo
             {"G(z,p), one evaluation", host.constraints / ng, ins.constraints / ng, us.constraints / 1e3 / ng, 33.0,
              per(us.constraints / 1e3, ng, "evaluation")},
             {"Whole update, 15 corrector iterations", host.total, whole_ins, whole_us / 1e3, 989.0, note}};
+  add_flown_rows(in, c, *g, t.rows);
   std::ostringstream s;
   s << "catalog " << catalog_path << ": " << run.catalog_bytes << " bytes, " << c.references.size() << " references, "
     << (c.references.front().data.mu0.size() ? "with" : "without") << " multipliers; guest heap " << run.heap_decoded

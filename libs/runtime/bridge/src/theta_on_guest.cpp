@@ -38,6 +38,7 @@ void write_input(const ThetaGuestInput& in, const std::filesystem::path& file) {
   std::vector<std::uint8_t> tail;
   wire::Writer t(tail);
   t.u32(static_cast<std::uint32_t>(in.corrector_iterations));
+  t.u32(in.as_flown ? 1u : 0u);
   t.u32(static_cast<std::uint32_t>(in.samples.size()));
   t.u32(static_cast<std::uint32_t>(in.samples.empty() ? 0 : in.samples.front().size()));
   for (const Eigen::VectorXd& p : in.samples)
@@ -90,7 +91,7 @@ ThetaGuestRun run_theta_on_guest(const ThetaGuestInput& in, bool count) {
   for (std::uint32_t k = 0; k < n && r.ok(); ++k) {
     run.readings.push_back(r.u32());
     run.iterations.push_back(r.i32());
-    r.u8();  // valid: always false with tolerance 0
+    run.valid.push_back(r.u8() != 0);  // always false with tolerance 0
     Eigen::VectorXd z(r.u32());
     for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = r.f64();
     run.z.push_back(z);

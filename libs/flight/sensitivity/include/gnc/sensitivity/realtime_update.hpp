@@ -86,7 +86,9 @@ struct RealtimeTimings {  // seconds, accumulated over one call
 struct RealtimeWorkspace {
   Eigen::VectorXd g, ga, dp, dz, prev_defects, prev_ga;
   Eigen::MatrixXd bu, by;  // Broyden pairs: columns u_i (nz) and y_i / (y_i^T y_i) (na)
-  std::vector<char> bound_active, fixed, constraint_active;
+  Eigen::VectorXd ga_sum, dmu;  // sum of the steps' g_a and dmu/dq times it (5.18f, formed once)
+  std::vector<char> bound_active, fixed, constraint_active, inequality_row;
+  std::vector<int> inequality_rows;  // active-set rows of inequalities (deactivation criterion)
   std::vector<int> activations;  // indices into SensitivityData::activations made active
 };
 

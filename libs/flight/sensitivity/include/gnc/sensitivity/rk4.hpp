@@ -53,4 +53,28 @@ void rk4_step(const Problem& pb, const T* x, const T* u0, const T* u1, const T* 
   q_inc = c * (l1 + 2.0 * l2 + 2.0 * l3 + l4);
 }
 
+// The state part of rk4_step without the Lagrange quadrature, for G(z, p), which does not need
+// it: the problem's dynamics alone give the same f, so x_next equals rk4_step's bit for bit.
+template <class Problem, class T>
+void rk4_state_step(const Problem& pb, const T* x, const T* u0, const T* u1, const T* p, const T& td,
+                    double h, T* x_next) {
+  const int nx = pb.nx;
+  const int nu = pb.nu;
+  // The rates are value-initialised: for a problem whose dimensions are not compile-time
+  // constants the compiler cannot see that dynamics() writes all nx of them.
+  std::array<T, kMaxDim> um, xs, f1{}, f2{}, f3{}, f4{};
+  for (int j = 0; j < nu; ++j) um[j] = (u0[j] + u1[j]) * 0.5;
+  const T a = td * (0.5 * h);
+  const T b = td * h;
+  pb.dynamics(x, u0, p, f1.data());
+  for (int j = 0; j < nx; ++j) xs[j] = x[j] + a * f1[j];
+  pb.dynamics(xs.data(), um.data(), p, f2.data());
+  for (int j = 0; j < nx; ++j) xs[j] = x[j] + a * f2[j];
+  pb.dynamics(xs.data(), um.data(), p, f3.data());
+  for (int j = 0; j < nx; ++j) xs[j] = x[j] + b * f3[j];
+  pb.dynamics(xs.data(), u1, p, f4.data());
+  const T c = td * (h / 6.0);
+  for (int j = 0; j < nx; ++j) x_next[j] = x[j] + c * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j]);
+}
+
 }  // namespace gnc::sensitivity

@@ -26,8 +26,9 @@ class Transcription : public ConstraintFunction {
   }
 
   // Integrates arc k from its state node; calls visit(i, x_tilde_i) for every grid point i of
-  // the arc including its end point, and returns the Lagrange quadrature of the arc.
-  template <class Visit>
+  // the arc including its end point, and returns the Lagrange quadrature of the arc (0 without
+  // Quadrature: the states alone, bit for bit the same).
+  template <bool Quadrature = true, class Visit>
   double integrate_arc(int k, const Eigen::VectorXd& z, const Eigen::VectorXd& p, Visit&& visit) const {
     std::array<double, kMaxDim> x, xn, u0, u1;
     for (int j = 0; j < L_.nx; ++j) x[j] = z[L_.x(k, j)];
@@ -39,22 +40,27 @@ class Transcription : public ConstraintFunction {
         u0[j] = z[L_.u(i, j)];
         u1[j] = z[L_.u(i + 1, j)];
       }
-      double dq = 0.0;
-      rk4_step(pb_, x.data(), u0.data(), u1.data(), p.data(), td, L_.tau[i + 1] - L_.tau[i], xn.data(), dq);
-      q += dq;
+      const double h = L_.tau[i + 1] - L_.tau[i];
+      if constexpr (Quadrature) {
+        double dq = 0.0;
+        rk4_step(pb_, x.data(), u0.data(), u1.data(), p.data(), td, h, xn.data(), dq);
+        q += dq;
+      } else {
+        rk4_state_step(pb_, x.data(), u0.data(), u1.data(), p.data(), td, h, xn.data());
+      }
       x = xn;
     }
     visit(L_.nodes[k + 1], x.data());
     return q;
   }
 
-  // g(z, p) in the ordering (E.7).
+  // g(z, p) in the ordering (E.7); the Lagrange quadrature is not integrated (g does not hold it).
   void evaluate(const Eigen::VectorXd& z, const Eigen::VectorXd& p, Eigen::VectorXd& g) const override {
     g.resize(L_.ng());
-    std::array<double, kMaxDim> u, c, xb;
+    std::array<double, kMaxDim> u{}, c{}, xb{};
     for (int k = 0; k < L_.arcs(); ++k) {
       const bool last = k + 1 == L_.arcs();
-      integrate_arc(k, z, p, [&](int i, const double* xt) {
+      integrate_arc<false>(k, z, p, [&](int i, const double* xt) {
         if (i == L_.nodes[k + 1]) {
           for (int j = 0; j < L_.nx; ++j) g[L_.defect(k, j)] = xt[j] - z[L_.x(k + 1, j)];  // (E.4)
           if (!last) return;

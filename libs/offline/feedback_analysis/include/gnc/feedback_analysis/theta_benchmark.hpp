@@ -1,6 +1,9 @@
 // Timing of one Theta update (thesis Table 6.6): median and p99 over parameters near the
-// nominal, with a fixed number of corrector iterations (tolerance 0, contraction and defect
-// criteria off) so that every sample does the same work.
+// nominal, twice on the same samples, interleaved:
+//  - fixed work: a fixed number of corrector iterations (tolerance 0, contraction and defect
+//    criteria off), so that every sample does the same work (the thesis's 15 iterations);
+//  - as flown: the options the trajectory update flies (feedback_law::ThetaOptions{}: tolerance
+//    1e-6, the criteria of Section 5.5.3, at most 15 iterates), stopping when converged.
 #pragma once
 
 #include <string>
@@ -25,6 +28,10 @@ struct ThetaBenchmark {
   double update_median_ms = 0, update_p99_ms = 0;
   // medians per part (ms): nearest_search, interpolation, p_step, q_step, constraints
   double nearest_search_ms = 0, interpolation_ms = 0, p_step_ms = 0, q_step_ms = 0, constraints_ms = 0;
+  // As flown: update median / p99 / max (ms), corrector iterations, converged (valid) samples.
+  double flown_median_ms = 0, flown_p99_ms = 0, flown_max_ms = 0;
+  int flown_iterations_median = 0, flown_iterations_max = 0, flown_valid = 0;
+  double flown_iterations_mean = 0;
   std::size_t catalog_bytes = 0;
   int references = 0, nz = 0, na_max = 0, np = 0, dense_points = 0;
   std::string problem, prepare_wall_time;  // from the catalog metadata ("prepare_wall_s"), if present

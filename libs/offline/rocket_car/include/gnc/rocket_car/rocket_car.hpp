@@ -13,7 +13,7 @@ namespace gnc::rocket_car {
 enum Param { kE = 0, kCd, kRs, kVs, kRf, kVf, kTd, kNumParams };
 
 struct RocketCar {
-  int nx = 2, nu = 1, np = kNumParams, nc = 0, n_initial = 2, n_final = 2;
+  static constexpr int nx = 2, nu = 1, np = kNumParams, nc = 0, n_initial = 2, n_final = 2;
   bool free_duration = false;
 
   template <class T>

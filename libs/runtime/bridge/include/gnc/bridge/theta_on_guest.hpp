@@ -23,12 +23,16 @@ struct ThetaGuestInput {
   std::vector<std::uint8_t> setup;  // wire::encode(TrackerSetup) for mars_entry/time catalogs, else empty
   double target_velocity = 0.0;     // v_target of (6.16a) (nodes::make_entry_problem)
   int corrector_iterations = 15;    // tolerance 0, contraction/defect criteria off (gnc bench guidance)
+  // true: the options the trajectory update flies (feedback_law::ThetaOptions{}), stopping when
+  // converged; corrector_iterations is then ignored.
+  bool as_flown = false;
   std::vector<Eigen::VectorXd> samples;
 };
 
 struct ThetaGuestRun {
   std::vector<Eigen::VectorXd> z;        // per sample
   std::vector<int> iterations;           // corrector iterations per sample
+  std::vector<bool> valid;               // Theta's verdict per sample
   std::vector<std::uint32_t> readings;   // clock readings per update
   // Per sample, per interval (readings + 1 of them): instructions and estimated LEON2 us at
   // 80 MHz (scripts/leon2/cycles.sh); empty without counting.
