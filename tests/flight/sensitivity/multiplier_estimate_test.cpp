@@ -39,7 +39,7 @@ SensitivityData data(double mu_inequality) {
   d.dmudp.resize(2, 2);
   d.dmudp << 0.3, -0.2, 0.1, 0.4;
   d.dmudq.resize(2, 2);
-  d.dmudq << 1.5, -0.5, 0.25, 2.0;
+  d.dmudq << 1.5, -0.5, -0.25, -2.0;
   d.active_constraints = {0, 1};
   d.n_eq = 1;
   d.z_lower = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
@@ -107,11 +107,11 @@ TEST(MultiplierEstimate, EqualsTheStepByStepUpdateAtTheIterationLimit) {
 TEST(MultiplierEstimate, InequalityTurningNegativeAfterAStepDeactivates) {
   // mu1 after the Taylor step is positive; the first corrector step makes it negative.
   const Eigen::VectorXd p = Eigen::Vector2d(2.3, 0.42);
-  const Direct taylor = direct(data(0.0), p, 0, 0.0);
-  const Direct one = direct(data(0.0), p, 1, 0.0);
-  const double shift = 0.5 * (taylor.mu[1] + one.mu[1]);  // between the two values
+  const double far = 100.0;  // mu1 stays positive: the direct iteration does not stop
+  const Direct taylor = direct(data(far), p, 0, 0.0);
+  const Direct one = direct(data(far), p, 1, 0.0);
   ASSERT_GT(taylor.mu[1], one.mu[1]);
-  const SensitivityData d = data(-shift);
+  const SensitivityData d = data(far - 0.5 * (taylor.mu[1] + one.mu[1]));  // zero between the two
   const RealtimeResult r = realtime_update(d, TwoConstraints{}, p, fixed_matrix());
   ASSERT_EQ(r.status, RealtimeStatus::Deactivated);
   EXPECT_EQ(r.culprit, 1);
