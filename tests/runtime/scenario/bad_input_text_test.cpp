@@ -201,6 +201,16 @@ TEST(BadInputText, PeriodMustBeWholeSteps) {
                "simulation.rate_hz 10), got 10.05 s");
 }
 
+// A period of more steps than a double counts exactly is no whole number of steps (found by
+// fuzzing: 1e61 s was converted to a long, undefined behaviour, and passed where the conversion
+// gave a non-zero count).
+TEST(BadInputText, PeriodBeyondAnyStepCountIsRefused) {
+  ScenarioError e = text_error("guidance:\n  trajectory_update:\n    period_s: 1e61\n");
+  EXPECT_EQ(e.key(), "guidance.trajectory_update.period_s") << e.what();
+  EXPECT_EQ(e.line(), 3) << e.what();
+  EXPECT_NE(std::string(e.what()).find("must be a whole number of simulation steps"), std::string::npos) << e.what();
+}
+
 TEST(BadInputText, TrackingRateMustDivideTheSimulationRate) {
   expect_error("guidance:\n  tracking:\n    rate_hz: 3\n", 3, 14, "guidance.tracking.rate_hz",
                "the tracking rate must divide simulation.rate_hz 10 into whole steps, got 3 Hz");

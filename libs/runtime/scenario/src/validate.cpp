@@ -35,10 +35,11 @@ class Checker {
   const Context& ctx_;
 };
 
-// n if x is within 1e-9 (relative) of a whole number n >= 1, else 0.
+// n if x is within 1e-9 (relative) of a whole number 1 <= n <= 2^53 (beyond it a double holds
+// no count exactly, and n may not fit a long), else 0.
 long whole_steps(double x) {
   double n = std::round(x);
-  return n >= 1.0 && std::fabs(x - n) <= 1e-9 * n ? static_cast<long>(n) : 0;
+  return n >= 1.0 && n <= 9007199254740992.0 && std::fabs(x - n) <= 1e-9 * n ? static_cast<long>(n) : 0;
 }
 
 std::string num(double v) { return format_number(v); }

@@ -1,0 +1,3 @@
+guidance:
+  trajectory_update:
+    period_s: 1e61
