@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "gnc/launch/launch_benchmark.hpp"
+#include "gnc/bench/launch_benchmark.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -21,8 +21,8 @@ gnc::cli::Registrar reg{"bench launch", [](CLI::App& app, int& rc) {
   l->add_flag("--json", o->json, "JSON output");
   l->callback([o, &rc] {
     try {
-      const gnc::launch::LaunchBenchmark b = gnc::launch::benchmark_launch(o->scenario, o->repeat);
-      std::cout << (o->json ? gnc::launch::to_json(b) : gnc::launch::to_text(b));
+      const gnc::bench::LaunchBenchmark b = gnc::bench::benchmark_launch(o->scenario, o->repeat);
+      std::cout << (o->json ? gnc::bench::to_json(b) : gnc::bench::to_text(b));
       rc = 0;
     } catch (const std::exception& e) {
       std::cerr << "bench launch: " << e.what() << "\n";

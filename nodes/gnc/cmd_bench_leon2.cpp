@@ -1,10 +1,10 @@
 // gnc bench leon2 [CATALOG] [--scenario FILE] [--calls N] [--samples N]: Table 6.6-style LEON2 figures
-// (gnc/bridge/leon2_benchmark.hpp). Needs qemu-sparc and the guest images (gnc_leon2_guest).
+// (gnc/bench/leon2_benchmark.hpp). Needs qemu-sparc and the guest images (gnc_leon2_guest).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
-#include "gnc/bridge/leon2_benchmark.hpp"
+#include "gnc/bench/leon2_benchmark.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -24,7 +24,7 @@ gnc::cli::Registrar reg{"bench leon2", [](CLI::App& app, int& rc) {
   l->add_option("--samples", o->samples, "Theta updates measured (with a catalog)")->check(CLI::Range(1, 1000));
   l->callback([o, &rc] {
     try {
-      std::cout << gnc::bridge::to_text(gnc::bridge::benchmark_leon2(o->scenario, o->catalog, o->calls, o->samples));
+      std::cout << gnc::bench::to_text(gnc::bench::benchmark_leon2(o->scenario, o->catalog, o->calls, o->samples));
       rc = 0;
     } catch (const std::exception& e) {
       std::cerr << "bench leon2: " << e.what() << "\n";

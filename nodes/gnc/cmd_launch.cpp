@@ -3,12 +3,14 @@
 
 #include <iostream>
 
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/launch/launch.hpp"
 #include "registry.hpp"
 
 namespace {
 gnc::cli::Registrar reg{"launch", [](CLI::App& app, int& rc) {
   auto opts = std::make_shared<gnc::launch::LaunchOptions>();
+  opts->resolve_catalog = gnc::catalog_cache::resolve_catalog_file;  // `auto`: prepared before the nodes start
   CLI::App* c = app.add_subcommand("launch", "Fly a scenario end to end (four processes over Fast DDS, or in process)");
   c->add_option("scenario", opts->scenario_path, "Scenario YAML")->required();
   c->add_option("--out", opts->out_dir, "Output folder (default: the scenario's output.dir)");

@@ -18,8 +18,8 @@
 #include <memory>
 #include <thread>
 
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/dds/dds_config.hpp"
-#include "gnc/nodes/run_scenario.hpp"
 #include "gnc/recorder/recorder.hpp"
 #include "gnc/recorder/topic_selection.hpp"
 #include "gnc/scenario/dump.hpp"
@@ -55,7 +55,7 @@ int run_record(const RecordArgs& a) {
     o.topics = gnc::recorder::select_topics(a.topics, a.regex);
     for (const std::string& e : a.extra_topics) o.extra_topics.push_back(gnc::recorder::parse_named_topic(e));
     if (!a.scenario.empty())
-      o.metadata.push_back(gnc::recorder::scenario_metadata(gnc::scenario::dump_scenario(gnc::nodes::load_run_scenario(a.scenario))));
+      o.metadata.push_back(gnc::recorder::scenario_metadata(gnc::scenario::dump_scenario(gnc::catalog_cache::load_resolved_scenario(a.scenario, &std::cerr))));
   } catch (const std::exception& e) {
     std::cerr << "gnc record: " << e.what() << '\n';
     return 2;

@@ -83,7 +83,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(gnc_leon2_bridge_tests bridge_test.cpp)
 target_compile_definitions(gnc_leon2_bridge_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-target_link_libraries(gnc_leon2_bridge_tests PRIVATE gnc_launch nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(gnc_leon2_bridge_tests PRIVATE gnc_launch gnc_bench gnc_catalog_cache nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(gnc_leon2_bridge_tests gnc_guest_native gnc-bridge gnc-environment gnc-navigation
   gnc-trajectory-update)
 gtest_discover_tests(gnc_leon2_bridge_tests PROPERTIES FIXTURES_REQUIRED leon2_guest TIMEOUT 300)
@@ -92,7 +92,7 @@ gtest_discover_tests(gnc_leon2_bridge_tests PROPERTIES FIXTURES_REQUIRED leon2_g
 add_executable(gnc_leon2_update_tests bridge_update_test.cpp)
 target_compile_definitions(gnc_leon2_update_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-target_link_libraries(gnc_leon2_update_tests PRIVATE gnc_launch nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(gnc_leon2_update_tests PRIVATE gnc_launch gnc_catalog_cache nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(gnc_leon2_update_tests gnc_guest_native gnc-bridge gnc-environment gnc-navigation)
 gtest_discover_tests(gnc_leon2_update_tests PROPERTIES FIXTURES_REQUIRED leon2_guest TIMEOUT 900)
 
@@ -102,5 +102,5 @@ add_test(NAME leon2_bench_guest COMMAND ${LEON2_SCRIPTS}/build-guest-bench.sh ${
 set_tests_properties(leon2_bench_guest PROPERTIES FIXTURES_SETUP leon2_bench_guest FIXTURES_REQUIRED leon2_newlib
   TIMEOUT 900 ENVIRONMENT "${LEON2_ENV}")
 add_executable(gnc_leon2_theta_tests theta_guest_test.cpp)
-target_link_libraries(gnc_leon2_theta_tests PRIVATE gnc_bridge gnc_feedback_analysis gnc_catalog_file GTest::gtest_main)
+target_link_libraries(gnc_leon2_theta_tests PRIVATE gnc_bench gnc_feedback_analysis gnc_catalog_file GTest::gtest_main)
 gtest_discover_tests(gnc_leon2_theta_tests PROPERTIES FIXTURES_REQUIRED leon2_bench_guest TIMEOUT 120)

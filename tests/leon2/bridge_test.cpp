@@ -18,7 +18,7 @@
 
 #include "bridge_test_support.hpp"
 
-#include "gnc/bridge/leon2_benchmark.hpp"
+#include "gnc/bench/leon2_benchmark.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
 #include "gnc/nodes/run_log.hpp"
@@ -205,8 +205,8 @@ TEST(Launch, MissingImageSaysHowToBuildIt) {
 TEST(UserMode, BenchCountsTheDragTrackingStep) {
   if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
   if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
-  const bridge::Leon2Benchmark b = bridge::benchmark_leon2(kRoot + "/scenarios/mpl_nominal.yaml", "", 5);
-  const bridge::Leon2BenchRow& step = b.rows.back();
+  const bench::Leon2Benchmark b = bench::benchmark_leon2(kRoot + "/scenarios/mpl_nominal.yaml", "", 5);
+  const bench::Leon2BenchRow& step = b.rows.back();
   EXPECT_GT(step.instructions, 1000.0);
   EXPECT_LT(step.instructions, 1e6);
   EXPECT_GT(step.leon2_ms, step.instructions / 80e3);

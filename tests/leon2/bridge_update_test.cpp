@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <sstream>
 
@@ -28,12 +29,12 @@
 #include "gnc/bridge/bridge_factory.hpp"
 #include "gnc/bridge/bridge_node.hpp"
 #include "gnc/bus/in_process_bus.hpp"
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/launch/launch.hpp"
 #include "gnc/launch/process_roles.hpp"
 #include "gnc/nodes/environment_node.hpp"
 #include "gnc/nodes/node_factory.hpp"
 #include "gnc/nodes/run_log.hpp"
-#include "gnc/nodes/run_scenario.hpp"
 #include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/load.hpp"
 
@@ -79,7 +80,9 @@ LoopRun run(const scenario::Scenario& s) {
   return r;
 }
 
-scenario::Scenario leon2_two_dof() { return nodes::load_run_scenario(kRoot + "/scenarios/mpl_leon2_two_dof.yaml"); }
+scenario::Scenario leon2_two_dof() {
+  return catalog_cache::load_resolved_scenario(kRoot + "/scenarios/mpl_leon2_two_dof.yaml", &std::cerr);
+}
 
 const LoopRun& native_run() {
   static const LoopRun r = [] {
@@ -241,6 +244,7 @@ TEST(GuestUpdate, BareMetalLaunchAgreesWithTheNativeRun) {
   const std::string out = std::filesystem::temp_directory_path() / ("gnc_leon2_two_dof_" + std::to_string(::getpid()));
   launch::LaunchOptions o;
   o.scenario_path = kRoot + "/scenarios/mpl_leon2_two_dof.yaml";
+  o.resolve_catalog = catalog_cache::resolve_catalog_file;
   o.out_dir = out;
   o.bin_dir = kBin;
   std::ostringstream so, se;

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "gnc/bridge/theta_on_guest.hpp"
+#include "gnc/bench/theta_on_guest.hpp"
 #include "gnc/feedback_analysis/rocket_car_catalog.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 
@@ -35,7 +35,7 @@ class ThetaGuest : public ::testing::Test {
   void SetUp() override {
     if (!catalog_) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
     in_.catalog_path = *path_;
-    in_.samples = bridge::theta_samples(*catalog_, 4);
+    in_.samples = bench::theta_samples(*catalog_, 4);
   }
   static feedback_law::ThetaOptions fixed_work() {
     feedback_law::ThetaOptions o;
@@ -47,13 +47,13 @@ class ThetaGuest : public ::testing::Test {
   }
   static feedback_law::Catalog* catalog_;
   static std::string* path_;
-  bridge::ThetaGuestInput in_;
+  bench::ThetaGuestInput in_;
 };
 feedback_law::Catalog* ThetaGuest::catalog_ = nullptr;
 std::string* ThetaGuest::path_ = nullptr;
 
 TEST_F(ThetaGuest, GuestResultEqualsHostAndCountsRepeat) {
-  const bridge::ThetaGuestRun a = bridge::run_theta_on_guest(in_, true);
+  const bench::ThetaGuestRun a = bench::run_theta_on_guest(in_, true);
   const auto g = feedback_analysis::rocket_car_constraints(*catalog_);
   feedback_law::Theta theta(*catalog_, g, fixed_work());
   ASSERT_EQ(a.z.size(), in_.samples.size());
@@ -68,7 +68,7 @@ TEST_F(ThetaGuest, GuestResultEqualsHostAndCountsRepeat) {
     ASSERT_EQ(a.instructions[k].size(), a.readings[k] + 1u);
     for (double n : a.instructions[k]) EXPECT_GT(n, 0.0);
     // Replayed parts: the five Table 6.6 parts are inside the update's clock span.
-    const feedback_law::ThetaTimings t = bridge::replay_parts(theta, in_.samples[k], a.instructions[k]);
+    const feedback_law::ThetaTimings t = bench::replay_parts(theta, in_.samples[k], a.instructions[k]);
     double span = 0.0;
     for (std::size_t i = 1; i + 1 < a.instructions[k].size(); ++i) span += a.instructions[k][i];
     EXPECT_DOUBLE_EQ(t.total, span);
@@ -78,7 +78,7 @@ TEST_F(ThetaGuest, GuestResultEqualsHostAndCountsRepeat) {
   }
   EXPECT_GT(a.heap_decoded, 0u);
   EXPECT_GE(a.heap_end, a.heap_decoded);
-  const bridge::ThetaGuestRun b = bridge::run_theta_on_guest(in_, true);
+  const bench::ThetaGuestRun b = bench::run_theta_on_guest(in_, true);
   EXPECT_EQ(a.instructions, b.instructions);  // exact and repeatable
   EXPECT_EQ(a.time_us, b.time_us);
 }
@@ -86,7 +86,7 @@ TEST_F(ThetaGuest, GuestResultEqualsHostAndCountsRepeat) {
 TEST_F(ThetaGuest, ReplayRefusesAnotherCodePath) {
   const auto g = feedback_analysis::rocket_car_constraints(*catalog_);
   feedback_law::Theta theta(*catalog_, g, fixed_work());
-  EXPECT_THROW(bridge::replay_parts(theta, in_.samples[0], std::vector<double>(3, 1.0)), std::runtime_error);
+  EXPECT_THROW(bench::replay_parts(theta, in_.samples[0], std::vector<double>(3, 1.0)), std::runtime_error);
 }
 
 TEST_F(ThetaGuest, CorruptCatalogNamedByTheGuest) {
@@ -95,7 +95,7 @@ TEST_F(ThetaGuest, CorruptCatalogNamedByTheGuest) {
   std::filesystem::resize_file(bad, std::filesystem::file_size(bad) - 100);
   in_.catalog_path = bad;
   try {
-    bridge::run_theta_on_guest(in_, false);
+    bench::run_theta_on_guest(in_, false);
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("catalog"), std::string::npos) << e.what();

@@ -7,6 +7,7 @@ add_library(gnc_guidance STATIC
   src/drag_tracker_config.cpp
   src/guidance_model.cpp
   src/lateral_logic.cpp
+  src/miss_distance.cpp
   src/natural_spline.cpp
   src/reference_profile.cpp
   src/tracking_gains.cpp)

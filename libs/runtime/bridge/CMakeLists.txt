@@ -6,10 +6,6 @@ add_library(gnc_bridge STATIC
   src/guest_link.cpp
   src/guest_process.cpp
   src/guest_session.cpp
-  src/leon2_benchmark.cpp
-  src/leon2_theta_rows.cpp
-  src/leon2_tools.cpp
-  src/theta_on_guest.cpp
   src/bridge_factory.cpp
   src/bridge_node.cpp
   src/link_stats.cpp
@@ -17,15 +13,11 @@ add_library(gnc_bridge STATIC
   src/update_setup.cpp)
 target_include_directories(gnc_bridge PUBLIC include)
 find_package(nlohmann_json 3.10 REQUIRED)
-target_link_libraries(gnc_bridge PUBLIC gnc_wire gnc_guest gnc_nodes gnc_scenario gnc_bus PRIVATE gnc_feedback_analysis gnc_catalog_file nlohmann_json::nlohmann_json)
+target_link_libraries(gnc_bridge PUBLIC gnc_wire gnc_guest gnc_nodes gnc_scenario gnc_bus PRIVATE gnc_catalog_file
+  nlohmann_json::nlohmann_json)
 
 # The guest images (pure V8; needs the SPARC cross compiler and newlib-source): not part of ALL.
 add_custom_target(gnc_leon2_guest
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/leon2/build-guest.sh ${CMAKE_BINARY_DIR}/leon2
   COMMENT "LEON2 guidance guest images into ${CMAKE_BINARY_DIR}/leon2" USES_TERMINAL)
-target_compile_definitions(gnc_bridge PRIVATE GNC_LEON2_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts/leon2")
-# The bench guest of the online feedback law (gnc bench leon2 CATALOG), user mode.
-add_custom_target(gnc_leon2_bench_guest
-  COMMAND ${CMAKE_SOURCE_DIR}/scripts/leon2/build-guest-bench.sh ${CMAKE_BINARY_DIR}/leon2
-  COMMENT "LEON2 bench guest image into ${CMAKE_BINARY_DIR}/leon2" USES_TERMINAL)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_bridge)

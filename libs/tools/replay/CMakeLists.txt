@@ -15,6 +15,6 @@ add_library(gnc_replay STATIC
   src/scenario_source.cpp
   src/stand_ins.cpp)
 target_include_directories(gnc_replay PUBLIC include PRIVATE src)
-target_link_libraries(gnc_replay PUBLIC gnc_msg gnc_bus gnc_dds gnc_mcap gnc_recorder gnc_nodes gnc_scenario
+target_link_libraries(gnc_replay PUBLIC gnc_msg gnc_bus gnc_dds gnc_mcap gnc_recorder gnc_nodes gnc_scenario gnc_catalog_cache
   gnc_launch PRIVATE yaml-cpp Threads::Threads)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_replay)

@@ -9,6 +9,7 @@ add_executable(gnc_guidance_tests
   drag_law_test.cpp
   error_dynamics_test.cpp
   lateral_logic_test.cpp
+  miss_distance_test.cpp
   reference_profile_test.cpp
   tracking_gains_test.cpp)
 target_link_libraries(gnc_guidance_tests PRIVATE gnc_guidance gnc_random GTest::gtest_main)

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Runs of the node classes (in process, and distributed through the gnc binary).
 add_executable(gnc_nodes_tests arrival_order_test.cpp in_process_run_test.cpp predictor_corrector_run_test.cpp
   two_dof_run_test.cpp)
-target_link_libraries(gnc_nodes_tests PRIVATE gnc_nodes gnc_launch GTest::gtest_main)
+target_link_libraries(gnc_nodes_tests PRIVATE gnc_nodes gnc_launch gnc_catalog_cache GTest::gtest_main)
 target_compile_definitions(gnc_nodes_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 # two_dof_run_test.cpp runs the gnc binary (distributed launch) and may prepare the catalog.
@@ -12,7 +12,7 @@ add_dependencies(gnc_nodes_tests gnc gnc-environment gnc-navigation gnc-trajecto
 gtest_discover_tests(gnc_nodes_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Unit tests of the parts that need no launcher.
-add_executable(gnc_nodes_unit_tests catalog_cache_test.cpp miss_distance_test.cpp predictor_corrector_test.cpp
+add_executable(gnc_nodes_unit_tests predictor_corrector_test.cpp shared_catalog_test.cpp
   reference_design_test.cpp sensitivity_reference_test.cpp topology_test.cpp update_trigger_test.cpp
   update_verdict_test.cpp)
 target_link_libraries(gnc_nodes_unit_tests PRIVATE gnc_nodes gnc_entry_ocp gnc_feedback_analysis GTest::gtest_main)

@@ -12,7 +12,7 @@
 #include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/guidance/reference_profile.hpp"
 #include "gnc/models/energy.hpp"
-#include "gnc/nodes/miss_distance.hpp"
+#include "gnc/guidance/miss_distance.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 #include "gnc/nodes/trajectory_update_node.hpp"
 #include "gnc/scenario/derived.hpp"
@@ -46,7 +46,7 @@ scenario::Scenario pc_scenario() {
 
 struct TruthEnd {
   msg::TruthState mid;  // the state at t_mid
-  nodes::Miss miss;     // at the stop energy, interpolated linearly in energy
+  guidance::Miss miss;     // at the stop energy, interpolated linearly in energy
 };
 
 // The CVODE truth (nominal scenario: nominal tables, no wind) flown with a constant bank
@@ -66,7 +66,7 @@ TruthEnd fly_truth(const scenario::Scenario& s, const guidance::DragTrackerConfi
       const double lon = prev.longitude_rad + w * (t.longitude_rad - prev.longitude_rad);
       const double lat = prev.latitude_rad + w * (t.latitude_rad - prev.latitude_rad);
       const double h = prev.altitude_m + w * (t.altitude_m - prev.altitude_m);
-      out.miss = nodes::miss_distance({s.entry.longitude_deg * kDeg, s.entry.latitude_deg * kDeg},
+      out.miss = guidance::miss_distance({s.entry.longitude_deg * kDeg, s.entry.latitude_deg * kDeg},
                                       {s.target.longitude_deg * kDeg, s.target.latitude_deg * kDeg},
                                       s.target.altitude_m, {lon, lat}, h);
       return out;

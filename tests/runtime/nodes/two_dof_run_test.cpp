@@ -1,7 +1,7 @@
 // Two-degree-of-freedom guidance end to end (scenarios/mpl_two_dof.yaml): the trajectory-update
 // node runs Theta every 10 s on the real sensitivity catalog and the drag tracker follows the
 // newest accepted trajectory. The catalog is `auto`: the first run on a machine prepares it
-// (Algorithm 2, about 2 minutes on 2 cores) into the cache (catalog_cache.hpp); later runs read
+// (Algorithm 2, about 2 minutes on 2 cores) into the cache (catalog_cache/catalog_cache.hpp); later runs read
 // it. Figures and what limits them: docs/two_dof.md.
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include <iterator>
 #include <string>
 
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/scenario/load.hpp"
 
@@ -24,10 +25,13 @@ namespace {
 const std::string kScenario = std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_two_dof.yaml";
 const std::string kHybrid = std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_hybrid.yaml";
 
+// The scenario file with `extra` appended, its `auto` catalog resolved as the launcher does.
 scenario::Scenario parse_with(const std::string& path, const std::string& extra) {
   std::ifstream f(path);
   const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  return scenario::parse_scenario(text + extra, path, std::string(GNC_SOURCE_DIR) + "/scenarios");
+  scenario::Scenario s = scenario::parse_scenario(text + extra, path, std::string(GNC_SOURCE_DIR) + "/scenarios");
+  s.guidance.trajectory_update.catalog = catalog_cache::resolve_catalog_file(s);
+  return s;
 }
 scenario::Scenario two_dof(const std::string& extra = "") { return parse_with(kScenario, extra); }
 

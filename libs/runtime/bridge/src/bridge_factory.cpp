@@ -1,11 +1,10 @@
 #include "gnc/bridge/bridge_factory.hpp"
 
 #include <filesystem>
-#include <iostream>
 
 #include "gnc/bridge/bridge_node.hpp"
 #include "gnc/bridge/guest_image.hpp"
-#include "gnc/nodes/catalog_cache.hpp"
+#include "gnc/nodes/shared_catalog.hpp"
 
 namespace gnc::bridge {
 
@@ -18,8 +17,8 @@ std::unique_ptr<nodes::Node> make_bridge_node(const scenario::Scenario& s, bus::
       throw std::runtime_error(
           "leon2 bridge: guidance.trajectory_update.sensitivity.predictor_corrector_fallback is not available on the "
           "guest (it runs Theta only)");
-    // The scenario's catalog (prepared first if `auto` and not cached), as the native node's.
-    o.catalog_file = nodes::resolve_catalog(s, &std::cerr).string();
+    // The scenario's prepared catalog, as the native node's.
+    o.catalog_file = nodes::prepared_catalog(s).string();
     if (cmd.mode == GuestMode::Bare) {  // with the image: QEMU's loader puts it above the image's 64 MiB
       const std::uintmax_t bytes = std::filesystem::file_size(o.catalog_file);
       if (bytes > (std::uintmax_t{kCatalogRamMiB} << 20))

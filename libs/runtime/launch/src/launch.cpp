@@ -23,6 +23,7 @@
 #include "gnc/nodes/run_scenario.hpp"
 #include "gnc/recorder/recorder.hpp"
 #include "gnc/recorder/topic_selection.hpp"
+#include "gnc/scenario/derived.hpp"
 #include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
@@ -107,6 +108,8 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   std::optional<recorder::Recorder> rec;
   std::vector<std::string> args = {"--scenario", std::filesystem::absolute(o.scenario_path).string(), "--domain",
                                    std::to_string(domain), "--out", std::filesystem::absolute(dir).string()};
+  if (scenario::uses_catalog(s.guidance.trajectory_update))
+    args.insert(args.end(), {"--catalog", s.guidance.trajectory_update.catalog});
   if (!record.empty()) {
     recorder::RecorderOptions ro;
     ro.dds.domain_id = domain;
@@ -152,12 +155,28 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   return r.result.status == msg::RunStatus::Completed ? 0 : 1;
 }
 
+// The scenario's catalog file: as named, or `auto` resolved by o.resolve_catalog.
+std::string catalog_file(const LaunchOptions& o, const scenario::Scenario& s) {
+  const std::string& named = s.guidance.trajectory_update.catalog;
+  if (named != "auto") return named;
+  if (!o.resolve_catalog)
+    throw std::invalid_argument(o.scenario_path + ": guidance.trajectory_update.catalog: auto needs the catalog prepared "
+                                "before the nodes start (gnc launch does; or gnc prepare SCENARIO --out FILE and name "
+                                "the file)");
+  try {
+    return o.resolve_catalog(s);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(o.scenario_path + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
   scenario::Scenario s;
   try {
     s = nodes::load_run_scenario(o.scenario_path);
+    if (scenario::uses_catalog(s.guidance.trajectory_update)) s.guidance.trajectory_update.catalog = catalog_file(o, s);
   } catch (const scenario::ScenarioError& e) {
     err << e.what() << "\n";
     return 2;

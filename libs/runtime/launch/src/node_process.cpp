@@ -63,7 +63,9 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
   int domain = -1;
   bool recording = false;
   int heartbeat_fd = -1;
+  std::string catalog;
   app.add_option("--scenario", scenario_path, "Scenario YAML")->required();
+  app.add_option("--catalog", catalog, "The prepared sensitivity catalog (the launcher's file for the scenario's auto)");
   app.add_option("--domain", domain, "DDS domain id")->required();
   app.add_option("--out", out_dir, "Output folder");
   app.add_flag("--recording", recording, "A recorder takes part: wait for its readers too");
@@ -80,6 +82,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
     std::cerr << name << ": " << e.what() << "\n";
     return 2;
   }
+  if (!catalog.empty()) s.guidance.trajectory_update.catalog = catalog;
   const std::string prefix = name + ": ";
   const HeartbeatSender heartbeat(heartbeat_fd, heartbeat_period_s(s.transport.timeout_s));
   try {

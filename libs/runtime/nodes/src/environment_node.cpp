@@ -151,7 +151,7 @@ RunSummary EnvironmentNode::summary() const {
   s.scenario = scenario_.name;
   s.result = result_;
   constexpr double d = models::kDegToRad;
-  s.miss = miss_distance({scenario_.entry.longitude_deg * d, scenario_.entry.latitude_deg * d},
+  s.miss = guidance::miss_distance({scenario_.entry.longitude_deg * d, scenario_.entry.latitude_deg * d},
                          {scenario_.target.longitude_deg * d, scenario_.target.latitude_deg * d},
                          scenario_.target.altitude_m, {result_.longitude_rad, result_.latitude_rad},
                          result_.altitude_m);

@@ -107,7 +107,7 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
       const State xf = x_prev + w * (x - x_prev);
       out.reached_energy = e <= ef;
       out.terminal_velocity_mps = xf[3];
-      out.miss = miss_distance({scenario_.entry.longitude_deg * kDeg, scenario_.entry.latitude_deg * kDeg},
+      out.miss = guidance::miss_distance({scenario_.entry.longitude_deg * kDeg, scenario_.entry.latitude_deg * kDeg},
                                {scenario_.target.longitude_deg * kDeg, scenario_.target.latitude_deg * kDeg},
                                scenario_.target.altitude_m, {xf[1], xf[2]}, xf[0]);
       break;

@@ -83,7 +83,7 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceMod
       const Ext xf = x_prev + w * (x - x_prev);
       out.reached_energy = e <= ef;
       out.terminal_velocity_mps = xf[3];
-      out.miss = miss_distance({s.entry.longitude_deg * kDeg, s.entry.latitude_deg * kDeg},
+      out.miss = guidance::miss_distance({s.entry.longitude_deg * kDeg, s.entry.latitude_deg * kDeg},
                                {s.target.longitude_deg * kDeg, s.target.latitude_deg * kDeg}, s.target.altitude_m,
                                {xf[1], xf[2]}, xf[0]);
       break;

@@ -1,6 +1,6 @@
 #include "gnc/nodes/trajectory_update_node.hpp"
 
-#include "gnc/nodes/catalog_cache.hpp"
+#include "gnc/nodes/shared_catalog.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 #include "gnc/nodes/update_verdict.hpp"
 #include "gnc/scenario/derived.hpp"

@@ -21,7 +21,7 @@
 #include "gnc/campaign/campaign_plots.hpp"
 #include "gnc/campaign/campaign_summary.hpp"
 #include "gnc/campaign/row_journal.hpp"
-#include "gnc/nodes/run_scenario.hpp"
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
@@ -180,7 +180,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   Resume resume;
   std::optional<FolderLock> lock;  // held until the campaign is written
   try {
-    base = nodes::load_run_scenario(o.scenario_path);
+    base = catalog_cache::load_resolved_scenario(o.scenario_path, &err);
     if (o.cases == 0) throw std::invalid_argument("--cases: must be at least 1");
     c.seed = o.seed ? *o.seed : base.seed;
     if (o.transport != "in-process" && o.transport != "dds")

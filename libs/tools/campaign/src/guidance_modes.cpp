@@ -4,7 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "gnc/nodes/catalog_cache.hpp"
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 
@@ -41,7 +41,7 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
     if (catalog.empty()) {
       scenario::Scenario s = base;
       s.guidance.trajectory_update.mode = scenario::UpdateMode::Sensitivity;
-      catalog = nodes::resolve_catalog(s, progress).string();
+      catalog = catalog_cache::resolve_catalog(s, progress).string();
     }
     return catalog;
   };

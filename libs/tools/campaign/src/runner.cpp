@@ -27,7 +27,7 @@ scenario::Scenario case_scenario(const scenario::Scenario& base, const GuidanceM
 
 double approach_course_rad(const scenario::Scenario& s) {
   const double d = models::kPi / 180.0;
-  // Reverse of the bearing target -> entry (as in nodes::miss_distance).
+  // Reverse of the bearing target -> entry (as in guidance::miss_distance).
   return guidance::bearing_to(s.target.longitude_deg * d, s.target.latitude_deg * d, s.entry.longitude_deg * d,
                               s.entry.latitude_deg * d) + models::kPi;
 }

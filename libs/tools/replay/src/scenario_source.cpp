@@ -1,11 +1,12 @@
 #include "gnc/replay/scenario_source.hpp"
 
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
 
-#include "gnc/nodes/run_scenario.hpp"
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
@@ -56,7 +57,7 @@ PreparedScenario prepare_scenario(const std::string& scenario_file, const std::s
   std::string text;
   std::string origin;
   if (!scenario_file.empty()) {
-    text = scenario::dump_scenario(nodes::load_run_scenario(scenario_file));
+    text = scenario::dump_scenario(catalog_cache::load_resolved_scenario(scenario_file, &std::cerr));
     origin = scenario_file;
   } else if (recorded_yaml) {
     text = *recorded_yaml;
@@ -72,7 +73,7 @@ PreparedScenario prepare_scenario(const std::string& scenario_file, const std::s
     if (!f) throw std::runtime_error(p.path + ": cannot write");
   }
   try {
-    p.scenario = nodes::load_run_scenario(p.path);
+    p.scenario = catalog_cache::load_resolved_scenario(p.path, &std::cerr);
   } catch (const std::exception& e) {
     const std::string with = overrides.empty() ? "" : " with the --set overrides";
     throw std::invalid_argument(origin + with + ": " + e.what());

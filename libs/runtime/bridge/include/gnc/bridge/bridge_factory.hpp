@@ -1,8 +1,8 @@
 // The bridge node of a launch with guidance.target: leon2-qemu: the guest of
 // guest_command_from_env() started from the images of guest_image_dir(), the options from the
 // environment (bridge_node.hpp), link statistics written to OUT_DIR/leon2_link.json.
-// With the online update on the guest (guest_runs_update) the scenario's catalog is resolved as
-// the native node resolves it (nodes::resolve_catalog: `auto` prepares and caches it); bare
+// With the online update on the guest (guest_runs_update) the scenario's prepared catalog file
+// is the native node's (nodes::prepared_catalog: the launcher resolved `auto`); bare
 // metal gets it with the image: QEMU's generic loader puts the file at kCatalogAddress, in
 // kCatalogRamMiB MiB of RAM added above the image's 64 MiB (-m 128M), which the run-time never
 // touches; user mode and native guests get it over the link (CatalogChunk frames).

@@ -4,10 +4,20 @@
 // 2 bad input.
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 
+#include "gnc/scenario/scenario.hpp"
+
 namespace gnc::launch {
+
+// The prepared catalog file of a scenario whose catalog is `auto` (catalog_cache::
+// resolve_catalog_file, libs/offline: it may prepare and cache it first); throws
+// std::runtime_error naming the key when it cannot. The launcher calls it before any node
+// starts and hands the file to every node process (--catalog), so that no node links the
+// catalog preparation.
+using CatalogResolver = std::function<std::string(const scenario::Scenario&)>;
 
 struct LaunchOptions {
   std::string scenario_path;
@@ -17,6 +27,8 @@ struct LaunchOptions {
   // Record every message of the run to this MCAP file; empty: the scenario's output.record
   // (relative to the output folder), and no recording when that is empty too.
   std::string record_path;
+  // Empty: a scenario whose catalog is `auto` is refused as bad input (exit 2).
+  CatalogResolver resolve_catalog;
 };
 
 int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err);

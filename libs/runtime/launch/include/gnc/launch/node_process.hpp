@@ -1,6 +1,7 @@
 // The body of a node executable (gnc-environment, gnc-navigation, ...):
-//   NODE --scenario FILE --domain ID --out DIR [--recording]
-// loads and validates the scenario, creates the node class over a DdsBus on the domain, waits
+//   NODE --scenario FILE --domain ID --out DIR [--catalog FILE] [--recording]
+// loads and validates the scenario (with --catalog, the prepared catalog file the launcher
+// resolved for the scenario's `auto`: a node never prepares one), creates the node class over a DdsBus on the domain, waits
 // until its endpoints are matched with the other nodes of the launch (topology.hpp; with
 // --recording also every writer with the launcher's recorder), reports
 // Ready, and dispatches messages until the run ends. The environment writes DIR/trajectory.csv

@@ -3,7 +3,7 @@
 // planet), the default objective and limits of entry::ProblemConfig with the scenario's
 // terminal-velocity target, the nominal parameter p0 (the unperturbed entry state and the
 // target, (6.12a)) and the target of p. The sensitivity catalog of a scenario is prepared on
-// exactly this problem (catalog_cache.hpp), and the trajectory-update node runs Theta on it,
+// exactly this problem (libs/offline/catalog_cache), and the trajectory-update node runs Theta on it,
 // with the online update's options of guidance.trajectory_update.sensitivity.
 #pragma once
 

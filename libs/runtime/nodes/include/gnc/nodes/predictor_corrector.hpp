@@ -84,7 +84,7 @@ struct PredictorPlan {
   double start_energy_jkg = 0.0;       // E_now
   double bank_start_rad = 0.0;         // sigma_0 at E_now
   double bank_end_rad = 0.0;           // sigma_f at E_f
-  Miss miss;                           // of the predicted flight at E_f
+  guidance::Miss miss;                           // of the predicted flight at E_f
   int iterations = 0;
   int flights = 0;
 };

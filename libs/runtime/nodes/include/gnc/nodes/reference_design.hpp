@@ -22,7 +22,7 @@
 #include "gnc/guidance/guidance_model.hpp"
 #include "gnc/models/state.hpp"
 #include "gnc/msg/messages.hpp"
-#include "gnc/nodes/miss_distance.hpp"
+#include "gnc/guidance/miss_distance.hpp"
 #include "gnc/scenario/scenario.hpp"
 
 namespace gnc::nodes {
@@ -31,14 +31,14 @@ struct ReferenceDesign {
   msg::ReferenceTrajectory reference;  // seq 0, valid, source Fixed; the node sets seq/ticks
   double bank_start_deg = 0.0;         // sigma_0
   double bank_end_deg = 0.0;           // sigma_f
-  Miss miss;                           // of the designed flight at E_f
+  guidance::Miss miss;                           // of the designed flight at E_f
   double terminal_velocity_mps = 0.0;
   int iterations = 0;
   int flights = 0;
 };
 
 struct DesignFlight {
-  Miss miss;
+  guidance::Miss miss;
   double terminal_velocity_mps = 0.0;
   bool reached_energy = false;
   msg::ReferenceTrajectory samples;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gnc/msg/messages.hpp"
-#include "gnc/nodes/miss_distance.hpp"
+#include "gnc/guidance/miss_distance.hpp"
 #include "gnc/nodes/update_verdict.hpp"
 
 namespace gnc::nodes {
@@ -28,7 +28,7 @@ struct Peaks {
 struct RunSummary {
   std::string scenario;
   msg::RunResult result;
-  Miss miss;
+  guidance::Miss miss;
   Peaks peaks;
   uint32_t ticks = 0;
   int32_t reversals = 0;

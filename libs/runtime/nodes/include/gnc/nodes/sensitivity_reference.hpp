@@ -41,7 +41,7 @@ class SensitivityReference {
   const feedback_law::ThetaResult* last() const { return update_.last(); }
 
  private:
-  std::shared_ptr<const feedback_law::Catalog> catalog_;  // shared read only (catalog_cache.hpp)
+  std::shared_ptr<const feedback_law::Catalog> catalog_;  // shared read only (shared_catalog.hpp)
   trajectory_update::OnlineUpdate update_;                   // refers to *catalog_
 };
 

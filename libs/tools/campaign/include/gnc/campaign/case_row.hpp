@@ -24,7 +24,7 @@ struct CaseRow {
   uint64_t seed = 0;
   bool completed = false;  // false: the run threw or did not complete ("failed")
   Dispersion dispersion;
-  nodes::Miss miss;
+  guidance::Miss miss;
   double velocity_error_mps = 0.0;  // terminal velocity - target velocity
   // Terminal velocity direction relative to the approach course (the downrange axis of the miss),
   // in (-180, 180] deg, > 0 turned to the right (towards +crossrange).

@@ -44,7 +44,7 @@ std::vector<scenario::BankPoint> nominal_bank_schedule(const scenario::Scenario&
 
 // The modes named, in the order given; throws std::invalid_argument for an unknown or repeated
 // name. Computes the open-loop schedule once when open_loop is asked for, and resolves the
-// catalog once (nodes::resolve_catalog on the base scenario; preparation progress to `progress`,
+// catalog once (catalog_cache::resolve_catalog on the base scenario; preparation progress to `progress`,
 // may be null) when two_dof, fixed_reference or hybrid is.
 std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, const scenario::Scenario& base,
                                      std::ostream* progress = nullptr);

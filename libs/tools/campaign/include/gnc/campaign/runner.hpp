@@ -54,7 +54,7 @@ scenario::Scenario case_scenario(const scenario::Scenario& base, const GuidanceM
                                  uint64_t case_index);
 
 // The final course [rad] of the great circle from the scenario's entry point to its target: the
-// downrange axis of nodes::miss_distance.
+// downrange axis of guidance::miss_distance.
 double approach_course_rad(const scenario::Scenario& s);
 
 // Every (case, mode) run not in o.kept. A run that throws, does not complete, crashes its worker

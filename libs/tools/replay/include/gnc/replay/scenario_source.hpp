@@ -22,7 +22,8 @@ struct PreparedScenario {
 };
 
 // scenario_file: when non-empty, the scenario (loaded and resolved); else recorded_yaml.
-// Writes dir/scenario.yaml and loads it as a node process would (nodes::load_run_scenario).
+// Writes dir/scenario.yaml and loads it as the launcher would (catalog_cache::
+// load_resolved_scenario: an `auto` catalog becomes its prepared file before a node starts).
 // Throws std::invalid_argument (no scenario, bad override) or scenario::ScenarioError.
 PreparedScenario prepare_scenario(const std::string& scenario_file, const std::string* recorded_yaml,
                                   const std::vector<std::string>& overrides, const std::string& dir);

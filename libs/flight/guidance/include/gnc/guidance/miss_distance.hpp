@@ -6,7 +6,7 @@
 // horizontal^2 = downrange^2 + crossrange^2 exactly. Altitude miss = h - h_target.
 #pragma once
 
-namespace gnc::nodes {
+namespace gnc::guidance {
 
 struct Miss {
   double horizontal_km = 0.0;
@@ -26,4 +26,4 @@ double great_circle_distance(GeoPoint a, GeoPoint b, double r);
 Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, GeoPoint terminal,
                    double terminal_altitude_m);
 
-}  // namespace gnc::nodes
+}  // namespace gnc::guidance

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "gnc/bridge/leon2_benchmark.hpp"
+#include "gnc/bench/leon2_benchmark.hpp"
 
-namespace gnc::bridge::detail {
+namespace gnc::bench::detail {
 
 struct ThetaRows {
   std::vector<Leon2BenchRow> rows;
@@ -16,4 +16,4 @@ struct ThetaRows {
 
 ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalog_path, int samples);
 
-}  // namespace gnc::bridge::detail
+}  // namespace gnc::bench::detail

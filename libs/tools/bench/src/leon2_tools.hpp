@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace gnc::bridge::detail {
+namespace gnc::bench::detail {
 
 // Runs cmd through the shell and returns its stdout; throws std::runtime_error (with the output)
 // on a non-zero exit.
@@ -20,4 +20,4 @@ std::vector<std::pair<double, double>> counted_intervals(const std::string& coun
 // scripts/leon2
 const std::string& leon2_scripts();
 
-}  // namespace gnc::bridge::detail
+}  // namespace gnc::bench::detail

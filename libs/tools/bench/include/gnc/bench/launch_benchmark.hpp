@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-namespace gnc::launch {
+namespace gnc::bench {
 
 struct LaunchBenchmark {
   double dynamics_evals_per_s = 0.0;
@@ -20,4 +20,4 @@ LaunchBenchmark benchmark_launch(const std::string& scenario_path, int repeat);
 std::string to_text(const LaunchBenchmark& b);
 std::string to_json(const LaunchBenchmark& b);
 
-}  // namespace gnc::launch
+}  // namespace gnc::bench

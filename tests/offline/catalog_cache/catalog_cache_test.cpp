@@ -1,8 +1,7 @@
 // Catalog cache (catalog_cache.hpp): the key depends on what the catalog depends on and on
 // nothing else; the cache folder; a named catalog is used as it is; an `auto` catalog already in
-// the cache is not prepared again; a corrupt catalog file is refused naming the key and file; the
-// runs of a process share one decoded catalog until the file changes.
-#include "gnc/nodes/catalog_cache.hpp"
+// the cache is not prepared again, and the resolving loader hands it on.
+#include "gnc/catalog_cache/catalog_cache.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +9,9 @@
 #include <fstream>
 #include <string>
 
-#include "gnc/feedback_analysis/rocket_car_catalog.hpp"
-#include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/scenario/load.hpp"
 
-namespace gnc::nodes {
+namespace gnc::catalog_cache {
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,24 +36,24 @@ struct TempCache {
 };
 
 TEST(CatalogCache, KeyFollowsTheProblemOnly) {
-  const std::string base = catalog_cache_key(parsed(""));
+  const std::string base = cache_key(parsed(""));
   EXPECT_EQ(base.size(), 16u);
   // Case dispersions, noise, seed and guidance settings do not change the problem.
-  EXPECT_EQ(catalog_cache_key(parsed("seed: 7\nperturbations: {flight_path_deg: 0.5, mass_kg: 10}\n"
+  EXPECT_EQ(cache_key(parsed("seed: 7\nperturbations: {flight_path_deg: 0.5, mass_kg: 10}\n"
                                      "atmosphere: {variant: cold_clear}\naerodynamics: {cd_scale: 1.1}\n"
                                      "imu: {drag_noise_mps2: 0.01}\nwind: {model: constant, north_mps: 20}\n"
                                      "guidance: {trajectory_update: {mode: sensitivity, period_s: 5}}\n")),
             base);
   // The entry, the target, the vehicle do.
-  EXPECT_NE(catalog_cache_key(parsed("entry: {flight_path_deg: -14.0}\n")), base);
-  EXPECT_NE(catalog_cache_key(parsed("target: {longitude_deg: 11.2}\n")), base);
-  EXPECT_NE(catalog_cache_key(parsed("target: {velocity_mps: 440}\n")), base);
-  EXPECT_NE(catalog_cache_key(parsed("vehicle: {mass_kg: 1000}\n")), base);
+  EXPECT_NE(cache_key(parsed("entry: {flight_path_deg: -14.0}\n")), base);
+  EXPECT_NE(cache_key(parsed("target: {longitude_deg: 11.2}\n")), base);
+  EXPECT_NE(cache_key(parsed("target: {velocity_mps: 440}\n")), base);
+  EXPECT_NE(cache_key(parsed("vehicle: {mass_kg: 1000}\n")), base);
 }
 
 TEST(CatalogCache, FolderComesFromTheEnvironment) {
   TempCache cache;
-  EXPECT_EQ(catalog_cache_dir(), cache.dir);
+  EXPECT_EQ(cache_dir(), cache.dir);
 }
 
 TEST(CatalogCache, NamedCatalogIsUsedAsGiven) {
@@ -68,40 +65,25 @@ TEST(CatalogCache, NamedCatalogIsUsedAsGiven) {
 TEST(CatalogCache, AutoCatalogInTheCacheIsNotPreparedAgain) {
   TempCache cache;
   const scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
-  const fs::path file = cache.dir / ("catalog-" + catalog_cache_key(s) + ".gnccat");
+  const fs::path file = cache.dir / ("catalog-" + cache_key(s) + ".gnccat");
   fs::create_directories(cache.dir);
   std::ofstream(file) << "not a catalog";
   EXPECT_EQ(resolve_catalog(s), file);  // returns at once: no preparation (that takes minutes)
-  try {
-    load_catalog(s);
-    FAIL() << "a corrupt catalog was read";
-  } catch (const std::runtime_error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("guidance.trajectory_update.catalog"), std::string::npos) << m;
-    EXPECT_NE(m.find(file.string()), std::string::npos) << m;
-  }
+  EXPECT_EQ(resolve_catalog_file(s), file.string());
 }
 
-TEST(CatalogCache, RunsShareOneDecodedCatalogUntilTheFileChanges) {
+TEST(CatalogCache, ResolvedScenarioNamesTheCacheFile) {
   TempCache cache;
+  const fs::path yaml = cache.dir / "s.yaml";
   fs::create_directories(cache.dir);
-  const fs::path file = cache.dir / "shared.gnccat";
-  scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
-  s.guidance.trajectory_update.catalog = file.string();
-  feedback_analysis::RocketCarCatalogOptions six;
-  feedback_law::write_catalog_file(file, feedback_analysis::rocket_car_catalog(six));
-  const auto a = load_catalog(s);
-  const auto b = load_catalog(s);
-  EXPECT_EQ(a.get(), b.get());  // decoded once
-  EXPECT_EQ(a->references.size(), 6u);
-  feedback_analysis::RocketCarCatalogOptions four = six;
-  four.references = 4;
-  feedback_law::write_catalog_file(file, feedback_analysis::rocket_car_catalog(four));  // another size
-  const auto c = load_catalog(s);
-  EXPECT_NE(c.get(), a.get());
-  EXPECT_EQ(c->references.size(), 4u);
-  EXPECT_EQ(a->references.size(), 6u);  // a run holding the old catalog keeps it intact
+  std::ofstream(yaml) << "guidance: {trajectory_update: {mode: sensitivity}}\n";
+  const fs::path file = cache.dir / ("catalog-" + cache_key(parsed("guidance: {trajectory_update: {mode: sensitivity}}\n")) + ".gnccat");
+  std::ofstream(file) << "not a catalog";
+  EXPECT_EQ(load_resolved_scenario(yaml.string(), nullptr).guidance.trajectory_update.catalog, file.string());
+  // A mode that reads no catalog keeps `auto` (nothing is prepared for it).
+  std::ofstream(yaml) << "guidance: {trajectory_update: {mode: fixed}}\n";
+  EXPECT_EQ(load_resolved_scenario(yaml.string(), nullptr).guidance.trajectory_update.catalog, "auto");
 }
 
 }  // namespace
-}  // namespace gnc::nodes
+}  // namespace gnc::catalog_cache

@@ -1,14 +1,14 @@
-#include "gnc/nodes/miss_distance.hpp"
+#include "gnc/guidance/miss_distance.hpp"
 
 #include <cmath>
 
 #include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/models/constants.hpp"
 
-namespace gnc::nodes {
+namespace gnc::guidance {
 
 double great_circle_distance(GeoPoint a, GeoPoint b, double r) {
-  return r * guidance::central_angle(a.longitude_rad, a.latitude_rad, b.longitude_rad, b.latitude_rad);
+  return r * central_angle(a.longitude_rad, a.latitude_rad, b.longitude_rad, b.latitude_rad);
 }
 
 Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, GeoPoint terminal,
@@ -21,12 +21,12 @@ Miss miss_distance(GeoPoint entry, GeoPoint target, double target_altitude_m, Ge
   if (d == 0.0) return m;
   // Final course of the entry->target great circle = reverse of the bearing target->entry.
   const double course =
-      guidance::bearing_to(target.longitude_rad, target.latitude_rad, entry.longitude_rad, entry.latitude_rad) + models::kPi;
+      bearing_to(target.longitude_rad, target.latitude_rad, entry.longitude_rad, entry.latitude_rad) + models::kPi;
   const double to_terminal =
-      guidance::bearing_to(target.longitude_rad, target.latitude_rad, terminal.longitude_rad, terminal.latitude_rad);
+      bearing_to(target.longitude_rad, target.latitude_rad, terminal.longitude_rad, terminal.latitude_rad);
   m.downrange_km = m.horizontal_km * std::cos(to_terminal - course);
   m.crossrange_km = m.horizontal_km * std::sin(to_terminal - course);
   return m;
 }
 
-}  // namespace gnc::nodes
+}  // namespace gnc::guidance

@@ -5,14 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gnc/bridge/theta_on_guest.hpp"
+#include "gnc/bench/theta_on_guest.hpp"
 #include "gnc/bridge/tracker_setup.hpp"
 #include "gnc/feedback_analysis/problem_registry.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/feedback_law/host_clock.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 
-namespace gnc::bridge::detail {
+namespace gnc::bench::detail {
 
 namespace {
 
@@ -87,7 +87,7 @@ ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalo
   in.samples = theta_samples(c, samples);
   if (c.problem.rfind("mars_entry/time/", 0) == 0) {
     const scenario::Scenario s = nodes::load_run_scenario(scenario_path);
-    in.setup = wire::encode(make_tracker_setup(s));
+    in.setup = wire::encode(bridge::make_tracker_setup(s));
     in.target_velocity = s.target.velocity_mps;  // nodes::make_entry_problem
   }
   const std::unique_ptr<sensitivity::ConstraintFunction> g = feedback_analysis::constraints_for(c, {scenario_path});
@@ -137,4 +137,4 @@ ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalo
   return t;
 }
 
-}  // namespace gnc::bridge::detail
+}  // namespace gnc::bench::detail

@@ -1,4 +1,4 @@
-#include "gnc/nodes/catalog_cache.hpp"
+#include "gnc/catalog_cache/catalog_cache.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,44 +8,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <iterator>
-#include <mutex>
 #include <stdexcept>
 
 #include "gnc/entry_ocp/preparation.hpp"
 #include "gnc/entry_ocp/preparation_report.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
+#include "gnc/nodes/run_scenario.hpp"
+#include "gnc/scenario/derived.hpp"
 
-namespace gnc::nodes {
+namespace gnc::catalog_cache {
 
 namespace fs = std::filesystem;
 
 namespace {
 
 constexpr const char* kKey = "guidance.trajectory_update.catalog";
-
-// A catalog file as last read: a rewritten file (new size or time) is read again.
-struct CatalogIdentity {
-  fs::path path;
-  std::uintmax_t size = 0;
-  fs::file_time_type time{};
-  bool operator==(const CatalogIdentity& o) const { return path == o.path && size == o.size && time == o.time; }
-};
-
-struct SharedCatalog {
-  CatalogIdentity id;
-  std::shared_ptr<const feedback_law::Catalog> catalog;
-};
-
-CatalogIdentity identity(const fs::path& file) {
-  std::error_code ec;
-  CatalogIdentity id{fs::absolute(file, ec).lexically_normal(), fs::file_size(file, ec), {}};
-  if (ec) throw std::runtime_error(file.string() + ": " + ec.message());
-  id.time = fs::last_write_time(file, ec);
-  if (ec) throw std::runtime_error(file.string() + ": " + ec.message());
-  return id;
-}
 
 struct Fnv1a {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -87,17 +67,17 @@ class FileLock {
 
 }  // namespace
 
-fs::path catalog_cache_dir() {
+fs::path cache_dir() {
   if (const char* d = std::getenv("GNC_CACHE_DIR"); d && *d) return fs::path(d);
   if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "gnc";
   if (const char* d = std::getenv("HOME"); d && *d) return fs::path(d) / ".cache" / "gnc";
   return fs::temp_directory_path() / "gnc-cache";
 }
 
-std::string catalog_cache_key(const scenario::Scenario& s) {
+std::string cache_key(const scenario::Scenario& s) {
   Fnv1a h;
   h.text("gnc sensitivity catalog, entry time problem, catalog format " + std::to_string(feedback_law::kCatalogVersion));
-  const Eigen::VectorXd p0 = nominal_entry_parameters(s);
+  const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
   for (int j = 0; j < p0.size(); ++j) h.number(p0[j]);
   h.number(s.target.velocity_mps);
   h.number(s.vehicle.mass_kg);
@@ -121,8 +101,8 @@ std::string catalog_cache_key(const scenario::Scenario& s) {
 fs::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress) {
   const std::string& named = s.guidance.trajectory_update.catalog;
   if (named != "auto") return fs::path(named);
-  const fs::path dir = catalog_cache_dir();
-  const std::string key = catalog_cache_key(s);
+  const fs::path dir = cache_dir();
+  const std::string key = cache_key(s);
   const fs::path file = dir / ("catalog-" + key + ".gnccat");
   std::error_code ec;
   if (fs::is_regular_file(file, ec)) return file;
@@ -132,8 +112,8 @@ fs::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress) {
   if (fs::is_regular_file(file, ec)) return file;  // prepared meanwhile by another process
   if (progress) *progress << "preparing the sensitivity catalog " << file.string() << " (first use of this scenario's problem)\n";
   try {
-    const entry::TimeProblem problem = make_entry_problem(s);
-    const Eigen::VectorXd p0 = nominal_entry_parameters(s);
+    const entry::TimeProblem problem = nodes::make_entry_problem(s);
+    const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
     const entry_ocp::PrepareOptions options;
     entry_ocp::Preparation prep = entry_ocp::prepare(problem, p0, options, progress);
     prep.catalog.metadata = entry_ocp::metadata_json(problem, p0, prep, options);
@@ -144,19 +124,18 @@ fs::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress) {
   return file;
 }
 
-std::shared_ptr<const feedback_law::Catalog> load_catalog(const scenario::Scenario& s, std::ostream* progress) {
-  const fs::path file = resolve_catalog(s, progress);
-  static std::mutex mutex;
-  static SharedCatalog last;
-  try {
-    const CatalogIdentity id = identity(file);
-    std::lock_guard<std::mutex> guard(mutex);  // one decode at a time; later runs share it
-    if (!last.catalog || !(last.id == id))
-      last = SharedCatalog{id, std::make_shared<const feedback_law::Catalog>(feedback_law::read_catalog_file(file))};
-    return last.catalog;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(std::string(kKey) + ": " + e.what());
+std::string resolve_catalog_file(const scenario::Scenario& s) { return resolve_catalog(s, &std::cerr).string(); }
+
+scenario::Scenario load_resolved_scenario(const std::string& path, std::ostream* progress) {
+  scenario::Scenario s = nodes::load_run_scenario(path);
+  if (scenario::uses_catalog(s.guidance.trajectory_update)) {
+    try {
+      s.guidance.trajectory_update.catalog = resolve_catalog(s, progress).string();
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(path + ": " + e.what());
+    }
   }
+  return s;
 }
 
-}  // namespace gnc::nodes
+}  // namespace gnc::catalog_cache

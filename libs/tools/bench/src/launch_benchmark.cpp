@@ -1,4 +1,4 @@
-#include "gnc/launch/launch_benchmark.hpp"
+#include "gnc/bench/launch_benchmark.hpp"
 
 #include <unistd.h>
 
@@ -12,13 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch.hpp"
 #include "gnc/models/eom_time.hpp"
-#include "gnc/nodes/run_scenario.hpp"
 #include "gnc/sim/environment_simulation.hpp"
 
-namespace gnc::launch {
+namespace gnc::bench {
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -34,7 +34,7 @@ double median(std::vector<double> v) {
 LaunchBenchmark benchmark_launch(const std::string& scenario_path, int repeat) {
   LaunchBenchmark b;
   b.repeat = repeat;
-  const scenario::Scenario s = nodes::load_run_scenario(scenario_path);
+  const scenario::Scenario s = catalog_cache::load_resolved_scenario(scenario_path, &std::cerr);
 
   // Truth dynamics (2.15, 2.17 with J2, wind, perturbed tables) at states along a descent.
   const sim::TruthModel m = sim::make_truth_model(s);
@@ -54,13 +54,14 @@ LaunchBenchmark benchmark_launch(const std::string& scenario_path, int repeat) {
   std::ostringstream sink_out, sink_err;
   for (int r = 0; r < repeat; ++r) {
     auto t = Clock::now();
-    run_in_process(s);
+    launch::run_in_process(s);
     ip.push_back(seconds_since(t));
     t = Clock::now();
-    LaunchOptions o;
+    launch::LaunchOptions o;
     o.scenario_path = scenario_path;
+    o.resolve_catalog = catalog_cache::resolve_catalog_file;
     o.out_dir = dir.string();
-    if (launch(o, sink_out, sink_err) != 0) throw std::runtime_error("distributed run failed: " + sink_err.str());
+    if (launch::launch(o, sink_out, sink_err) != 0) throw std::runtime_error("distributed run failed: " + sink_err.str());
     dds.push_back(seconds_since(t));
   }
   std::filesystem::remove_all(dir);
@@ -90,4 +91,4 @@ std::string to_json(const LaunchBenchmark& b) {
   return j.dump(2) + "\n";
 }
 
-}  // namespace gnc::launch
+}  // namespace gnc::bench

@@ -1,4 +1,4 @@
-#include "gnc/bridge/leon2_benchmark.hpp"
+#include "gnc/bench/leon2_benchmark.hpp"
 
 #include <unistd.h>
 
@@ -21,7 +21,7 @@
 #include "leon2_theta_rows.hpp"
 #include "leon2_tools.hpp"
 
-namespace gnc::bridge {
+namespace gnc::bench {
 
 namespace {
 
@@ -74,7 +74,7 @@ GuestCounts last_intervals(const std::string& counts_file, int n) {
 
 Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::string& catalog, int calls, int theta_samples) {
   const scenario::Scenario s = nodes::load_run_scenario(scenario_path);
-  const wire::TrackerSetup setup = make_tracker_setup(s);
+  const wire::TrackerSetup setup = bridge::make_tracker_setup(s);
   msg::ReferenceTrajectory ref = nodes::design_fixed_reference(s, setup.config).reference;
   ref.seq = 1;
   ref.valid_from_tick = 0;
@@ -97,12 +97,12 @@ Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::stri
     if (sink == 12345.678) std::printf(" ");  // keeps the loop
   }
   // Guest: user mode with the instruction-counting plugin; one interval per StepRequest.
-  GuestCommand c = guest_command(GuestMode::User);
-  check_guest(c);
+  bridge::GuestCommand c = bridge::guest_command(bridge::GuestMode::User);
+  bridge::check_guest(c);
   const std::string counts = (std::filesystem::temp_directory_path() / ("gnc_bench_leon2_" + std::to_string(::getpid()) + ".txt")).string();
   c.extra = {"-plugin", detail::icount_plugin_arg(c.image, counts)};
   {
-    GuestSession g(start_guest(c), 30.0);
+    bridge::GuestSession g(bridge::start_guest(c), 30.0);
     g.handshake(setup);
     g.send(wire::MsgType::Reference, wire::encode(ref));
     wire::StepRequest warm{0, 0.0, 1, states.front()};
@@ -154,4 +154,4 @@ std::string to_text(const Leon2Benchmark& b) {
   return o.str();
 }
 
-}  // namespace gnc::bridge
+}  // namespace gnc::bench

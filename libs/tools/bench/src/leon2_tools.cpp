@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace gnc::bridge::detail {
+namespace gnc::bench::detail {
 
 const std::string& leon2_scripts() {
   static const std::string s = GNC_LEON2_SCRIPTS;
@@ -50,4 +50,4 @@ std::vector<std::pair<double, double>> counted_intervals(const std::string& coun
   return calls;
 }
 
-}  // namespace gnc::bridge::detail
+}  // namespace gnc::bench::detail

@@ -16,7 +16,7 @@
 #include "gnc/feedback_law/theta.hpp"
 #include "gnc/wire/guest_messages.hpp"
 
-namespace gnc::bridge {
+namespace gnc::bench {
 
 struct ThetaGuestInput {
   std::string catalog_path;
@@ -56,4 +56,4 @@ std::vector<Eigen::VectorXd> theta_samples(const feedback_law::Catalog& c, int n
 feedback_law::ThetaTimings replay_parts(feedback_law::Theta& theta, const Eigen::VectorXd& p,
                                         const std::vector<double>& per_interval);
 
-}  // namespace gnc::bridge
+}  // namespace gnc::bench

@@ -1,4 +1,4 @@
-#include "gnc/nodes/miss_distance.hpp"
+#include "gnc/guidance/miss_distance.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "gnc/models/constants.hpp"
 
-using namespace gnc::nodes;
+using namespace gnc::guidance;
 constexpr double d = gnc::models::kDegToRad;
 
 // Along a meridian the great-circle distance is r * dlat exactly.

@@ -1,4 +1,4 @@
-#include "gnc/bridge/theta_on_guest.hpp"
+#include "gnc/bench/theta_on_guest.hpp"
 
 #include <unistd.h>
 
@@ -15,7 +15,7 @@
 #include "gnc/wire/bytes.hpp"
 #include "leon2_tools.hpp"
 
-namespace gnc::bridge {
+namespace gnc::bench {
 
 namespace {
 
@@ -54,13 +54,13 @@ void write_input(const ThetaGuestInput& in, const std::filesystem::path& file) {
 }  // namespace
 
 ThetaGuestRun run_theta_on_guest(const ThetaGuestInput& in, bool count) {
-  GuestCommand c = guest_command(GuestMode::User);
-  c.image = (std::filesystem::path(guest_image_dir()) / "gnc_bench_guest_user.elf").string();
+  bridge::GuestCommand c = bridge::guest_command(bridge::GuestMode::User);
+  c.image = (std::filesystem::path(bridge::guest_image_dir()) / "gnc_bench_guest_user.elf").string();
   if (!std::filesystem::exists(c.image))
     throw std::runtime_error("no LEON2 bench guest " + c.image +
                              ": build it with `cmake --build BUILD --target gnc_leon2_bench_guest` "
                              "(scripts/leon2/build-guest-bench.sh BUILD/leon2)");
-  check_guest(c);  // qemu-sparc present
+  bridge::check_guest(c);  // qemu-sparc present
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("gnc_theta_guest_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -153,4 +153,4 @@ feedback_law::ThetaTimings replay_parts(feedback_law::Theta& theta, const Eigen:
   return t;
 }
 
-}  // namespace gnc::bridge
+}  // namespace gnc::bench

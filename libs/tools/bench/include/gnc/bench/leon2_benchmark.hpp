@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace gnc::bridge {
+namespace gnc::bench {
 
 struct Leon2BenchRow {
   std::string computation;
@@ -34,4 +34,4 @@ Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::stri
                                int theta_samples = 5);
 std::string to_text(const Leon2Benchmark& b);
 
-}  // namespace gnc::bridge
+}  // namespace gnc::bench

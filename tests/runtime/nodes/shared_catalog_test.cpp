@@ -1,0 +1,80 @@
+// The prepared catalog a node reads (shared_catalog.hpp): `auto` is refused (the launcher
+// resolves it), a corrupt catalog file is refused naming the key and file, and the runs of a
+// process share one decoded catalog until the file changes.
+#include "gnc/nodes/shared_catalog.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "gnc/feedback_analysis/rocket_car_catalog.hpp"
+#include "gnc/feedback_law/catalog_file.hpp"
+#include "gnc/scenario/load.hpp"
+
+namespace gnc::nodes {
+namespace {
+
+namespace fs = std::filesystem;
+
+scenario::Scenario parsed(const std::string& yaml) { return scenario::parse_scenario(yaml, "t.yaml", "."); }
+
+// A fresh folder for the test's catalog files, removed after it.
+struct TempDir {
+  TempDir() : dir(fs::temp_directory_path() / ("gnc_shared_catalog_test_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~TempDir() { fs::remove_all(dir); }
+  fs::path dir;
+};
+
+TEST(SharedCatalog, AutoIsRefusedNamingTheKey) {
+  const scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  try {
+    load_catalog(s);
+    FAIL() << "an auto catalog was read by a node";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("guidance.trajectory_update.catalog: auto is prepared before the nodes start"), std::string::npos) << m;
+  }
+}
+
+TEST(SharedCatalog, CorruptFileIsRefusedNamingKeyAndFile) {
+  TempDir tmp;
+  const fs::path file = tmp.dir / "corrupt.gnccat";
+  std::ofstream(file) << "not a catalog";
+  scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  s.guidance.trajectory_update.catalog = file.string();
+  try {
+    load_catalog(s);
+    FAIL() << "a corrupt catalog was read";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("guidance.trajectory_update.catalog"), std::string::npos) << m;
+    EXPECT_NE(m.find(file.string()), std::string::npos) << m;
+  }
+}
+
+TEST(SharedCatalog, RunsShareOneDecodedCatalogUntilTheFileChanges) {
+  TempDir tmp;
+  const fs::path file = tmp.dir / "shared.gnccat";
+  scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  s.guidance.trajectory_update.catalog = file.string();
+  feedback_analysis::RocketCarCatalogOptions six;
+  feedback_law::write_catalog_file(file, feedback_analysis::rocket_car_catalog(six));
+  const auto a = load_catalog(s);
+  const auto b = load_catalog(s);
+  EXPECT_EQ(a.get(), b.get());  // decoded once
+  EXPECT_EQ(a->references.size(), 6u);
+  feedback_analysis::RocketCarCatalogOptions four = six;
+  four.references = 4;
+  feedback_law::write_catalog_file(file, feedback_analysis::rocket_car_catalog(four));  // another size
+  const auto c = load_catalog(s);
+  EXPECT_NE(c.get(), a.get());
+  EXPECT_EQ(c->references.size(), 4u);
+  EXPECT_EQ(a->references.size(), 6u);  // a run holding the old catalog keeps it intact
+}
+
+}  // namespace
+}  // namespace gnc::nodes
