@@ -1,6 +1,6 @@
 # The nominal entry of mpl_nominal.yaml with the guidance on a LEON2 processor in the loop
 # (thesis Section 6.5.2): gnc launch starts qemu-system-sparc -M leon3_generic -cpu LEON2 with the
-# guest image (cmake --build BUILD --target gnc_leon2_guest) and the bridge node gnc-bridge in the
+# guest image (scripts/build.sh --leon2) and the bridge node gnc-bridge in the
 # drag-tracking node's place; the fixed reference is computed on the host and relayed to the
 # guest. Its terminal state agrees with mpl_nominal to 1e-6 relative (docs/leon2.md).
 # GNC_LEON2_LINK=user runs the same guest code under qemu-sparc over pipes instead.

@@ -1,7 +1,7 @@
 # scenarios/mpl_two_dof.yaml (the two-degree-of-freedom guidance of Section 6.4 on the nominal
 # entry) with the whole guidance on a LEON2 processor in the loop (thesis Section 6.5.2,
 # docs/leon2.md): gnc launch starts qemu-system-sparc -M leon3_generic -cpu LEON2 with the guest
-# image (cmake --build BUILD --target gnc_leon2_guest) and the bridge node gnc-bridge in place of
+# image (scripts/build.sh --leon2) and the bridge node gnc-bridge in place of
 # the trajectory-update and drag-tracking nodes. Every 10 s the guest runs the near-optimal
 # feedback law Theta on the sensitivity catalog (the one mpl_two_dof uses: `auto`, prepared on
 # first use and cached; bare metal gets it with the image through QEMU's loader, user mode over

@@ -1,5 +1,5 @@
 // gnc bench leon2 [CATALOG] [--scenario FILE] [--calls N] [--samples N]: Table 6.6-style LEON2 figures
-// (gnc/bench/leon2_benchmark.hpp). Needs qemu-sparc and the guest images (gnc_leon2_guest).
+// (gnc/bench/leon2_benchmark.hpp). Needs qemu-sparc and the guest images (scripts/build.sh --leon2).
 #include <CLI/CLI.hpp>
 
 #include <iostream>

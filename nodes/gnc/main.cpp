@@ -1,5 +1,5 @@
 // gnc: the project's one command-line entry point. Each subcommand lives in a cmd_*.cpp file
-// of this folder and registers itself (gnc/cli/registry.hpp).
+// of this folder and registers itself (registry.hpp, in this folder).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

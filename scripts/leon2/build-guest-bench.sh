@@ -5,7 +5,8 @@
 # sensitivity, entry, feedback_law; the header-only rocket-car problem of
 # libs/offline/rocket_car), compiled directly; host-only
 # sources of those folders (HOST_ONLY) are left out.
-# Usage: scripts/leon2/build-guest-bench.sh OUTDIR. Skipped when the image is newer than every source.
+# Usage: scripts/leon2/build-guest-bench.sh OUTDIR (the CMake target gnc_leon2_guest runs it into
+# BUILD/leon2). Skipped when the image is newer than every source.
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 OUT=${1:?usage: build-guest-bench.sh OUTDIR}

@@ -197,7 +197,7 @@ TEST(Launch, MissingImageSaysHowToBuildIt) {
   std::ostringstream so, se;
   EXPECT_EQ(launch::launch(o, so, se), 2);
   EXPECT_NE(se.str().find("LEON2 guest image missing: /nonexistent/leon2/gnc_guest_bare.elf"), std::string::npos) << se.str();
-  EXPECT_NE(se.str().find("--target gnc_leon2_guest"), std::string::npos) << se.str();
+  EXPECT_NE(se.str().find("build the images with scripts/build.sh --leon2"), std::string::npos) << se.str();
 }
 
 // gnc bench leon2: the drag-tracking step is counted on the guest; the cycle model gives at least

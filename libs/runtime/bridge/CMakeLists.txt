@@ -16,8 +16,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(gnc_bridge PUBLIC gnc_wire gnc_guest gnc_nodes gnc_scenario gnc_bus PRIVATE gnc_catalog_file
   nlohmann_json::nlohmann_json)
 
-# The guest images (pure V8; needs the SPARC cross compiler and newlib-source): not part of ALL.
+# The LEON2 images (pure V8; need the SPARC cross compiler and newlib-source, which
+# scripts/build.sh --leon2 installs before it builds this target): the guidance guest of
+# guidance.target leon2-qemu and the bench guest of gnc bench leon2. Not part of ALL.
 add_custom_target(gnc_leon2_guest
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/leon2/build-guest.sh ${CMAKE_BINARY_DIR}/leon2
-  COMMENT "LEON2 guidance guest images into ${CMAKE_BINARY_DIR}/leon2" USES_TERMINAL)
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/leon2/build-guest-bench.sh ${CMAKE_BINARY_DIR}/leon2
+  COMMENT "LEON2 guest images into ${CMAKE_BINARY_DIR}/leon2" USES_TERMINAL)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_bridge)

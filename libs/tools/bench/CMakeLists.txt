@@ -13,8 +13,3 @@ target_link_libraries(gnc_bench PUBLIC gnc_bridge gnc_launch gnc_feedback_law gn
   PRIVATE gnc_catalog_cache gnc_feedback_analysis gnc_catalog_file gnc_nodes gnc_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(gnc_bench PRIVATE GNC_LEON2_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts/leon2")
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_bench)
-
-# The bench guest of the online feedback law (gnc bench leon2 CATALOG), user mode.
-add_custom_target(gnc_leon2_bench_guest
-  COMMAND ${CMAKE_SOURCE_DIR}/scripts/leon2/build-guest-bench.sh ${CMAKE_BINARY_DIR}/leon2
-  COMMENT "LEON2 bench guest image into ${CMAKE_BINARY_DIR}/leon2" USES_TERMINAL)

@@ -15,6 +15,14 @@ std::string guest_image_dir() {
   return (self.parent_path().parent_path() / "leon2").string();
 }
 
+std::string missing_image_message(const std::string& path) {
+  const std::filesystem::path build = std::filesystem::path(path).parent_path().parent_path();
+  return "LEON2 guest image missing: " + path +
+         "; build the images with scripts/build.sh --leon2 (it installs the SPARC cross compiler, QEMU and "
+         "newlib-source first; then `cmake --build " + build.string() + " --target gnc_leon2_guest` rebuilds them, "
+         "docs/leon2.md)";
+}
+
 GuestCommand guest_command_from_env() {
   const char* m = std::getenv("GNC_LEON2_LINK");
   const std::string s = m ? m : "";

@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "gnc/bridge/guest_image.hpp"
+
 namespace gnc::bridge {
 
 namespace {
@@ -48,10 +50,7 @@ void require_file(const std::string& path, const std::string& what) {
 // A guest image (or the ROM) of BUILD/leon2: says how to build it.
 void require_image(const std::string& path) {
   if (::access(path.c_str(), R_OK) == 0) return;
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  throw std::runtime_error("LEON2 guest image missing: " + path + "; build it with `cmake --build " +
-                           dir.parent_path().string() + " --target gnc_leon2_guest` (or scripts/leon2/build-guest.sh " +
-                           dir.string() + "; needs the SPARC cross compiler and newlib-source, docs/leon2.md)");
+  throw std::runtime_error(missing_image_message(path));
 }
 
 // fork + exec with the given fds as the child's stdin/stdout (-1: inherit).

@@ -56,10 +56,7 @@ void write_input(const ThetaGuestInput& in, const std::filesystem::path& file) {
 ThetaGuestRun run_theta_on_guest(const ThetaGuestInput& in, bool count) {
   bridge::GuestCommand c = bridge::guest_command(bridge::GuestMode::User);
   c.image = (std::filesystem::path(bridge::guest_image_dir()) / "gnc_bench_guest_user.elf").string();
-  if (!std::filesystem::exists(c.image))
-    throw std::runtime_error("no LEON2 bench guest " + c.image +
-                             ": build it with `cmake --build BUILD --target gnc_leon2_bench_guest` "
-                             "(scripts/leon2/build-guest-bench.sh BUILD/leon2)");
+  if (!std::filesystem::exists(c.image)) throw std::runtime_error(bridge::missing_image_message(c.image));
   bridge::check_guest(c);  // qemu-sparc present
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("gnc_theta_guest_" + std::to_string(::getpid()));
