@@ -33,16 +33,19 @@ const T& as(const msg::Message& m) {
 
 std::vector<msg::Message> make_samples(std::uint32_t o, std::size_t n_points) {
   std::vector<msg::Message> out;
+  // Constructed in place: a variant temporary moved into the vector draws GCC 12's false
+  // -Wmaybe-uninitialized on the alternative's fields.
+  auto push = [&out](auto m) { out.emplace_back(std::in_place_type<decltype(m)>, std::move(m)); };
   for (int j = 0; j < 2; ++j) {
     const std::uint32_t u = 100000u * o + 10u * static_cast<std::uint32_t>(j);
-    out.push_back(msg::Tick{u + 1, value(o, j, 1), u + 2, j == 1});
-    out.push_back(msg::TruthState{
+    push(msg::Tick{u + 1, value(o, j, 1), u + 2, j == 1});
+    push(msg::TruthState{
         u + 3,           value(o, j, 1),  value(o, j, 2),  value(o, j, 3),  value(o, j, 4),
         value(o, j, 5),  value(o, j, 6),  value(o, j, 7),  value(o, j, 8),  value(o, j, 9),
         value(o, j, 10), value(o, j, 11), value(o, j, 12), value(o, j, 13), value(o, j, 14),
         value(o, j, 15), value(o, j, 16), value(o, j, 17), value(o, j, 18), value(o, j, 19)});
-    out.push_back(msg::ImuSample{u + 4, value(o, j, 1), value(o, j, 2), -value(o, j, 3)});
-    out.push_back(msg::NavEstimate{u + 5, value(o, j, 1), value(o, j, 2), value(o, j, 3),
+    push(msg::ImuSample{u + 4, value(o, j, 1), value(o, j, 2), -value(o, j, 3)});
+    push(msg::NavEstimate{u + 5, value(o, j, 1), value(o, j, 2), value(o, j, 3),
                                    value(o, j, 4), value(o, j, 5), value(o, j, 6), value(o, j, 7),
                                    value(o, j, 8), value(o, j, 9), value(o, j, 10), value(o, j, 11),
                                    value(o, j, 12), value(o, j, 13), value(o, j, 14),
@@ -67,14 +70,14 @@ std::vector<msg::Message> make_samples(std::uint32_t o, std::size_t n_points) {
     r.flight_path_rad = series(o, j, 9, n);
     r.heading_rad = series(o, j, 10, n);
     r.bank_rad = j == 0 ? series(o, j, 11, n) : std::vector<double>{};
-    out.push_back(r);
-    out.push_back(msg::BankCommand{u + 9, value(o, j, 1), -value(o, j, 2), value(o, j, 3),
+    push(r);
+    push(msg::BankCommand{u + 9, value(o, j, 1), -value(o, j, 2), value(o, j, 3),
                                    value(o, j, 4), -value(o, j, 5), u + 10,
                                    -static_cast<std::int32_t>(u % 1000) - 1});
-    out.push_back(msg::NodeStatus{j == 0 ? msg::NodeId::Bridge : msg::NodeId::DragTracking,
+    push(msg::NodeStatus{j == 0 ? msg::NodeId::Bridge : msg::NodeId::DragTracking,
                                   j == 0 ? msg::NodeState::Failed : msg::NodeState::Running, u + 11,
                                   u + 12, j == 0 ? "waited for gnc/tick" : ""});
-    out.push_back(msg::RunResult{j == 0 ? msg::RunStatus::Failed : msg::RunStatus::Completed,
+    push(msg::RunResult{j == 0 ? msg::RunStatus::Failed : msg::RunStatus::Completed,
                                  j == 0 ? "" : "stop: altitude 10 km", u + 13, value(o, j, 1),
                                  value(o, j, 2), value(o, j, 3), value(o, j, 4), value(o, j, 5),
                                  value(o, j, 6)});

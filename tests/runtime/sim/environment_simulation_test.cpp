@@ -84,7 +84,9 @@ TEST(EnvironmentSimulation, DeterministicForScenarioAndSeed) {
   for (int k = 0; k < 700; ++k) {
     const msg::ImuSample ia = a.imu(), ib = b.imu(), ic = c.imu();
     ASSERT_EQ(ia.drag_mps2, ib.drag_mps2);
-    if (k == 699) EXPECT_NE(ia.drag_mps2, ic.drag_mps2);
+    if (k == 699) {
+      EXPECT_NE(ia.drag_mps2, ic.drag_mps2);
+    }
     a.step(0.5);
     b.step(0.5);
     c.step(0.5);

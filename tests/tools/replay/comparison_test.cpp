@@ -18,7 +18,7 @@ std::vector<msg::Message> commands(int n) {
     c.tick = static_cast<uint32_t>(k);
     c.time_s = 0.1 * k;
     c.bank_cmd_rad = 0.5 + 0.01 * k;
-    v.push_back(c);
+    v.emplace_back(std::in_place_type<msg::BankCommand>, c);  // in place: see tests/runtime/dds/samples.cpp
   }
   return v;
 }

@@ -82,7 +82,8 @@ Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::stri
 
   Leon2Benchmark b;
   b.calls = calls;
-  Leon2BenchRow step{"Drag-tracking step (guest: frame in, step, frame out)"};
+  Leon2BenchRow step;
+  step.computation = "Drag-tracking step (guest: frame in, step, frame out)";
   // Host: DragTracker::step alone, mean over repeated passes.
   {
     guidance::DragTracker t(setup.config, nodes::make_guidance_model(s));

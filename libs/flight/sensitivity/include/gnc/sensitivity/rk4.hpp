@@ -37,7 +37,9 @@ void rk4_step(const Problem& pb, const T* x, const T* u0, const T* u1, const T* 
               double h, T* x_next, T& q_inc) {
   const int nx = pb.nx;
   const int nu = pb.nu;
-  std::array<T, kMaxDim> um, xs, f1, f2, f3, f4;
+  // The rates are value-initialised: the problem writes f[0, nx), which the compiler cannot
+  // relate to the nx that bounds the reads below.
+  std::array<T, kMaxDim> um, xs, f1{}, f2{}, f3{}, f4{};
   for (int j = 0; j < nu; ++j) um[j] = (u0[j] + u1[j]) * 0.5;
   const T a = td * (0.5 * h);
   const T b = td * h;
