@@ -17,17 +17,18 @@ set(gen_sources)
 set(gen_outputs)
 set(idl_files)
 foreach(t ${topics})
-  set(outs ${gen_out}/${t}.h ${gen_out}/${t}.cxx ${gen_out}/${t}PubSubTypes.h ${gen_out}/${t}PubSubTypes.cxx)
-  list(APPEND gen_outputs ${outs})
-  add_custom_command(
-    OUTPUT ${outs}
-    COMMAND ${FASTDDSGEN} -replace -d ${gen_out} ${idl_dir}/${t}.idl
-    DEPENDS ${idl_dir}/${t}.idl
-    COMMENT "fastddsgen ${t}.idl"
-    VERBATIM)
+  list(APPEND gen_outputs ${gen_out}/${t}.h ${gen_out}/${t}.cxx ${gen_out}/${t}PubSubTypes.h ${gen_out}/${t}PubSubTypes.cxx)
   list(APPEND gen_sources ${gen_out}/${t}.cxx ${gen_out}/${t}PubSubTypes.cxx)
   list(APPEND idl_files ${idl_dir}/${t}.idl)
 endforeach()
+# One fastddsgen run for all topics: two runs at once into the same folder (make -j2) can end
+# without writing their last files, and the build then stops on a missing PubSubTypes.cxx.
+add_custom_command(
+  OUTPUT ${gen_outputs}
+  COMMAND ${FASTDDSGEN} -replace -d ${gen_out} ${idl_files}
+  DEPENDS ${idl_files}
+  COMMENT "fastddsgen idl/*.idl"
+  VERBATIM)
 # Generated code is not ours to fix: no warnings from it.
 set_source_files_properties(${gen_sources} PROPERTIES COMPILE_OPTIONS "-w")
 
