@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,8 @@ std::vector<uint8_t> sample(int i, int channel) {
 void BM_Write(benchmark::State& state, gnc::mcap::Compression compression) {
   std::vector<std::vector<uint8_t>> data;
   for (int i = 0; i < kSamples; ++i) data.push_back(sample(i, i % kChannels));
-  const std::string path = "/tmp/gnc_bench_mcap_" + std::to_string(getpid()) + ".mcap";
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("gnc_bench_mcap_" + std::to_string(getpid()) + ".mcap")).string();
   uint64_t file_bytes = 0;
   for (auto _ : state) {
     gnc::mcap::Writer w;

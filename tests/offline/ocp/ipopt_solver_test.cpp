@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
@@ -72,8 +73,9 @@ TEST(IpoptSolver, EveryStatusHasItsOwnName) {
 }
 
 TEST(IpoptSolver, IgnoresIpoptOptInTheWorkingDirectory) {
-  char tmpl[] = "/tmp/gnc_ocp_optXXXXXX";
-  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  std::string dir = (std::filesystem::temp_directory_path() / "gnc_ocp_optXXXXXX").string();
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const char* tmpl = dir.c_str();
   char old[4096];
   ASSERT_NE(getcwd(old, sizeof old), nullptr);
   ASSERT_EQ(chdir(tmpl), 0);

@@ -17,8 +17,8 @@ namespace {
 class LeaseDir {
  public:
   LeaseDir() {
-    char tmpl[] = "/tmp/gnc-dds-lease-test-XXXXXX";
-    path_ = mkdtemp(tmpl);
+    std::string tmpl = (std::filesystem::temp_directory_path() / "gnc-dds-lease-test-XXXXXX").string();
+    path_ = mkdtemp(tmpl.data());
   }
   ~LeaseDir() { std::filesystem::remove_all(path_); }
   const std::string& path() const { return path_; }

@@ -1,5 +1,7 @@
 #include "samples.hpp"
 
+#include "gnc/dds/domain_lease.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
@@ -148,7 +150,7 @@ bool equal(const msg::Message& a, const msg::Message& b) {
 int private_domain() {
   for (int i = 0; i < 90; ++i) {
     const int d = 10 + static_cast<int>((static_cast<unsigned>(getpid()) * 7u + i) % 90u);
-    const std::string path = "/tmp/gnc-dds-test-domain-" + std::to_string(d) + ".lock";
+    const std::string path = std::string(dds::kLeaseLockDir) + "/gnc-dds-test-domain-" + std::to_string(d) + ".lock";
     const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
     if (fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // held until the process exits
     if (fd >= 0) close(fd);

@@ -93,8 +93,8 @@ TEST(DdsShm, StaleFilesOfACrashedProcessAreCleaned) {
 void touch(const std::string& path) { std::ofstream(path) << "x"; }
 
 TEST(DdsShm, CleanRemovesOnlyUnlockedFilesOfTheDomain) {
-  char tmpl[] = "/tmp/gnc-dds-shm-test-XXXXXX";
-  const std::string dir = mkdtemp(tmpl);
+  std::string tmpl = (std::filesystem::temp_directory_path() / "gnc-dds-shm-test-XXXXXX").string();
+  const std::string dir = mkdtemp(tmpl.data());
   // Domain 1 owns ports 7650..7899, domain 2 ports 7900..8149.
   for (const char* f :
        {"fastrtps_port7661", "fastrtps_port7661_el", "sem.fastrtps_port7661_mutex",

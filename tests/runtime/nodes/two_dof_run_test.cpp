@@ -99,9 +99,9 @@ TEST(TwoDof, PerturbedEntryBeatsTheFixedReference) {
   EXPECT_EQ(fixed.summary.references, 1u);
   EXPECT_GE(updated.summary.references_flown, 3u);
   EXPECT_LT(updated.summary.miss.horizontal_km, fixed.summary.miss.horizontal_km);
-  // Chute dynamic pressure: 546 Pa in session 3, 564 Pa with the capped tracker and the folded
-  // mass factor (session 4), 529 Pa since the lateral target and the v_f bound activation are on
-  // (session 5; miss 1.46 km, the fixed reference 39.9 km).
+  // Chute dynamic pressure: 546 Pa with the first online update, 564 Pa with the capped tracker
+  // and the folded mass factor, 529 Pa with the lateral target and the v_f bound activation on
+  // (miss 1.46 km, the fixed reference 39.9 km; docs/results/two_dof.md).
   EXPECT_LE(updated.summary.result.dynamic_pressure_pa, 550.0);
 }
 

@@ -40,7 +40,7 @@ TEST(CampaignModes, NominalBankProfileFlownOpenLoopReachesTheTarget) {
               o.miss.downrange_km, o.miss.crossrange_km, f.miss.horizontal_km);
   EXPECT_LT(o.miss.horizontal_km, 2.5);  // measured 1.89 km
   // Tracking the catalog's nominal optimal trajectory: 4.98 km short with constant energy-domain
-  // gains, 13.55 km long since the tracker's time-domain frequency cap (session 4,
+  // gains, 13.55 km long since the tracker's time-domain frequency cap (
   // docs/drag_tracking.md: the capped loop tracks the profile's late part more loosely; the
   // design reference of docs/reference_design.md gives 0.4 km).
   EXPECT_LT(f.miss.horizontal_km, 15.0);

@@ -117,7 +117,7 @@ RunSummary parse_summary_json(const std::string& text) {
   s.reversals = g.at("reversals");
   s.references = g.at("references");
   s.references_flown = g.value("references_flown", 0u);  // absent in summaries of older runs
-  s.updates.accepted = g.value("updates_accepted", 0u);  // the update keys: absent before session 3
+  s.updates.accepted = g.value("updates_accepted", 0u);  // the update keys: absent in older run logs
   s.updates.rejected = g.value("updates_rejected", 0u);
   if (g.contains("update_outcomes"))
     for (const auto& [reason, n] : g.at("update_outcomes").items()) s.updates.outcomes[reason] = n.get<unsigned>();

@@ -29,20 +29,20 @@ namespace gnc::trajectory_update {
 constexpr const char* kVerdictTauTag = " (tau ";
 std::string verdict_text(const std::string& outcome, double tau);
 
-// Session 4 changes, on since session 5 (docs/two_dof.md): with the capped tracker and reversals
-// through lift-up, on Monte Carlo cases 100-299 both on lower the two_dof mean miss 26.1 ->
+// The lateral target and the bound activation (docs/two_dof.md): with the capped tracker and
+// reversals through lift-up, on Monte Carlo cases 100-299 both on lower the two_dof mean miss 26.1 ->
 // 22.8 km (p95 73.3 -> 71.4, chute q > 550 Pa in 142 -> 121 runs, 2.19 -> 3.77 updates accepted
 // per run); either alone does less (cases 0-99: lateral target 28.2, activation 30.6, both
 // 27.3 km, neither 31.8).
 //
-// Partial steps (session 6, a decision beyond Algorithm 3; docs/two_dof.md): when Theta rejects
+// Partial steps (a decision beyond Algorithm 3; docs/two_dof.md): when Theta rejects
 // the step from the nearest reference's parameter p_r to p, it is tried again towards
 // p_r + a (p - p_r) for a = 0.8, 0.6, 0.4, 0.2 in turn, and the first valid result is published
 // (reason "OUTCOME at A of the step (tau X)"), its energy axis re-anchored at the estimate's
 // energy (energy_anchor.hpp). The tracker then flies a trajectory corrected part of the way
 // instead of keeping an older one; the next update starts again from the full p. Monte Carlo,
 // 2000 cases, two_dof, mean / p95 miss: 19.3 / 71.0 km without, 16.7 / 64.0 with partial steps
-// alone, 13.8 / 47.4 with the re-anchoring (docs/two_dof.md, "Session 7").
+// alone, 13.8 / 47.4 with the re-anchoring (docs/results/two_dof.md, 2026-12-20).
 // Scenario keys guidance.trajectory_update.sensitivity.* (nodes::online_update_options).
 struct OnlineUpdateOptions {
   bool keep_reference_crossrange = true;  // online_update_target.hpp: Theta corrects range only

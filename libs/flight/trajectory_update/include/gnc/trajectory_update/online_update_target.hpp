@@ -3,7 +3,7 @@
 // flies only the drag and vertical L/D of the adapted trajectory; the cross-range is flown by
 // the tracker's own bank reversals towards the real target (Section 3.1.4). With the target
 // position a hard equality (6.16d) and sigma(0) free, a cross-range error asks Theta for a
-// sigma(0) step of radians late in flight (docs/feedback_law.md "Diagnosis"), which the
+// sigma(0) step of radians late in flight (docs/results/feedback_law.md, theta-scan), which the
 // tracker would not fly anyway. So the update keeps the lateral geometry of the reference it
 // corrects and takes only the range to go from the estimate:
 //   rho    = central angle from the estimated position S to the target T (the true range to go)
