@@ -13,3 +13,7 @@ endforeach()
 add_test(NAME layers_node_executables COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node_links_test.sh
   $<TARGET_FILE:gnc-environment> $<TARGET_FILE:gnc-navigation> $<TARGET_FILE:gnc-trajectory-update>
   $<TARGET_FILE:gnc-drag-tracking> $<TARGET_FILE:gnc-bridge>)
+# Only the environment (CVODE truth) and the trajectory update (the predictor-corrector and the
+# fixed reference's design flight run the truth simulation) load SUNDIALS.
+add_test(NAME layers_node_executables_without_sundials COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node_links_test.sh
+  --no-sundials $<TARGET_FILE:gnc-navigation> $<TARGET_FILE:gnc-drag-tracking> $<TARGET_FILE:gnc-bridge>)

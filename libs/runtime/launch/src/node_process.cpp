@@ -15,8 +15,6 @@
 #include "gnc/dds/dds_bus.hpp"
 #include "gnc/launch/heartbeat.hpp"
 #include "gnc/launch/process_roles.hpp"
-#include "gnc/nodes/environment_node.hpp"
-#include "gnc/nodes/node_factory.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 #include "gnc/nodes/topology.hpp"
 #include "gnc/scenario/scenario_error.hpp"
@@ -56,7 +54,7 @@ dds::DdsConfig dds_config(const scenario::Scenario& s, int domain) {
 
 }  // namespace
 
-int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
+int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, NodeFinish finish) {
   const std::string name = msg::node_name(id);
   CLI::App app{"gnc " + name + " node (started by gnc launch)"};
   std::string scenario_path, out_dir = ".";
@@ -87,7 +85,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
   const HeartbeatSender heartbeat(heartbeat_fd, heartbeat_period_s(s.transport.timeout_s));
   try {
     dds::DdsBus bus(dds_config(s, domain), "gnc-" + name);
-    std::unique_ptr<nodes::Node> node = make ? make(s, bus, out_dir) : nodes::make_node(id, s, bus);
+    std::unique_ptr<nodes::Node> node = make(s, bus, out_dir);
     const std::vector<nodes::EndpointNeed> needs = process_endpoint_needs(id, s, recording);
     for (const nodes::EndpointNeed& n : needs)
       if (n.writer) bus.advertise(n.topic);
@@ -139,11 +137,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make) {
     }
     while (bus.poll(0.0)) {
     }
-    if (id == msg::NodeId::Environment) {
-      const auto& env = static_cast<const nodes::EnvironmentNode&>(*node);
-      env.write_outputs(out_dir);
-      return env.result().status == msg::RunStatus::Completed ? 0 : 1;
-    }
+    if (finish) return finish(*node, out_dir);
     return node->failure().empty() ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << prefix << e.what() << "\n";

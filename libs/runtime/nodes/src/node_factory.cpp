@@ -9,11 +9,6 @@
 
 namespace gnc::nodes {
 
-std::set<msg::NodeId> launch_nodes(const scenario::Scenario&) {
-  return {msg::NodeId::Environment, msg::NodeId::Navigation, msg::NodeId::TrajectoryUpdate,
-          msg::NodeId::DragTracking};
-}
-
 std::unique_ptr<Node> make_node(msg::NodeId id, const scenario::Scenario& s, bus::Bus& bus) {
   switch (id) {
     case msg::NodeId::Environment: {

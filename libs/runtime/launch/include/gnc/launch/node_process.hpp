@@ -10,9 +10,11 @@
 // transport.timeout_s (the message names what the node waited for).
 // Fault injection for tests: GNC_FAULT=kill:<node name>@<N> (or stop:...) makes that node
 // SIGKILL (SIGSTOP) itself after dispatching N messages.
-// make: builds the node class instead of nodes::make_node (gnc-bridge: the LEON2 bridge in the
-// drag-tracking node's role); it gets the --out folder. A node that reports failure() ends the
-// process with exit 1 at once.
+// make builds the node class (each executable names its own, so that it links only the node it
+// runs; gnc-bridge: the LEON2 bridge in the drag-tracking node's role); it gets the --out folder.
+// A node that reports failure() while running ends the process with exit 1 at once. finish gives
+// the exit code of a run that ended (the environment writes its outputs there); without it, 0
+// unless the node reports failure().
 #pragma once
 
 #include <memory>
@@ -27,6 +29,8 @@ namespace gnc::launch {
 
 using NodeMaker = std::unique_ptr<nodes::Node> (*)(const scenario::Scenario&, bus::Bus&, const std::string& out_dir);
 
-int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make = nullptr);
+using NodeFinish = int (*)(const nodes::Node&, const std::string& out_dir);
+
+int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, NodeFinish finish = nullptr);
 
 }  // namespace gnc::launch
