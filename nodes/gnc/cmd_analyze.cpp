@@ -8,6 +8,7 @@
 #include "gnc/feedback_analysis/problem_registry.hpp"
 #include "gnc/feedback_analysis/rocket_car_catalog.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -22,17 +23,11 @@ gnc::cli::Registrar reg_example{"analyze example-catalog", [](CLI::App& app, int
   e->add_option("--references", opt->references, "References l_p")->check(CLI::Range(1, 1000));
   e->add_option("--stride", opt->stride, "Grid points between references")->check(CLI::Range(1, 1000));
   e->callback([out, opt, &rc] {
-    try {
+    rc = gnc::cli::run_verb("analyze example-catalog", [&] {
       gnc::feedback_law::write_catalog_file(*out, gnc::feedback_analysis::rocket_car_catalog(*opt));
       std::cout << "wrote " << *out << "\n";
-      rc = 0;
-    } catch (const std::invalid_argument& ex) {
-      std::cerr << "analyze example-catalog: " << ex.what() << "\n";
-      rc = 2;
-    } catch (const std::exception& ex) {
-      std::cerr << "analyze example-catalog: " << ex.what() << "\n";
-      rc = 1;
-    }
+      return gnc::cli::kSuccess;
+    });
   });
 }};
 
@@ -53,22 +48,16 @@ gnc::cli::Registrar reg_space{"analyze correction-space", [](CLI::App& app, int&
   c->add_option("--accuracy", o->space.boundary.accuracy, "Relative accuracy of the bisection")->check(CLI::Range(1e-6, 1.0));
   c->add_option("--tolerance", o->space.theta.realtime.tolerance, "Corrector tolerance on max |g_a|")->check(CLI::Range(0.0, 1.0));
   c->callback([o, &rc] {
-    try {
-      const gnc::feedback_law::Catalog cat = gnc::feedback_law::read_catalog_file(o->catalog);
-      const auto g = gnc::feedback_analysis::constraints_for(cat, o->space.context);
+    rc = gnc::cli::run_verb("analyze correction-space " + o->catalog, [&] {
+      const gnc::feedback_law::Catalog cat = gnc::cli::input([&] { return gnc::feedback_law::read_catalog_file(o->catalog); });
+      const auto g = gnc::cli::input([&] { return gnc::feedback_analysis::constraints_for(cat, o->space.context); });
       const auto space = gnc::feedback_analysis::correction_space(cat, *g, o->space, [](int done, int total) {
         std::cerr << "\rcorrection space: " << done << "/" << total << std::flush;
       });
       std::cerr << "\n";
       for (const auto& f : gnc::feedback_analysis::write_correction_space(space, o->out)) std::cout << "wrote " << f.string() << "\n";
-      rc = 0;
-    } catch (const gnc::feedback_law::CatalogError& e) {
-      std::cerr << "analyze correction-space: " << e.what() << "\n";
-      rc = 2;
-    } catch (const std::exception& e) {
-      std::cerr << "analyze correction-space: " << o->catalog << ": " << e.what() << "\n";
-      rc = 1;
-    }
+      return gnc::cli::kSuccess;
+    });
   });
 }};
 }  // namespace

@@ -12,6 +12,7 @@
 #include "gnc/feedback_analysis/problem_registry.hpp"
 #include "gnc/feedback_analysis/theta_scan.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -42,9 +43,9 @@ gnc::cli::Registrar reg_scan{"analyze theta-scan", [](CLI::App& app, int& rc) {
   c->add_flag_function("--no-defect-check", flag_off(o->scan.theta.realtime.check_defects), "Without criterion (5.29)");
   c->add_flag_function("--fixed-matrix", flag_off(o->scan.theta.realtime.broyden), "Corrector (5.17) with dz/dq only (no Broyden updates)");
   c->callback([o, &rc] {
-    try {
-      const gnc::feedback_law::Catalog cat = gnc::feedback_law::read_catalog_file(o->catalog);
-      const auto g = gnc::feedback_analysis::constraints_for(cat, o->context);
+    rc = gnc::cli::run_verb("analyze theta-scan " + o->catalog, [&] {
+      const gnc::feedback_law::Catalog cat = gnc::cli::input([&] { return gnc::feedback_law::read_catalog_file(o->catalog); });
+      const auto g = gnc::cli::input([&] { return gnc::feedback_analysis::constraints_for(cat, o->context); });
       if (!o->steps.empty()) o->scan.steps = o->steps;
       o->scan.offsets = !o->no_offsets;
       const auto scan = gnc::feedback_analysis::theta_scan(cat, *g, o->scan);
@@ -58,14 +59,8 @@ gnc::cli::Registrar reg_scan{"analyze theta-scan", [](CLI::App& app, int& rc) {
         if (!csv || !txt) throw std::runtime_error("cannot write into " + o->out);
         std::cout << "wrote " << (dir / "theta_scan.csv").string() << "\n";
       }
-      rc = 0;
-    } catch (const gnc::feedback_law::CatalogError& e) {
-      std::cerr << "analyze theta-scan: " << e.what() << "\n";
-      rc = 2;
-    } catch (const std::exception& e) {
-      std::cerr << "analyze theta-scan: " << o->catalog << ": " << e.what() << "\n";
-      rc = 1;
-    }
+      return gnc::cli::kSuccess;
+    });
   });
 }};
 }  // namespace

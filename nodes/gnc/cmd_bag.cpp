@@ -11,6 +11,7 @@
 #include "gnc/mcap/info.hpp"
 #include "gnc/mcap/reader.hpp"
 #include "gnc/mcap/recover.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -21,33 +22,23 @@ struct BagArgs {
 };
 
 int run_info(const BagArgs& a) {
-  try {
-    gnc::mcap::Reader reader(a.file);
-    reader.verify();
-    std::cout << gnc::mcap::info_text(reader);
-    return 0;
-  } catch (const gnc::mcap::Error& e) {
-    std::cerr << "gnc bag info: " << e.what() << '\n';
-    return 1;
-  }
+  gnc::mcap::Reader reader(a.file);
+  reader.verify();
+  std::cout << gnc::mcap::info_text(reader);
+  return gnc::cli::kSuccess;
 }
 
 int run_recover(const BagArgs& a) {
-  try {
-    const std::string out = a.out.empty() ? gnc::mcap::default_recover_output(a.file) : a.out;
-    const gnc::mcap::RecoverResult r = gnc::mcap::recover(a.file, out);
-    std::cout << "recovered " << r.messages << " messages in " << r.chunks_kept << " chunks, " << r.schemas
-              << " schemas, " << r.channels << " channels and " << r.metadata << " metadata records to "
-              << r.output << '\n';
-    if (r.chunks_dropped > 0) std::cout << "dropped " << r.chunks_dropped << " damaged chunks\n";
-    for (const std::string& d : r.dropped) std::cout << "dropped: " << d << '\n';
-    for (const std::string& u : r.unverified) std::cout << "kept unverified: " << u << '\n';
-    if (!r.stop_reason.empty()) std::cout << "reading stopped: " << r.stop_reason << '\n';
-    return 0;
-  } catch (const gnc::mcap::Error& e) {
-    std::cerr << "gnc bag recover: " << e.what() << '\n';
-    return 1;
-  }
+  const std::string out = a.out.empty() ? gnc::mcap::default_recover_output(a.file) : a.out;
+  const gnc::mcap::RecoverResult r = gnc::mcap::recover(a.file, out);
+  std::cout << "recovered " << r.messages << " messages in " << r.chunks_kept << " chunks, " << r.schemas
+            << " schemas, " << r.channels << " channels and " << r.metadata << " metadata records to "
+            << r.output << '\n';
+  if (r.chunks_dropped > 0) std::cout << "dropped " << r.chunks_dropped << " damaged chunks\n";
+  for (const std::string& d : r.dropped) std::cout << "dropped: " << d << '\n';
+  for (const std::string& u : r.unverified) std::cout << "kept unverified: " << u << '\n';
+  if (!r.stop_reason.empty()) std::cout << "reading stopped: " << r.stop_reason << '\n';
+  return gnc::cli::kSuccess;
 }
 
 gnc::cli::Registrar reg{"bag", [](CLI::App& app, int& rc) {
@@ -56,13 +47,13 @@ gnc::cli::Registrar reg{"bag", [](CLI::App& app, int& rc) {
   bag->require_subcommand(1);
   CLI::App* info = bag->add_subcommand("info", "Print duration, message counts and topics");
   info->add_option("file", args->file, "MCAP file")->required();
-  info->callback([args, &rc] { rc = run_info(*args); });
+  info->callback([args, &rc] { rc = gnc::cli::run_verb("gnc bag info", [&] { return run_info(*args); }); });
   CLI::App* rec =
       bag->add_subcommand("recover", "Rebuild a valid file from the complete chunks of FILE");
   rec->add_option("file", args->file, "MCAP file (e.g. NAME.mcap.tmp after a kill)")->required();
   rec->add_option("--out", args->out, "output (default: NAME.mcap for NAME.mcap.tmp, "
                                       "else NAME.recovered.mcap)");
-  rec->callback([args, &rc] { rc = run_recover(*args); });
+  rec->callback([args, &rc] { rc = gnc::cli::run_verb("gnc bag recover", [&] { return run_recover(*args); }); });
 }};
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "gnc/bench/launch_benchmark.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -20,14 +21,11 @@ gnc::cli::Registrar reg{"bench launch", [](CLI::App& app, int& rc) {
   l->add_option("--repeat", o->repeat, "Runs of each kind (median reported)")->check(CLI::Range(1, 100));
   l->add_flag("--json", o->json, "JSON output");
   l->callback([o, &rc] {
-    try {
+    rc = gnc::cli::run_verb("bench launch", [&] {
       const gnc::bench::LaunchBenchmark b = gnc::bench::benchmark_launch(o->scenario, o->repeat);
       std::cout << (o->json ? gnc::bench::to_json(b) : gnc::bench::to_text(b));
-      rc = 0;
-    } catch (const std::exception& e) {
-      std::cerr << "bench launch: " << e.what() << "\n";
-      rc = 1;
-    }
+      return gnc::cli::kSuccess;
+    });
   });
 }};
 }  // namespace

@@ -7,6 +7,7 @@
 #include "gnc/feedback_analysis/problem_registry.hpp"
 #include "gnc/feedback_analysis/theta_benchmark.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -28,20 +29,14 @@ gnc::cli::Registrar reg{"bench guidance", [](CLI::App& app, int& rc) {
   g->add_flag("--wall-clock", [o](std::int64_t) { o->bench.cpu_time = false; }, "Time with the wall clock instead of the thread CPU time");
   g->add_option("--iterations", o->bench.corrector_iterations, "Corrector iterations per update")->check(CLI::Range(0, 1000));
   g->callback([o, &rc] {
-    try {
-      const gnc::feedback_law::Catalog c = gnc::feedback_law::read_catalog_file(o->catalog);
-      const auto constraints = gnc::feedback_analysis::constraints_for(c, o->context);
+    rc = gnc::cli::run_verb("bench guidance " + o->catalog, [&] {
+      const gnc::feedback_law::Catalog c = gnc::cli::input([&] { return gnc::feedback_law::read_catalog_file(o->catalog); });
+      const auto constraints = gnc::cli::input([&] { return gnc::feedback_analysis::constraints_for(c, o->context); });
       const auto b = gnc::feedback_analysis::benchmark_theta(
           c, *constraints, static_cast<std::size_t>(std::filesystem::file_size(o->catalog)), o->bench);
       std::cout << (o->json ? gnc::feedback_analysis::to_json(b) : gnc::feedback_analysis::to_text(b));
-      rc = 0;
-    } catch (const gnc::feedback_law::CatalogError& e) {
-      std::cerr << "bench guidance: " << e.what() << "\n";
-      rc = 2;
-    } catch (const std::exception& e) {
-      std::cerr << "bench guidance: " << o->catalog << ": " << e.what() << "\n";
-      rc = 1;
-    }
+      return gnc::cli::kSuccess;
+    });
   });
 }};
 }  // namespace

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "gnc/bench/leon2_benchmark.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -23,13 +24,10 @@ gnc::cli::Registrar reg{"bench leon2", [](CLI::App& app, int& rc) {
   l->add_option("--calls", o->calls, "Drag-tracking steps measured")->check(CLI::Range(1, 10000));
   l->add_option("--samples", o->samples, "Theta updates measured (with a catalog)")->check(CLI::Range(1, 1000));
   l->callback([o, &rc] {
-    try {
+    rc = gnc::cli::run_verb("bench leon2", [&] {
       std::cout << gnc::bench::to_text(gnc::bench::benchmark_leon2(o->scenario, o->catalog, o->calls, o->samples));
-      rc = 0;
-    } catch (const std::exception& e) {
-      std::cerr << "bench leon2: " << e.what() << "\n";
-      rc = 1;
-    }
+      return gnc::cli::kSuccess;
+    });
   });
 }};
 }  // namespace

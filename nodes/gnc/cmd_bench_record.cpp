@@ -13,6 +13,7 @@
 #include <map>
 
 #include "gnc/replay/record_load_test.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -46,15 +47,15 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
       tmp = (std::filesystem::temp_directory_path() / "gnc_bench_record_XXXXXX").string();
       if (!::mkdtemp(tmp.data())) {
         std::cerr << "bench record: cannot create a temporary folder\n";
-        rc = 1;
+        rc = gnc::cli::kRunFailed;
         return;
       }
     }
     if (!o->keep.empty()) std::filesystem::create_directories(o->keep, ec);
     o->test.out_dir = o->keep.empty() ? tmp : o->keep;
     o->test.keep = !o->keep.empty();
-    std::vector<gnc::replay::LoadTestResult> results;
-    try {
+    rc = gnc::cli::run_verb("bench record", [&] {
+      std::vector<gnc::replay::LoadTestResult> results;
       for (const auto& name : {"none", "lz4", "zstd"}) {
         if (o->compression != "all" && o->compression != name) continue;
         o->test.compression = codecs.at(name);
@@ -62,12 +63,10 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
         results.push_back(gnc::replay::run_load_test(o->test, &std::cout));
       }
       std::cout << gnc::replay::load_test_text(o->test, results);
-      rc = 0;
-      for (const auto& r : results) rc = r.complete() ? rc : 1;
-    } catch (const std::exception& e) {
-      std::cerr << "bench record: " << e.what() << "\n";
-      rc = 1;
-    }
+      for (const auto& r : results)
+        if (!r.complete()) return gnc::cli::kRunFailed;
+      return gnc::cli::kSuccess;
+    });
     if (!tmp.empty()) std::filesystem::remove_all(tmp, ec);
   });
 }};

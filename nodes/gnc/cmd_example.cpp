@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "gnc/rocket_car/study.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -18,14 +19,11 @@ gnc::cli::Registrar reg{"example", [](CLI::App& app, int& rc) {
   rc_cmd->add_flag("--json", json, "Print the results as JSON");
   rc_cmd->add_option("--grid", opts.grid_points, "Number of equidistant grid points")->check(CLI::Range(3, 2001));
   rc_cmd->callback([&rc]() {
-    try {
+    rc = gnc::cli::run_verb("gnc example rocket-car", [] {
       const gnc::rocket_car::StudyResult r = gnc::rocket_car::run_study(opts);
       std::cout << (json ? gnc::rocket_car::to_json(r) : gnc::rocket_car::to_text(r)) << "\n";
-      rc = 0;
-    } catch (const std::exception& e) {
-      std::cerr << "gnc example rocket-car: " << e.what() << "\n";
-      rc = 1;
-    }
+      return gnc::cli::kSuccess;
+    });
   });
 }};
 

@@ -13,6 +13,7 @@
 #include "gnc/campaign/campaign_cli.hpp"
 #include "gnc/campaign/guidance_modes.hpp"
 #include "gnc/campaign/run_worker.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -76,7 +77,7 @@ gnc::cli::Registrar reg{"mc", [](CLI::App& app, int& rc) {
     if (m->parsed() || p->parsed() || st->parsed() || w->parsed()) return;
     if (o->scenario_path.empty()) {
       std::cerr << "mc: the base scenario is required\n";
-      rc = 2;
+      rc = gnc::cli::kBadInput;
       return;
     }
     if (*case_opt) o->only_case = *case_k;

@@ -16,6 +16,7 @@
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/scenario/load.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -30,44 +31,36 @@ struct PrepareCli {
 int run(const PrepareCli& c) {
   namespace fs = std::filesystem;
   using namespace gnc;
-  scenario::Scenario s;
   entry_ocp::PrepareOptions o = c.options;
-  try {
-    s = scenario::load_scenario(c.scenario);
+  const scenario::Scenario s = cli::input([&] {
+    scenario::Scenario loaded = scenario::load_scenario(c.scenario);
     o.grid.method = entry_ocp::parse_method(c.method);
-  } catch (const std::exception& e) {
-    std::cerr << "gnc prepare: " << e.what() << "\n";
-    return 2;
-  }
-  try {
-    // The problem the trajectory-update node flies (one definition: the catalog always matches).
-    const entry::TimeProblem pb = nodes::make_entry_problem(s);
-    const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
-    entry_ocp::Preparation prep = entry_ocp::prepare(pb, p0, o, &std::cerr);
-    prep.catalog.metadata = entry_ocp::metadata_json(pb, p0, prep, o);
-    const fs::path out(c.out);
-    const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-    fs::create_directories(dir);
-    feedback_law::write_catalog_file(out, prep.catalog);
-    std::ofstream(out.string() + ".json") << prep.catalog.metadata << "\n";
-    std::vector<fs::path> plots;
-    if (!c.no_plots) plots = entry_ocp::write_nominal_plots(pb, prep.nominal.solved, p0, dir);
-    const entry_ocp::NominalFigures f = entry_ocp::nominal_figures(pb, prep.nominal.solved, p0);
-    std::printf("nominal: duration %.2f s, v_f %.2f m/s, objective %.4f (split %.1f/%.1f/%.1f/%.1f %%)\n",
-                f.duration_s, f.final_velocity, f.objective, f.split.percent(0), f.split.percent(1),
-                f.split.percent(2), f.split.percent(3));
-    std::printf("path margins: heat flux %.1f %%, dynamic pressure %.1f %%, load factor %.1f %%\n",
-                100 * f.heat_margin, 100 * f.pressure_margin, 100 * f.load_margin);
-    std::printf("catalog: %s, %zu bytes, %d references; metadata %s.json\n", out.c_str(),
-                static_cast<size_t>(fs::file_size(out)), prep.catalog.lp(), out.c_str());
-    for (const fs::path& p : plots) std::printf("plot: %s\n", p.c_str());
-    std::printf("wall time: %.1f s (nominal %.1f s, sub-problems %.1f s, %d jobs)\n", prep.wall_s, prep.nominal_s,
-                prep.subproblems_s, o.jobs);
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "gnc prepare: " << e.what() << "\n";
-    return 1;
-  }
+    return loaded;
+  });
+  // The problem the trajectory-update node flies (one definition: the catalog always matches).
+  const entry::TimeProblem pb = nodes::make_entry_problem(s);
+  const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
+  entry_ocp::Preparation prep = entry_ocp::prepare(pb, p0, o, &std::cerr);
+  prep.catalog.metadata = entry_ocp::metadata_json(pb, p0, prep, o);
+  const fs::path out(c.out);
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  fs::create_directories(dir);
+  feedback_law::write_catalog_file(out, prep.catalog);
+  std::ofstream(out.string() + ".json") << prep.catalog.metadata << "\n";
+  std::vector<fs::path> plots;
+  if (!c.no_plots) plots = entry_ocp::write_nominal_plots(pb, prep.nominal.solved, p0, dir);
+  const entry_ocp::NominalFigures f = entry_ocp::nominal_figures(pb, prep.nominal.solved, p0);
+  std::printf("nominal: duration %.2f s, v_f %.2f m/s, objective %.4f (split %.1f/%.1f/%.1f/%.1f %%)\n",
+              f.duration_s, f.final_velocity, f.objective, f.split.percent(0), f.split.percent(1),
+              f.split.percent(2), f.split.percent(3));
+  std::printf("path margins: heat flux %.1f %%, dynamic pressure %.1f %%, load factor %.1f %%\n",
+              100 * f.heat_margin, 100 * f.pressure_margin, 100 * f.load_margin);
+  std::printf("catalog: %s, %zu bytes, %d references; metadata %s.json\n", out.c_str(),
+              static_cast<size_t>(fs::file_size(out)), prep.catalog.lp(), out.c_str());
+  for (const fs::path& p : plots) std::printf("plot: %s\n", p.c_str());
+  std::printf("wall time: %.1f s (nominal %.1f s, sub-problems %.1f s, %d jobs)\n", prep.wall_s, prep.nominal_s,
+              prep.subproblems_s, o.jobs);
+  return cli::kSuccess;
 }
 
 gnc::cli::Registrar reg{"prepare", [](CLI::App& app, int& rc) {
@@ -85,7 +78,7 @@ gnc::cli::Registrar reg{"prepare", [](CLI::App& app, int& rc) {
   cmd->add_flag("--no-plots", c->no_plots, "Do not write the PNG plots");
   cmd->add_flag("--no-multipliers", [c](std::int64_t) { c->options.multipliers = false; },
                 "Leave the multiplier sensitivities out of the catalog (smaller; no deactivation test online)");
-  cmd->callback([c, &rc] { rc = run(*c); });
+  cmd->callback([c, &rc] { rc = gnc::cli::run_verb("gnc prepare", [&] { return run(*c); }); });
 }};
 
 }  // namespace

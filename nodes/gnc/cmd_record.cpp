@@ -23,6 +23,7 @@
 #include "gnc/recorder/recorder.hpp"
 #include "gnc/recorder/topic_selection.hpp"
 #include "gnc/scenario/dump.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -49,17 +50,14 @@ std::string progress_text(const gnc::recorder::RecorderProgress& p) {
 
 int run_record(const RecordArgs& a) {
   gnc::recorder::RecorderOptions o;
-  try {
+  gnc::cli::input([&] {
     o.dds.domain_id = a.domain;
     gnc::dds::validate(o.dds);
     o.topics = gnc::recorder::select_topics(a.topics, a.regex);
     for (const std::string& e : a.extra_topics) o.extra_topics.push_back(gnc::recorder::parse_named_topic(e));
     if (!a.scenario.empty())
       o.metadata.push_back(gnc::recorder::scenario_metadata(gnc::scenario::dump_scenario(gnc::catalog_cache::load_resolved_scenario(a.scenario, &std::cerr))));
-  } catch (const std::exception& e) {
-    std::cerr << "gnc record: " << e.what() << '\n';
-    return 2;
-  }
+  });
   o.out_path = a.out;
   o.compression = a.compression;
   o.chunk = a.chunk;
@@ -67,37 +65,32 @@ int run_record(const RecordArgs& a) {
   sa.sa_handler = on_signal;
   ::sigaction(SIGINT, &sa, nullptr);
   ::sigaction(SIGTERM, &sa, nullptr);
-  try {
-    gnc::recorder::Recorder r(o);
-    r.start();
-    std::cerr << "gnc record: recording " << o.topics.size() << " topics of domain " << a.domain << " to " << a.out
-              << " (SIGINT or SIGTERM ends)\n";
-    // A write error (full disk) ends the recording at once: stop() reports it.
-    const auto t0 = std::chrono::steady_clock::now();
-    auto next = t0 + std::chrono::duration<double>(a.progress_s);
-    while (!g_signal && !r.failed()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (a.progress_s > 0 && std::chrono::steady_clock::now() >= next) {
-        next += std::chrono::duration<double>(a.progress_s);
-        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::cerr << "gnc record: " << static_cast<long>(t) << " s: " << progress_text(r.progress()) << std::endl;
-      }
+  gnc::recorder::Recorder r(o);
+  r.start();
+  std::cerr << "gnc record: recording " << o.topics.size() << " topics of domain " << a.domain << " to " << a.out
+            << " (SIGINT or SIGTERM ends)\n";
+  // A write error (full disk) ends the recording at once: stop() reports it.
+  const auto t0 = std::chrono::steady_clock::now();
+  auto next = t0 + std::chrono::duration<double>(a.progress_s);
+  while (!g_signal && !r.failed()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (a.progress_s > 0 && std::chrono::steady_clock::now() >= next) {
+      next += std::chrono::duration<double>(a.progress_s);
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cerr << "gnc record: " << static_cast<long>(t) << " s: " << progress_text(r.progress()) << std::endl;
     }
-    const gnc::recorder::TopicCounts c = r.stop();
-    std::uint64_t total = 0;
-    for (auto n : c) total += n;
-    for (auto n : r.extra_counts()) total += n;
-    std::cout << "recorded " << total << " messages to " << a.out << " (stopped by " << ::strsignal(g_signal) << ")\n"
-              << "  " << gnc::recorder::counts_text(c, o.topics) << '\n';
-    for (std::size_t i = 0; i < o.extra_topics.size(); ++i)
-      std::cout << "  " << o.extra_topics[i].name << " " << r.extra_counts()[i] << '\n';
-    if (r.progress().lost > 0)
-      std::cout << "  lost " << r.progress().lost << " samples: the writing thread fell behind its readers\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "gnc record: " << e.what() << '\n';
-    return 1;
   }
+  const gnc::recorder::TopicCounts c = r.stop();
+  std::uint64_t total = 0;
+  for (auto n : c) total += n;
+  for (auto n : r.extra_counts()) total += n;
+  std::cout << "recorded " << total << " messages to " << a.out << " (stopped by " << ::strsignal(g_signal) << ")\n"
+            << "  " << gnc::recorder::counts_text(c, o.topics) << '\n';
+  for (std::size_t i = 0; i < o.extra_topics.size(); ++i)
+    std::cout << "  " << o.extra_topics[i].name << " " << r.extra_counts()[i] << '\n';
+  if (r.progress().lost > 0)
+    std::cout << "  lost " << r.progress().lost << " samples: the writing thread fell behind its readers\n";
+  return gnc::cli::kSuccess;
 }
 
 gnc::cli::Registrar reg{"record", [](CLI::App& app, int& rc) {
@@ -122,7 +115,7 @@ gnc::cli::Registrar reg{"record", [](CLI::App& app, int& rc) {
       ->capture_default_str();
   c->add_option("--progress-s", args->progress_s, "Print the messages written so far this often (0: never)")
       ->check(CLI::Range(0.0, 3600.0));
-  c->callback([args, &rc] { rc = run_record(*args); });
+  c->callback([args, &rc] { rc = gnc::cli::run_verb("gnc record", [&] { return run_record(*args); }); });
 }};
 
 }  // namespace

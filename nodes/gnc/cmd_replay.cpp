@@ -28,6 +28,7 @@
 #include "gnc/replay/drive.hpp"
 #include "gnc/replay/publish.hpp"
 #include "gnc/replay/scenario_source.hpp"
+#include "exit_code.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -73,52 +74,41 @@ struct WorkDir {
   std::string path;
 };
 
+// --drive --compare: 0 identical, 1 different, 2 bad input, 3 the driven node failed.
+constexpr int kDrivenNodeFailed = 3;
+
 int run_drive(const ReplayArgs& a) {
-  gnc::msg::NodeId node;
-  gnc::replay::Recording rec;
-  try {
-    node = gnc::replay::drivable_node(a.drive);
+  const gnc::msg::NodeId node = gnc::cli::input([&] {
+    const gnc::msg::NodeId n = gnc::replay::drivable_node(a.drive);
     if (!a.compare) throw std::invalid_argument("--drive needs --compare");
-    rec = gnc::replay::load_recording(a.file);
-  } catch (const std::exception& e) {
-    std::cerr << "gnc replay: " << e.what() << '\n';
-    return 2;
+    return n;
+  });
+  const gnc::replay::Recording rec = gnc::cli::input([&] { return gnc::replay::load_recording(a.file); });
+  WorkDir work;
+  const gnc::replay::PreparedScenario p = gnc::cli::input([&] {
+    return gnc::replay::prepare_scenario(a.scenario, rec.scenario_yaml ? &*rec.scenario_yaml : nullptr, a.sets, work.path);
+  });
+  gnc::replay::DriveOptions o;
+  o.node = node;
+  o.transport = a.transport == "dds" ? gnc::replay::Transport::Dds : gnc::replay::Transport::InProcess;
+  o.scenario_path = p.path;
+  o.bin_dir = a.bin_dir.empty() ? self_dir() : a.bin_dir;
+  o.work_dir = work.path;
+  const gnc::replay::DriveResult r = gnc::replay::drive(rec, p.scenario, o);
+  std::cout << "drive      " << gnc::msg::node_name(node) << " (" << a.transport << "), " << r.inputs
+            << " recorded inputs over " << r.ticks << " ticks from " << a.file << '\n'
+            << gnc::replay::comparison_text(r.comparison);
+  if (!r.failure.empty()) {
+    std::cerr << "gnc replay: the driven node failed: " << r.failure << '\n';
+    return kDrivenNodeFailed;
   }
-  try {
-    WorkDir work;
-    gnc::replay::PreparedScenario p;
-    try {
-      p = gnc::replay::prepare_scenario(a.scenario, rec.scenario_yaml ? &*rec.scenario_yaml : nullptr, a.sets, work.path);
-    } catch (const std::exception& e) {
-      std::cerr << "gnc replay: " << e.what() << '\n';
-      return 2;
-    }
-    gnc::replay::DriveOptions o;
-    o.node = node;
-    o.transport = a.transport == "dds" ? gnc::replay::Transport::Dds : gnc::replay::Transport::InProcess;
-    o.scenario_path = p.path;
-    o.bin_dir = a.bin_dir.empty() ? self_dir() : a.bin_dir;
-    o.work_dir = work.path;
-    const gnc::replay::DriveResult r = gnc::replay::drive(rec, p.scenario, o);
-    std::cout << "drive      " << gnc::msg::node_name(node) << " (" << a.transport << "), " << r.inputs
-              << " recorded inputs over " << r.ticks << " ticks from " << a.file << '\n'
-              << gnc::replay::comparison_text(r.comparison);
-    if (!r.failure.empty()) {
-      std::cerr << "gnc replay: the driven node failed: " << r.failure << '\n';
-      return 3;
-    }
-    return r.comparison.identical() ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "gnc replay: " << e.what() << '\n';
-    return 3;
-  }
+  return r.comparison.identical() ? gnc::cli::kSuccess : gnc::cli::kRunFailed;
 }
 
 int run_publish(const ReplayArgs& a) {
   gnc::replay::PublishOptions o;
-  gnc::replay::Recording rec;
   std::optional<gnc::dds::DomainLease> lease;
-  try {
+  gnc::cli::input([&] {
     if (!a.topics.empty()) o.topics = gnc::recorder::select_topics(a.topics, "");
     o.rate = a.rate;
     o.start_offset_s = a.start_offset_s;
@@ -130,51 +120,36 @@ int run_publish(const ReplayArgs& a) {
       o.dds.domain_id = a.domain;
       gnc::dds::validate(o.dds);
     }
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "gnc replay: " << e.what() << '\n';
-    return 2;
+  });
+  // A recording that cannot be read is a failed run here (the publisher starts nothing).
+  const gnc::replay::Recording rec = gnc::replay::load_recording(a.file, a.lockstep ? std::vector<gnc::msg::Topic>{} : o.topics);
+  if (a.domain < 0) {
+    lease.emplace(gnc::dds::DomainLease::acquire());
+    o.dds.domain_id = lease->domain_id();
   }
-  try {
-    rec = gnc::replay::load_recording(a.file, a.lockstep ? std::vector<gnc::msg::Topic>{} : o.topics);
-  } catch (const std::exception& e) {
-    std::cerr << "gnc replay: " << e.what() << '\n';
-    return 1;
-  }
-  try {
-    if (a.domain < 0) {
-      lease.emplace(gnc::dds::DomainLease::acquire());
-      o.dds.domain_id = lease->domain_id();
+  g_stop = false;
+  o.stop = &g_stop;
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+  std::cerr << "gnc replay: " << rec.messages.size() << " samples of " << a.file << " on domain " << o.dds.domain_id
+            << (a.lockstep ? " in lockstep" : "") << '\n';
+  const gnc::replay::PublishReport r = gnc::replay::publish_recording(rec, o);
+  if (lease) gnc::dds::remove_domain_ports(lease->domain_id());
+  std::cout << "published " << r.published << " samples on domain " << o.dds.domain_id << " in " << r.wall_s << " s";
+  if (a.lockstep) {
+    std::cout << ", " << r.ticks << " ticks";
+    if (!r.live.empty()) {
+      std::cout << ", live:";
+      for (gnc::msg::NodeId n : r.live) std::cout << ' ' << gnc::msg::node_name(n);
+      std::cout << " (" << r.live_outputs << " samples from them)";
     }
-    g_stop = false;
-    o.stop = &g_stop;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop;
-    ::sigaction(SIGINT, &sa, nullptr);
-    ::sigaction(SIGTERM, &sa, nullptr);
-    std::cerr << "gnc replay: " << rec.messages.size() << " samples of " << a.file << " on domain " << o.dds.domain_id
-              << (a.lockstep ? " in lockstep" : "") << '\n';
-    const gnc::replay::PublishReport r = gnc::replay::publish_recording(rec, o);
-    if (lease) gnc::dds::remove_domain_ports(lease->domain_id());
-    std::cout << "published " << r.published << " samples on domain " << o.dds.domain_id << " in " << r.wall_s << " s";
-    if (a.lockstep) {
-      std::cout << ", " << r.ticks << " ticks";
-      if (!r.live.empty()) {
-        std::cout << ", live:";
-        for (gnc::msg::NodeId n : r.live) std::cout << ' ' << gnc::msg::node_name(n);
-        std::cout << " (" << r.live_outputs << " samples from them)";
-      }
-    } else {
-      std::cout << ", " << r.passes << " passes";
-    }
-    std::cout << (r.stopped ? " (stopped by signal)" : "") << '\n';
-    return 0;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "gnc replay: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gnc replay: " << e.what() << '\n';
-    return 1;
+  } else {
+    std::cout << ", " << r.passes << " passes";
   }
+  std::cout << (r.stopped ? " (stopped by signal)" : "") << '\n';
+  return gnc::cli::kSuccess;
 }
 
 gnc::cli::Registrar reg{"replay", [](CLI::App& app, int& rc) {
@@ -196,7 +171,10 @@ gnc::cli::Registrar reg{"replay", [](CLI::App& app, int& rc) {
   c->add_option("--transport", a->transport, "Driven node in-process (default) or as a process over dds")
       ->check(CLI::IsMember({"in-process", "dds"}));
   c->add_option("--bin-dir", a->bin_dir, "Folder of the node executables (default: beside gnc)");
-  c->callback([a, &rc] { rc = a->drive.empty() ? run_publish(*a) : run_drive(*a); });
+  c->callback([a, &rc] {
+    rc = a->drive.empty() ? gnc::cli::run_verb("gnc replay", [&] { return run_publish(*a); })
+                          : gnc::cli::run_verb("gnc replay", [&] { return run_drive(*a); }, std::cerr, kDrivenNodeFailed);
+  });
 }};
 
 }  // namespace
