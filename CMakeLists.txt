@@ -56,16 +56,15 @@ endif()
 
 # Every library, node and test folder carries its own CMakeLists.txt; they are added in
 # sorted order within each area: the libraries layer by layer, the nodes, the tests
-foreach(area nodes tests/flight tests/runtime tests/offline tests/tools tests/nodes tests/layers tests/leon2 tests/fuzz tests/bench)
+# (tests/<layer>/<lib> mirrors libs/, tests/nodes/<node> mirrors nodes/), the LEON2 tests, the
+# fuzz harnesses (tests/fuzz, empty unless GNC_SANITIZE or GNC_FUZZ), and last the benchmarks
+# (tests/bench links test kits of the folders before it). Targets may link targets defined in
+# a later folder (CMake resolves them at generate time).
 foreach(layer flight runtime offline tools)
   gnc_add_layer(${layer})
 endforeach()
 set(node_folders)  # of the node executables (nodes/gnc, the command line, may link every layer)
-<<<<<<< HEAD
-foreach(area nodes tests/flight tests/runtime tests/offline tests/tools tests/layers tests/leon2 tests/fuzz tests/bench)
-=======
-foreach(area nodes tests/flight tests/runtime tests/offline tests/tools tests/nodes tests/layers tests/leon2 tests/bench)
->>>>>>> d047abb (One place maps errors to exit codes for every gnc verb (nodes/gnc/exit_code.hpp: run_verb, input): bad input 2, a failed run 1; the cmd_*.cpp files no longer catch by hand; tests/nodes/gnc: the mapping, and verbs of each family run as a user runs them)
+foreach(area nodes tests/flight tests/runtime tests/offline tests/tools tests/nodes tests/layers tests/leon2 tests/fuzz tests/bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${area}/CMakeLists.txt)
     set(children ${area}/CMakeLists.txt)
   else()
