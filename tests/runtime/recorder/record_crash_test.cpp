@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <iostream>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -144,7 +145,17 @@ TEST(RecordCrash, SigkillOfGncRecordKeepsWhatItAcknowledgedBeforeTheLastChunkAge
 
 TEST(RecordCrash, SigkillOfTheRecordingLauncherLosesAtMostTheLastSecond) {
   const std::string dir = fresh_dir("launch_kill");
-  const Command ref = run({gnc_bin(), "launch", scenario("mpl_nominal.yaml"), "--in-process", "--out", dir + "/ip",
+  // Paced at 40 simulated seconds per wall-clock second (about 6 s for the 233 s flight), so
+  // that the kill below falls inside the run on a fast, idle machine too.
+  std::string yaml = slurp(scenario("mpl_nominal.yaml"));
+  const auto at = yaml.find("realtime_factor: 0");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 18, "realtime_factor: 40");
+  const std::string paced = dir + "/paced.yaml";
+  {
+    std::ofstream(paced) << yaml;
+  }
+  const Command ref = run({gnc_bin(), "launch", paced, "--in-process", "--out", dir + "/ip",
                            "--record", dir + "/ref.mcap"});
   ASSERT_EQ(ref.code, 0) << ref.err;
   const Recording reference = read_recording(dir + "/ref.mcap");
@@ -152,7 +163,7 @@ TEST(RecordCrash, SigkillOfTheRecordingLauncherLosesAtMostTheLastSecond) {
   // The launcher's nodes outlive it briefly (SIGTERM on its death): reap them here.
   ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
   const std::string file = dir + "/run.mcap";
-  const int pid = spawn({gnc_bin(), "launch", scenario("mpl_nominal.yaml"), "--out", dir + "/o", "--record", file},
+  const int pid = spawn({gnc_bin(), "launch", paced, "--out", dir + "/o", "--record", file},
                         dir + "/out.txt", dir + "/err.txt");
   // The header, schemas, channels and metadata come first, then chunks, closed by age (the run
   // makes far fewer messages a second than a chunk's message limit). Each time the file grows,
