@@ -25,6 +25,17 @@ namespace gnc_test {
 std::string gnc_bin() { return std::string(GNC_BIN_DIR) + "/gnc"; }
 std::string scenario(const std::string& name) { return std::string(GNC_SOURCE_DIR) + "/scenarios/" + name; }
 
+std::string scenario_with(const std::string& name, const std::string& dir, const std::string& from,
+                          const std::string& to) {
+  std::string yaml = slurp(scenario(name));
+  const auto at = yaml.find(from);
+  if (at == std::string::npos) return "";
+  yaml.replace(at, from.size(), to);
+  const std::string file = dir + "/" + name;
+  std::ofstream(file) << yaml;
+  return file;
+}
+
 std::string fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("gnc_recorder_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);

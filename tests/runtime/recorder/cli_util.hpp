@@ -12,6 +12,10 @@ std::string gnc_bin();
 std::string scenario(const std::string& name);
 std::string fresh_dir(const std::string& name);  // removed and re-created
 std::string slurp(const std::string& path);
+// Writes the shipped scenario `name` into dir with its first `from` replaced by `to`; returns
+// the path written, or "" when `from` is not in it.
+std::string scenario_with(const std::string& name, const std::string& dir, const std::string& from,
+                          const std::string& to);
 
 struct Command {
   int code = -1;

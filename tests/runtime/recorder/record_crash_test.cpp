@@ -20,7 +20,6 @@
 #include <cstdio>
 #include <iostream>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <thread>
 
@@ -147,14 +146,8 @@ TEST(RecordCrash, SigkillOfTheRecordingLauncherLosesAtMostTheLastSecond) {
   const std::string dir = fresh_dir("launch_kill");
   // Paced at 40 simulated seconds per wall-clock second (about 6 s for the 233 s flight), so
   // that the kill below falls inside the run on a fast, idle machine too.
-  std::string yaml = slurp(scenario("mpl_nominal.yaml"));
-  const auto at = yaml.find("realtime_factor: 0");
-  ASSERT_NE(at, std::string::npos);
-  yaml.replace(at, 18, "realtime_factor: 40");
-  const std::string paced = dir + "/paced.yaml";
-  {
-    std::ofstream(paced) << yaml;
-  }
+  const std::string paced = scenario_with("mpl_nominal.yaml", dir, "realtime_factor: 0", "realtime_factor: 40");
+  ASSERT_FALSE(paced.empty());
   const Command ref = run({gnc_bin(), "launch", paced, "--in-process", "--out", dir + "/ip",
                            "--record", dir + "/ref.mcap"});
   ASSERT_EQ(ref.code, 0) << ref.err;

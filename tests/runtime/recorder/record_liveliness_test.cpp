@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -82,14 +81,9 @@ TEST(StoppedRecorder, DoesNotDelayTheEndOfTheRunItRecords) {
   dds::DomainLease lease = dds::DomainLease::acquire();
   const int domain = lease.domain_id();
   lease.release();  // the launch leases it itself (the recorder does not)
-  std::string yaml = slurp(scenario("mpl_nominal.yaml"));
-  const auto at = yaml.find("domain_id: auto");
-  ASSERT_NE(at, std::string::npos);
-  yaml.replace(at, 15, "domain_id: " + std::to_string(domain));
-  const std::string file = dir + "/fixed_domain.yaml";
-  {
-    std::ofstream(file) << yaml;
-  }
+  const std::string file =
+      scenario_with("mpl_nominal.yaml", dir, "domain_id: auto", "domain_id: " + std::to_string(domain));
+  ASSERT_FALSE(file.empty());
   int code = -1;
   const double alone_s = launch_seconds(file, dir + "/alone", &code);
   ASSERT_EQ(code, 0);
