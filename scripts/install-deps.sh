@@ -3,7 +3,7 @@
 # Usage: scripts/install-deps.sh [--leon2]   (--leon2 adds the SPARC cross tools and QEMU)
 set -euo pipefail
 
-PKGS=(build-essential cmake pkg-config openssl default-jre-headless
+PKGS=(build-essential cmake pkg-config openssl libssl-dev default-jre-headless
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev coinor-libipopt-dev libsundials-dev libyaml-cpp-dev
   libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libzstd-dev liblz4-dev

@@ -1,11 +1,13 @@
 // gnc record --domain D [--topics T...] [--regex R] --out FILE.mcap [--compression none|lz4|zstd]
 //            [--scenario S.yaml] [--extra-topic NAME=TYPE ...] [--chunk-s S] [--chunk-messages N]
-//            [--progress-s S]
+//            [--progress-s S] [--keystore DIR [--identity NAME]]
 // Records the project topics of DDS domain D to an MCAP file until SIGINT or SIGTERM, then
 // finalises the file (FILE.mcap.tmp renamed to FILE.mcap) and prints the per-topic counts.
 // --scenario stores the resolved scenario of the recorded run (metadata "gnc.scenario"), which
 // `gnc replay --drive` uses. --extra-topic records a topic outside the project's eight that
 // carries a project type, e.g. gnc/load/00=gnc/imu (gnc bench record uses it).
+// --keystore joins a secured run (transport.security: DIR) with the keystore's identity NAME
+// (default recorder: it may read every topic and write none, docs/security.md).
 // Exit codes: 0 file finalised, 1 recording failed (file or DDS error), 2 bad usage.
 #include <CLI/CLI.hpp>
 
@@ -20,6 +22,7 @@
 
 #include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/dds/dds_config.hpp"
+#include "gnc/launch/launch_security.hpp"
 #include "gnc/recorder/recorder.hpp"
 #include "gnc/recorder/topic_selection.hpp"
 #include "gnc/scenario/dump.hpp"
@@ -41,6 +44,8 @@ struct RecordArgs {
   gnc::mcap::Compression compression = gnc::mcap::Compression::Zstd;
   gnc::mcap::ChunkLimits chunk;
   double progress_s = 0.0;
+  std::string keystore;
+  std::string identity = gnc::launch::kRecorderIdentity;
 };
 
 std::string progress_text(const gnc::recorder::RecorderProgress& p) {
@@ -55,6 +60,13 @@ int run_record(const RecordArgs& a) {
     gnc::dds::validate(o.dds);
     o.topics = gnc::recorder::select_topics(a.topics, a.regex);
     for (const std::string& e : a.extra_topics) o.extra_topics.push_back(gnc::recorder::parse_named_topic(e));
+    if (!a.keystore.empty()) {
+      gnc::security::Grant needed{a.identity, {}, {}};
+      for (gnc::msg::Topic t : o.topics) needed.subscribe.push_back(gnc::msg::topic_name(t));
+      for (const auto& e : o.extra_topics) needed.subscribe.push_back(e.name);
+      gnc::launch::check_grant(gnc::security::read_keystore(a.keystore), a.keystore, needed, a.domain);
+      o.dds.security = gnc::security::identity_files(a.keystore, a.identity);
+    }
     if (!a.scenario.empty())
       o.metadata.push_back(gnc::recorder::scenario_metadata(gnc::scenario::dump_scenario(gnc::catalog_cache::load_resolved_scenario(a.scenario, &std::cerr))));
   });
@@ -102,6 +114,8 @@ gnc::cli::Registrar reg{"record", [](CLI::App& app, int& rc) {
   c->add_option("--scenario", args->scenario, "Store this resolved scenario in the file (for gnc replay --drive)");
   c->add_option("--extra-topic", args->extra_topics, "Also record topic NAME of project type TYPE: NAME=TYPE");
   c->add_option("--out", args->out, "Output file (written as FILE.tmp until finalised)")->required();
+  c->add_option("--keystore", args->keystore, "Join a secured run with an identity of this keystore (gnc security init)");
+  c->add_option("--identity", args->identity, "The keystore identity to join with (default recorder)");
   const std::map<std::string, gnc::mcap::Compression> codecs{
       {"none", gnc::mcap::Compression::None}, {"lz4", gnc::mcap::Compression::Lz4}, {"zstd", gnc::mcap::Compression::Zstd}};
   c->add_option("--compression", args->compression, "Chunk compression (default zstd)")

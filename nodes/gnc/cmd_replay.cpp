@@ -1,6 +1,8 @@
 // gnc replay FILE.mcap [--rate R] [--topics T...] [--start-offset S] [--loop] [--lockstep]
-//                      [--domain D] [--wait-subscribers N]
-//   republishes the recording over DDS (timed, or tick by tick with --lockstep).
+//                      [--domain D] [--wait-subscribers N] [--keystore DIR [--identity NAME]]
+//   republishes the recording over DDS (timed, or tick by tick with --lockstep). --keystore
+//   joins a secured run: as identity NAME (default replay), or in lockstep with live nodes
+//   each stand-in as the node it plays; it publishes only what the permissions allow.
 //   Exit codes: 0 done, 1 unreadable file, DDS error or live nodes that stopped answering,
 //   2 bad usage.
 // gnc replay FILE.mcap --drive NODE --compare [--scenario S.yaml] [--set key=value ...]
@@ -13,6 +15,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -23,6 +26,7 @@
 
 #include "gnc/dds/domain_lease.hpp"
 #include "gnc/dds/shm_clean.hpp"
+#include "gnc/launch/launch_security.hpp"
 #include "gnc/mcap/error.hpp"
 #include "gnc/recorder/topic_selection.hpp"
 #include "gnc/replay/drive.hpp"
@@ -52,6 +56,8 @@ struct ReplayArgs {
   std::vector<std::string> sets;
   std::string transport = "in-process";
   std::string bin_dir;
+  std::string keystore;
+  std::string identity = gnc::launch::kReplayIdentity;
 };
 
 std::string self_dir() {
@@ -127,6 +133,17 @@ int run_publish(const ReplayArgs& a) {
     lease.emplace(gnc::dds::DomainLease::acquire());
     o.dds.domain_id = lease->domain_id();
   }
+  if (!a.keystore.empty()) {
+    // What this replay will write must be permitted: a clear refusal now, not a DDS error later.
+    gnc::security::Grant needed{a.identity, {}, {}};
+    for (const auto& m : rec.messages)
+      if (o.topics.empty() || std::find(o.topics.begin(), o.topics.end(), m.topic) != o.topics.end())
+        if (std::find(needed.publish.begin(), needed.publish.end(), gnc::msg::topic_name(m.topic)) == needed.publish.end())
+          needed.publish.push_back(gnc::msg::topic_name(m.topic));
+    if (!a.lockstep) gnc::launch::check_grant(gnc::security::read_keystore(a.keystore), a.keystore, needed, o.dds.domain_id);
+    o.dds.security = gnc::security::identity_files(a.keystore, a.identity);
+    if (a.lockstep) o.keystore = a.keystore;
+  }
   g_stop = false;
   o.stop = &g_stop;
   struct sigaction sa {};
@@ -171,6 +188,8 @@ gnc::cli::Registrar reg{"replay", [](CLI::App& app, int& rc) {
   c->add_option("--transport", a->transport, "Driven node in-process (default) or as a process over dds")
       ->check(CLI::IsMember({"in-process", "dds"}));
   c->add_option("--bin-dir", a->bin_dir, "Folder of the node executables (default: beside gnc)");
+  c->add_option("--keystore", a->keystore, "Join a secured run with identities of this keystore (gnc security init)");
+  c->add_option("--identity", a->identity, "The keystore identity to publish as (default replay)");
   c->callback([a, &rc] {
     rc = a->drive.empty() ? gnc::cli::run_verb("gnc replay", [&] { return run_publish(*a); })
                           : gnc::cli::run_verb("gnc replay", [&] { return run_drive(*a); }, std::cerr, kDrivenNodeFailed);

@@ -1,6 +1,6 @@
 # Fast DDS transport (host only): IDL-generated topic types (idl/ at the repository root,
 # generated at build time by fastddsgen, never committed), conversions to and from gnc::msg,
-# the loopback-only participant set-up, the domain-id allocator, stale-SHM clean-up, CDR
+# the loopback-only participant set-up and its DDS-Security properties, the domain-id allocator, stale-SHM clean-up, CDR
 # serialisation for recording and DdsBus (docs/topics.md).
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
@@ -47,6 +47,8 @@ add_library(gnc_dds STATIC
   ${gen_dir}/idl_texts.cpp
   src/convert.cpp
   src/dds_config.cpp
+  src/dds_security.cpp
+  src/security_events.cpp
   src/dds_bus.cpp
   src/domain_lease.cpp
   src/shm_clean.cpp

@@ -1,5 +1,5 @@
-// End to end through the gnc binary: the distributed run and the in-process run of the nominal
-// scenario agree bit for bit and meet the acceptance figures; a killed node, a node that
+// End to end through the gnc binary: the distributed run (secured, the default) and the
+// in-process run of the nominal scenario agree bit for bit and meet the acceptance figures; a killed node, a node that
 // stops answering and bad input end as documented.
 #include <gtest/gtest.h>
 
@@ -150,6 +150,8 @@ TEST(Launch, DistributedEqualsInProcessAndMeetsTheNominalTargets) {
   nlohmann::json si = nlohmann::json::parse(slurp(inproc / "summary.json"));
   EXPECT_EQ(sd["transport"], "dds");
   EXPECT_EQ(si["transport"], "in-process");
+  EXPECT_EQ(sd["security"]["mode"], "ephemeral");  // DDS-Security on by default (docs/security.md)
+  EXPECT_FALSE(si.contains("security"));
   ASSERT_EQ(sd["nodes"].size(), 4u);
   std::set<int> pids;
   for (const auto& n : sd["nodes"]) pids.insert(n["pid"].get<int>());
@@ -157,6 +159,7 @@ TEST(Launch, DistributedEqualsInProcessAndMeetsTheNominalTargets) {
   for (int pid : pids) EXPECT_FALSE(process_alive(pid)) << "orphan " << pid;
   for (auto* s : {&sd, &si}) {
     s->erase("transport");
+    s->erase("security");
     s->erase("nodes");
   }
   EXPECT_EQ(sd.dump(), si.dump());  // bit-identical numbers (nlohmann prints round-trip digits)

@@ -114,15 +114,20 @@ TEST_F(ReplayCli, TimedReplayDeliversEverySampleAtTheRate) {
   EXPECT_GE(wall_s, 0.95 * span_s / 2) << out;
 }
 
+// Secured: the live node and the replay's stand-ins join with identities of one lasting keystore
+// (the stand-in of each node as that node, docs/security.md).
 TEST_F(ReplayCli, LockstepIntoLiveNavigationProcess) {
   gnc::dds::DomainLease lease = gnc::dds::DomainLease::acquire();
   const std::string domain = std::to_string(lease.domain_id());
+  const std::string keys = dir_->file("keys");
+  ASSERT_EQ(run({gnc_test::gnc_bin(), "security", "init", keys}).code, 0);
   const int nav = gnc_test::spawn({std::string(GNC_BIN_DIR) + "/gnc-navigation", "--scenario",
-                                   gnc_test::scenario_file("mpl_nominal"), "--domain", domain, "--out", dir_->path()},
+                                   gnc_test::scenario_file("mpl_nominal"), "--domain", domain, "--out", dir_->path(),
+                                   "--keystore", keys},
                                   dir_->file("nav.out"), dir_->file("nav.err"));
-  const auto c = run({gnc_test::gnc_bin(), "replay", file(), "--lockstep", "--domain", domain, "--topics", "gnc/tick",
-                      "gnc/truth_state", "gnc/imu", "gnc/reference_trajectory", "gnc/bank_command", "gnc/node_status",
-                      "gnc/run_result"});
+  const auto c = run({gnc_test::gnc_bin(), "replay", file(), "--lockstep", "--domain", domain, "--keystore", keys,
+                      "--topics", "gnc/tick", "gnc/truth_state", "gnc/imu", "gnc/reference_trajectory",
+                      "gnc/bank_command", "gnc/node_status", "gnc/run_result"});
   EXPECT_EQ(c.code, 0) << c.out << c.err;
   EXPECT_EQ(gnc_test::wait_exit(nav, 30.0), 0) << gnc_test::slurp(dir_->file("nav.err"));
   // Every NavEstimate plus the Ready status came back from the live node.

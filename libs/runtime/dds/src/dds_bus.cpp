@@ -4,8 +4,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -13,10 +15,12 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "duration.hpp"
 #include "gnc/dds/topic_qos.hpp"
+#include "security_events.hpp"
 #include "topic_ops.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -71,18 +75,35 @@ struct TopicEndpoints final : public fdds::DataWriterListener, public fdds::Data
   int remote_writers = 0;
 };
 
+// The participant's listener: what the participant learns about other participants. No status
+// mask is given for it, so the endpoints' own listeners keep receiving their events.
+struct ParticipantEvents final : public fdds::DomainParticipantListener {
+  void onParticipantAuthentication(fdds::DomainParticipant*, rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status != rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+    std::ostringstream guid;
+    guid << info.guid.guidPrefix;
+    note_refused(guid.str(), "failed authentication (no identity, or one the CA did not issue)");
+  }
+};
+
 }  // namespace detail
 
 using detail::dds_duration;
 using detail::steady_duration;
 
-DdsBus::DdsBus(const DdsConfig& cfg, const std::string& name) : cfg_(cfg) {
+DdsBus::DdsBus(const DdsConfig& cfg, const std::string& name)
+    : cfg_(cfg), events_(std::make_unique<detail::ParticipantEvents>()) {
+  detail::install_log_consumers();
   const fdds::DomainParticipantQos qos = participant_qos(cfg, name);  // validates cfg
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(cfg.domain_id), qos);
+      static_cast<fdds::DomainId_t>(cfg.domain_id), qos, events_.get(), fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("gnc::dds::DdsBus: cannot create a participant on domain " +
-                             std::to_string(cfg.domain_id));
+                             std::to_string(cfg.domain_id) +
+                             (cfg.security ? " with the DDS-Security identity '" + cfg.security->identity +
+                                                 "' (certificate, key, governance or permissions rejected: "
+                                                 "see Fast DDS's message above)"
+                                           : std::string()));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -126,14 +147,18 @@ detail::TopicEndpoints& DdsBus::endpoints(msg::Topic t) {
   return *ep;
 }
 
+std::string DdsBus::denied_by_permissions() const {
+  return cfg_.security ? " (not permitted to identity '" + cfg_.security->identity + "' by its permissions?)" : "";
+}
+
 void DdsBus::advertise(msg::Topic t) {
   detail::TopicEndpoints& ep = endpoints(t);
   if (ep.writer != nullptr) return;
   ep.writer = publisher_->create_datawriter(ep.dds_topic, writer_qos(t, cfg_.timeout_s), &ep,
                                             fdds::StatusMask::publication_matched());
   if (ep.writer == nullptr) {
-    throw std::runtime_error(std::string("gnc::dds::DdsBus: cannot create the writer of ") +
-                             msg::topic_name(t));
+    throw std::runtime_error(std::string("gnc::dds::DdsBus: cannot create the writer of ") + msg::topic_name(t) +
+                             denied_by_permissions());
   }
 }
 
@@ -145,8 +170,8 @@ void DdsBus::subscribe(msg::Topic t, bus::Handler h) {
   mask << fdds::StatusMask::data_available();
   ep.reader = subscriber_->create_datareader(ep.dds_topic, reader_qos(t), &ep, mask);
   if (ep.reader == nullptr) {
-    throw std::runtime_error(std::string("gnc::dds::DdsBus: cannot create the reader of ") +
-                             msg::topic_name(t));
+    throw std::runtime_error(std::string("gnc::dds::DdsBus: cannot create the reader of ") + msg::topic_name(t) +
+                             denied_by_permissions());
   }
 }
 
@@ -206,6 +231,19 @@ bool DdsBus::wait_matched(const std::vector<msg::Topic>& topics, int n, double t
     }
     return true;
   });
+}
+
+std::string DdsBus::guid_prefix() const {
+  std::ostringstream o;
+  o << participant_->guid().guidPrefix;
+  return o.str();
+}
+
+std::vector<RefusedParticipant> DdsBus::refused_participants() const {
+  std::vector<RefusedParticipant> out;
+  for (RefusedParticipant& r : detail::refused_in_process())
+    if (r.guid_prefix != guid_prefix()) out.push_back(std::move(r));
+  return out;
 }
 
 int DdsBus::matched_readers(msg::Topic t) const {

@@ -41,6 +41,7 @@ void validate(const DdsConfig& cfg) {
     throw std::invalid_argument("DdsConfig.timeout_s = " + std::to_string(cfg.timeout_s) +
                                 " must be a positive number of seconds");
   }
+  if (cfg.security) validate(*cfg.security);
 }
 
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& cfg,
@@ -72,6 +73,7 @@ eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& cf
   // User data goes to the transports' default unicast locators (SHM, whitelisted UDP).
   qos.wire_protocol().default_unicast_locator_list.clear();
   qos.wire_protocol().default_multicast_locator_list.clear();
+  if (cfg.security) add_security(qos, *cfg.security);
   return qos;
 }
 

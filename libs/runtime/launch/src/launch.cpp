@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -17,6 +18,7 @@
 #include "gnc/dds/domain_lease.hpp"
 #include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/in_process.hpp"
+#include "gnc/launch/launch_security.hpp"
 #include "gnc/launch/supervisor.hpp"
 #include "gnc/nodes/node_factory.hpp"
 #include "gnc/launch/result_table.hpp"
@@ -38,13 +40,15 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
   if (!f) throw std::runtime_error(p.string() + ": cannot write");
 }
 
-// summary.json = the deterministic summary plus transport and node processes (and, for a
-// LEON2 guest, the bridge's link statistics: frames, drops, guest memory, round trips).
+// summary.json = the deterministic summary plus transport, DDS-Security (distributed runs)
+// and node processes (and, for a LEON2 guest, the bridge's link statistics: frames, drops,
+// guest memory, round trips).
 std::string full_summary(const std::string& core_json, const std::string& transport, const nlohmann::ordered_json& nodes,
-                         const std::string& leon2_link_json = {}) {
+                         const std::string& leon2_link_json = {}, const nlohmann::ordered_json& security = {}) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(core_json);
   nlohmann::ordered_json out;
   out["transport"] = transport;
+  if (!security.is_null()) out["security"] = security;
   out["nodes"] = nodes;
   if (!leon2_link_json.empty()) out["leon2_link"] = nlohmann::ordered_json::parse(leon2_link_json);
   for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = it.value();
@@ -73,6 +77,27 @@ std::string record_file(const LaunchOptions& o, const scenario::Scenario& s, con
   return (p.is_absolute() ? p : dir / p).string();
 }
 
+// summary.json's "security": the mode, the lasting keystore, and the participants that
+// DDS-Security refused during the run (with the nodes that refused them).
+nlohmann::ordered_json security_json(const LaunchSecurity& sec, const std::map<std::string, Refused>& refused) {
+  nlohmann::ordered_json j;
+  j["mode"] = scenario::to_string(sec.mode());
+  if (sec.mode() == scenario::SecurityMode::Off)
+    j["warning"] = "no authentication, access control or encryption: any process reaching the domain could read and "
+                   "steer this run";
+  if (sec.mode() == scenario::SecurityMode::Keystore) j["keystore"] = sec.keystore().string();
+  nlohmann::ordered_json r = nlohmann::ordered_json::array();
+  for (const auto& [guid, x] : refused) r.push_back({{"guid_prefix", guid}, {"reason", x.reason}, {"refused_by", x.by}});
+  j["refused_participants"] = r;
+  return j;
+}
+
+std::string refused_line(const std::map<std::string, Refused>& refused) {
+  std::string lines;
+  for (const auto& [guid, x] : refused) lines += "  intruder   participant " + guid + " refused by DDS-Security: " + x.reason + "\n";
+  return lines;
+}
+
 // lost: samples the recorder could not take in time (it never slows the run instead).
 std::string recording_line(const std::string& path, const recorder::TopicCounts& c, std::uint64_t lost = 0) {
   std::uint64_t total = 0;
@@ -94,28 +119,40 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   const int domain = lease.domain_id();
   const bool picked = !s.transport.domain_id;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::string record = record_file(o, s, dir);
+  // The keystore (ephemeral: made now, removed when `sec` goes, whatever ends the run).
+  std::unique_ptr<LaunchSecurity> security;
+  try {
+    security = std::make_unique<LaunchSecurity>(s, domain, !record.empty(), err);
+  } catch (const std::invalid_argument& e) {
+    err << o.scenario_path << ": transport.security: " << e.what() << "\n";
+    return 2;
+  }
+  const LaunchSecurity& sec = *security;
   std::vector<msg::NodeId> ids;  // the node processes (the bridge may play two roles)
   for (const auto& p : launch_processes(s)) ids.push_back(p.first);
   // Stale outputs must not pass for this run's.
   std::filesystem::remove(dir / "summary.json");
   std::filesystem::remove(dir / "trajectory.csv");
   std::filesystem::remove(dir / bridge::kLinkStatsFile);
+  collect_refused(dir);
   std::map<msg::NodeId, std::string> executables;
   if (leon2_target(s)) executables[msg::NodeId::DragTracking] = "gnc-bridge";
   // The recorder's readers exist before any node starts, and the nodes (--recording) wait for
   // them before they report Ready: every sample of the run reaches the file.
-  const std::string record = record_file(o, s, dir);
   std::optional<recorder::Recorder> rec;
   std::vector<std::string> args = {"--scenario", std::filesystem::absolute(o.scenario_path).string(), "--domain",
                                    std::to_string(domain), "--out", std::filesystem::absolute(dir).string()};
   if (scenario::uses_catalog(s.guidance.trajectory_update))
     args.insert(args.end(), {"--catalog", s.guidance.trajectory_update.catalog});
+  for (const std::string& a : sec.node_args()) args.push_back(a);
   if (!record.empty()) {
     recorder::RecorderOptions ro;
     ro.dds.domain_id = domain;
     ro.dds.interfaces = s.transport.interfaces;
     ro.dds.peers = s.transport.peers;
     ro.dds.timeout_s = s.transport.timeout_s;
+    ro.dds.security = sec.recorder();
     ro.topics = recorder::select_topics({}, "");
     ro.out_path = record;
     ro.metadata = {recorder::scenario_metadata(scenario::dump_scenario(s))};  // for gnc replay --drive
@@ -139,17 +176,21 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     nodes.push_back({{"name", msg::node_name(c.node)}, {"pid", c.pid}, {"status", c.status_text()}});
   const std::string link_json =
       std::filesystem::exists(dir / bridge::kLinkStatsFile) ? read_text(dir / bridge::kLinkStatsFile) : std::string();
+  const auto refused = collect_refused(dir);
   if (!run.completed || !std::filesystem::exists(dir / "summary.json")) {
     err << "run failed (dds, domain " << domain << "): "
-        << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n" << recorded;
+        << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n" << recorded
+        << refused_line(refused);
     if (!link_json.empty()) err << "  leon2 link " << (dir / bridge::kLinkStatsFile).string() << ": " << link_json;
     return 1;
   }
-  const std::string summary = full_summary(read_text(dir / "summary.json"), "dds", nodes, link_json);
+  const std::string summary =
+      full_summary(read_text(dir / "summary.json"), "dds", nodes, link_json, security_json(sec, refused));
   write_text(dir / "summary.json", summary);
   write_text(dir / "scenario.yaml", scenario::dump_scenario(s));
   const nodes::RunSummary r = nodes::parse_summary_json(summary);
   out << result_table(s, r, "dds, domain " + std::to_string(domain));
+  out << "  security   " << sec.describe() << "\n" << refused_line(refused);
   out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string() << "   wall "
       << wall_s << " s\n" << recorded;
   return r.result.status == msg::RunStatus::Completed ? 0 : 1;

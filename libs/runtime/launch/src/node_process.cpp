@@ -6,6 +6,7 @@
 #include <cstring>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -14,6 +15,7 @@
 
 #include "gnc/dds/dds_bus.hpp"
 #include "gnc/launch/heartbeat.hpp"
+#include "gnc/launch/launch_security.hpp"
 #include "gnc/launch/process_roles.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 #include "gnc/nodes/topology.hpp"
@@ -43,21 +45,36 @@ Fault fault_for(msg::NodeId id) {
   return {std::atol(s.c_str() + at + 1), kind == "kill" ? SIGKILL : kind == "stop" ? SIGSTOP : 0};
 }
 
-dds::DdsConfig dds_config(const scenario::Scenario& s, int domain) {
+dds::DdsConfig dds_config(const scenario::Scenario& s, int domain, std::optional<dds::SecurityFiles> security) {
   dds::DdsConfig c;
   c.domain_id = domain;
   c.interfaces = s.transport.interfaces;
   c.peers = s.transport.peers;
   c.timeout_s = s.transport.timeout_s;
+  c.security = std::move(security);
   return c;
 }
+
+// At the end of the process (any return path), the participants the bus refused go to the
+// launcher (launch_security.hpp).
+struct RefusedReport {
+  const dds::DdsBus& bus;
+  msg::NodeId id;
+  std::string out_dir;
+  ~RefusedReport() {
+    try {
+      write_refused(out_dir, id, bus.refused_participants());
+    } catch (...) {
+    }
+  }
+};
 
 }  // namespace
 
 int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, NodeFinish finish) {
   const std::string name = msg::node_name(id);
   CLI::App app{"gnc " + name + " node (started by gnc launch)"};
-  std::string scenario_path, out_dir = ".";
+  std::string scenario_path, out_dir = ".", keystore;
   int domain = -1;
   bool recording = false;
   int heartbeat_fd = -1;
@@ -68,14 +85,17 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
   app.add_option("--out", out_dir, "Output folder");
   app.add_flag("--recording", recording, "A recorder takes part: wait for its readers too");
   app.add_option(kHeartbeatFdOption, heartbeat_fd, "Socket to send heartbeats to the supervisor on");
+  app.add_option("--keystore", keystore, "DDS-Security keystore folder (the launch's; transport.security)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   scenario::Scenario s;
+  std::optional<dds::SecurityFiles> security;
   try {
     s = nodes::load_run_scenario(scenario_path);
+    security = process_security(id, s, keystore);
   } catch (const std::exception& e) {
     std::cerr << name << ": " << e.what() << "\n";
     return 2;
@@ -84,7 +104,8 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
   const std::string prefix = name + ": ";
   const HeartbeatSender heartbeat(heartbeat_fd, heartbeat_period_s(s.transport.timeout_s));
   try {
-    dds::DdsBus bus(dds_config(s, domain), "gnc-" + name);
+    dds::DdsBus bus(dds_config(s, domain, security), "gnc-" + name);
+    const RefusedReport refused{bus, id, out_dir};
     std::unique_ptr<nodes::Node> node = make(s, bus, out_dir);
     const std::vector<nodes::EndpointNeed> needs = process_endpoint_needs(id, s, recording);
     for (const nodes::EndpointNeed& n : needs)

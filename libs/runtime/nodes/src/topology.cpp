@@ -20,7 +20,7 @@ const std::array<Row, msg::kTopicCount>& table() {
       /* TruthState */ {{kEnv}, {kNav}},
       /* ImuSample */ {{kEnv}, {kNav}},
       /* NavEstimate */ {{kNav}, {kEnv, kTraj, kTrack}},
-      /* ReferenceTrajectory */ {{kTraj}, {kTrack}},
+      /* ReferenceTrajectory */ {{kTraj}, {kEnv, kTrack}},  // the environment counts the update verdicts
       /* BankCommand */ {{kTrack}, {kEnv}},
       /* NodeStatus */ {{kEnv, kNav, kTraj, kTrack}, {kEnv}},
       /* RunResult */ {{kEnv}, {kNav, kTraj, kTrack}},

@@ -65,6 +65,9 @@ const char* to_string(AtmosphereVariant v) { return name_of(variant_names(), v);
 const char* to_string(WindModel m) { return name_of(wind_model_names(), m); }
 const char* to_string(GuidanceTarget t) { return name_of(guidance_target_names(), t); }
 const char* to_string(GuestLoss l) { return name_of(guest_loss_names(), l); }
+const char* to_string(SecurityMode m) {
+  return m == SecurityMode::Off ? "off" : m == SecurityMode::Keystore ? "keystore" : "ephemeral";
+}
 const char* to_string(UpdateMode m) { return name_of(update_mode_names(), m); }
 const char* to_string(FixedReference r) { return name_of(fixed_reference_names(), r); }
 const char* to_string(ReversalPath r) { return name_of(reversal_path_names(), r); }

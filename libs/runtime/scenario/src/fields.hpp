@@ -252,6 +252,7 @@ void visit(V& v, Transport& t) {
   v(Key{"interfaces"}, t.interfaces, Ipv4List{});
   v(Key{"peers"}, t.peers, Ipv4List{});
   v(Key{"timeout_s", "s"}, t.timeout_s, Number{greater_than(0.0)});
+  v(Key{"security"}, t.security, SecurityChoice{});
 }
 
 template <class V>

@@ -108,6 +108,26 @@ void DomainId::read(Section& s, const std::string& key, std::optional<uint32_t>&
   out = static_cast<uint32_t>(*id);
 }
 
+void SecurityChoice::read(Section& s, const std::string& key, Security& out) const {
+  std::string text;
+  s.string(key, text);
+  if (!s.value(key)) return;
+  if (text == "ephemeral" || text == "off") {
+    out = {text == "off" ? SecurityMode::Off : SecurityMode::Ephemeral, ""};
+    return;
+  }
+  if (text.empty()) s.fail(key, "must be ephemeral, off or a keystore folder, got an empty text");
+  std::filesystem::path p(text);
+  if (p.is_relative()) p = std::filesystem::path(s.context().base_dir()) / p;
+  p = p.lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(p, ec))
+    s.fail(key, "must be ephemeral, off or a keystore folder; no such folder: " + p.string());
+  if (!std::filesystem::exists(p / "gnc-keystore.json", ec))
+    s.fail(key, "not a gnc keystore (no gnc-keystore.json; create one with gnc security init): " + p.string());
+  out = {SecurityMode::Keystore, p.string()};
+}
+
 namespace {
 
 bool valid_ipv4(const std::string& t) {

@@ -123,6 +123,17 @@ struct DomainId {
   std::string doc() const { return "`auto` or integer 0 .. " + std::to_string(max); }
 };
 
+// transport.security: ephemeral, off, or a keystore folder made by gnc security init (relative
+// to the scenario's folder; it must hold gnc-keystore.json).
+struct SecurityChoice {
+  void read(Section& s, const std::string& key, Security& out) const;
+  std::string text(const Security& v) const {
+    return v.mode == SecurityMode::Keystore ? quoted(v.keystore) : std::string(to_string(v.mode));
+  }
+  std::string doc_default(const Security& v) const { return "`" + text(v) + "`"; }
+  std::string doc() const { return "`ephemeral`, `off`, or a keystore folder"; }
+};
+
 struct Ipv4List {
   void read(Section& s, const std::string& key, std::vector<std::string>& out) const;
   std::string text(const std::vector<std::string>& v) const;

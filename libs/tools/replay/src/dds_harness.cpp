@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,12 +23,14 @@ DdsHarness::DdsHarness(msg::NodeId id, const scenario::Scenario& s, const std::s
       executable_(bin_dir + "/" + launch::node_executable(id)),
       scenario_path_(scenario_path),
       work_dir_(work_dir),
-      lease_(dds::DomainLease::acquire()) {
+      lease_(dds::DomainLease::acquire()),
+      security_(s, lease_.domain_id(), false, std::cerr) {
   dds::DdsConfig cfg;  // loopback only (dds_config.hpp defaults)
   cfg.domain_id = lease_.domain_id();
   cfg.timeout_s = s.transport.timeout_s;
-  stand_ins_.emplace(cfg, nodes::launch_nodes(s), std::set<msg::NodeId>{id},
-                     [this](const msg::Message& m) { outputs_.push_back(m); });
+  stand_ins_.emplace(
+      cfg, nodes::launch_nodes(s), std::set<msg::NodeId>{id}, [this](const msg::Message& m) { outputs_.push_back(m); },
+      [this, &s](msg::NodeId x) { return security_.identity(launch::process_identity(x, s)); });
 }
 
 DdsHarness::~DdsHarness() {
@@ -37,9 +40,10 @@ DdsHarness::~DdsHarness() {
 }
 
 void DdsHarness::start() {
-  child_.emplace(std::vector<std::string>{executable_, "--scenario", scenario_path_, "--domain",
-                                          std::to_string(lease_.domain_id()), "--out", work_dir_},
-                 work_dir_ + "/node.log");
+  std::vector<std::string> argv{executable_, "--scenario", scenario_path_, "--domain",
+                                std::to_string(lease_.domain_id()), "--out", work_dir_};
+  for (const std::string& a : security_.node_args()) argv.push_back(a);
+  child_.emplace(argv, work_dir_ + "/node.log");
   const std::string unmatched = stand_ins_->wait_matched(timeout_s_);
   if (!unmatched.empty())
     throw std::runtime_error(launch::node_executable(id_) + " did not match the " + unmatched + " stand-in within " +

@@ -1,5 +1,6 @@
 // Internal: the node executable as a child process over DDS on a leased domain, the other
-// nodes of the launch played by stand-in participants (stand_ins.hpp).
+// nodes of the launch played by stand-in participants (stand_ins.hpp), secured as the
+// scenario's transport.security says (a launch's identities, launch_security.hpp).
 #pragma once
 
 #include <map>
@@ -10,6 +11,7 @@
 
 #include "gnc/replay/child_process.hpp"
 #include "gnc/dds/domain_lease.hpp"
+#include "gnc/launch/launch_security.hpp"
 #include "gnc/scenario/scenario.hpp"
 #include "node_harness.hpp"
 #include "stand_ins.hpp"
@@ -35,6 +37,7 @@ class DdsHarness final : public NodeHarness {
   double timeout_s_;
   std::string executable_, scenario_path_, work_dir_;
   dds::DomainLease lease_;
+  launch::LaunchSecurity security_;  // as a launch: the node and the stand-ins each with their identity
   std::optional<StandIns> stand_ins_;
   std::optional<ChildProcess> child_;
   std::vector<msg::Message> outputs_;

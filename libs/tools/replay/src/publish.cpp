@@ -11,6 +11,7 @@
 #include "gnc/dds/dds_bus.hpp"
 #include "gnc/nodes/topology.hpp"
 #include "gnc/replay/message_fields.hpp"
+#include "gnc/security/keystore.hpp"
 #include "stand_ins.hpp"
 
 namespace gnc::replay {
@@ -125,8 +126,13 @@ PublishReport publish_lockstep(const Recording& rec, const PublishOptions& o) {
     for (msg::Topic t : topics) plain->advertise(t);
     if (o.wait_subscribers > 0) wait_readers(*plain, {topics.begin(), topics.end()}, o.wait_subscribers, o.dds.timeout_s);
   } else {
-    stand_ins = std::make_unique<detail::StandIns>(o.dds, kLaunch, live,
-                                                   [&received](const msg::Message& m) { received.push_back(m); });
+    detail::IdentityOf identity_of;
+    if (!o.keystore.empty())
+      identity_of = [&o](msg::NodeId x) -> std::optional<dds::SecurityFiles> {
+        return security::identity_files(o.keystore, msg::node_name(x));
+      };
+    stand_ins = std::make_unique<detail::StandIns>(
+        o.dds, kLaunch, live, [&received](const msg::Message& m) { received.push_back(m); }, identity_of);
     // The live nodes report Ready only once their endpoints are matched with the stand-ins.
     const std::string unmatched = stand_ins->wait_matched(o.dds.timeout_s);
     if (!unmatched.empty())

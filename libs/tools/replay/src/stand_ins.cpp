@@ -10,7 +10,7 @@ msg::NodeId publisher_of(const msg::Message& m) {
 }
 
 StandIns::StandIns(const dds::DdsConfig& cfg, const std::set<msg::NodeId>& launch, const std::set<msg::NodeId>& live,
-                   std::function<void(const msg::Message&)> on_output)
+                   std::function<void(const msg::Message&)> on_output, const IdentityOf& identity_of)
     : live_(live) {
   auto faces_live = [&](const std::set<msg::NodeId>& nodes) {
     for (msg::NodeId n : nodes)
@@ -21,7 +21,9 @@ StandIns::StandIns(const dds::DdsConfig& cfg, const std::set<msg::NodeId>& launc
   auto shared = std::make_shared<std::function<void(const msg::Message&)>>(std::move(on_output));
   for (msg::NodeId x : launch) {
     if (live.count(x)) continue;
-    auto bus = std::make_unique<dds::DdsBus>(cfg, std::string("gnc-replay-") + msg::node_name(x));
+    dds::DdsConfig c = cfg;
+    if (identity_of) c.security = identity_of(x);
+    auto bus = std::make_unique<dds::DdsBus>(c, std::string("gnc-replay-") + msg::node_name(x));
     for (int i = 0; i < msg::kTopicCount; ++i) {
       const auto t = static_cast<msg::Topic>(i);
       const bool writes = nodes::publishers(t).count(x) && faces_live(nodes::subscribers(t));

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -14,11 +15,14 @@
 
 namespace gnc::replay::detail {
 
+// The DDS-Security identity a stand-in joins with (nullopt: none; the stand-in of node x plays x).
+using IdentityOf = std::function<std::optional<dds::SecurityFiles>(msg::NodeId)>;
+
 class StandIns {
  public:
   // on_output receives every sample a live node publishes (once, whichever stand-in took it).
   StandIns(const dds::DdsConfig& cfg, const std::set<msg::NodeId>& launch, const std::set<msg::NodeId>& live,
-           std::function<void(const msg::Message&)> on_output);
+           std::function<void(const msg::Message&)> on_output, const IdentityOf& identity_of = {});
   // Waits until every stand-in endpoint is matched with at least one live endpoint; on timeout
   // returns the name of a stand-in that is not (empty: all matched).
   std::string wait_matched(double timeout_s);

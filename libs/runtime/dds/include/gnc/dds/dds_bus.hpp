@@ -37,8 +37,14 @@ class Subscriber;
 
 namespace gnc::dds {
 
+struct RefusedParticipant {
+  std::string guid_prefix;  // as Fast DDS prints it ("01.0f.8b...")
+  std::string reason;
+};
+
 namespace detail {
 struct TopicEndpoints;
+struct ParticipantEvents;
 }
 
 class DdsBus final : public bus::Bus {
@@ -76,12 +82,20 @@ class DdsBus final : public bus::Bus {
   bool flush(double timeout_s);
 
   int domain_id() const { return cfg_.domain_id; }
+  std::string guid_prefix() const;  // this participant's, as Fast DDS prints it ("01.0f.8b...")
+
+  // Remote participants DDS-Security refused in this process (no identity, another CA,
+  // permissions that do not verify), in the order of refusal, each once. Empty without
+  // cfg.security.
+  std::vector<RefusedParticipant> refused_participants() const;
 
  private:
   detail::TopicEndpoints& endpoints(msg::Topic t);
   void push(msg::Message m);  // called by the listeners (any thread) and publish()
+  std::string denied_by_permissions() const;  // what an endpoint-creation error adds
 
   DdsConfig cfg_;
+  std::unique_ptr<detail::ParticipantEvents> events_;  // the participant's listener
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

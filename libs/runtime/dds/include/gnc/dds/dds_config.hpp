@@ -9,8 +9,11 @@
 #pragma once
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "gnc/dds/dds_security.hpp"
 
 namespace gnc::dds {
 
@@ -24,6 +27,7 @@ struct DdsConfig {
   std::vector<std::string> interfaces;  // empty: 127.0.0.1 only
   std::vector<std::string> peers;       // empty: 127.0.0.1 only
   double timeout_s = 10.0;              // longest blocking write / flush on shutdown
+  std::optional<SecurityFiles> security;  // DDS-Security with this identity; empty: none
 };
 
 // Checks the configuration; throws std::invalid_argument naming the offending key and value.
@@ -31,7 +35,7 @@ void validate(const DdsConfig& cfg);
 
 // The participant QoS for cfg (validated). Starts from a default-constructed QoS, so XML
 // profiles (FASTRTPS_DEFAULT_PROFILES_FILE, DEFAULT_FASTRTPS_PROFILES.xml) cannot change the
-// transports.
+// transports. With cfg.security, the DDS-Security plugins are on (dds_security.hpp).
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& cfg,
                                                              const std::string& name);
 

@@ -1,5 +1,7 @@
 // Who publishes and who subscribes to each topic (docs/architecture.md). A node process uses
-// it to know how many remote endpoints it must have matched before it reports Ready.
+// it to know how many remote endpoints it must have matched before it reports Ready, and the
+// DDS-Security permissions of each node are derived from it (launch_security.hpp): a node
+// class that used a topic the table does not give it would be refused by DDS.
 #pragma once
 
 #include <set>

@@ -265,11 +265,23 @@ struct Simulation {
   double realtime_factor = 0.0;  // simulated s per wall-clock s; 0 = as fast as possible
 };
 
+// DDS-Security of a distributed run (docs/security.md): a keystore made for the launch and
+// removed at its end, a lasting keystore folder (gnc security init), or none.
+enum class SecurityMode { Ephemeral, Keystore, Off };
+
+// transport.security: ephemeral | off | a keystore folder (YAML: the path itself).
+struct Security {
+  SecurityMode mode = SecurityMode::Ephemeral;
+  std::string keystore;  // mode Keystore: the folder, absolute
+  bool operator==(const Security& o) const { return mode == o.mode && keystore == o.keystore; }
+};
+
 struct Transport {
   std::optional<uint32_t> domain_id;  // unset = "auto" (the launcher picks a free one)
   std::vector<std::string> interfaces;  // IPv4; empty = loopback only
   std::vector<std::string> peers;       // IPv4
   double timeout_s = 30.0;
+  Security security;
 };
 
 struct Output {
@@ -307,6 +319,7 @@ const char* to_string(AtmosphereVariant v);
 const char* to_string(WindModel m);
 const char* to_string(GuidanceTarget t);
 const char* to_string(GuestLoss l);
+const char* to_string(SecurityMode m);  // "ephemeral", "keystore", "off"
 const char* to_string(UpdateMode m);
 const char* to_string(FixedReference r);
 const char* to_string(ReversalPath r);

@@ -22,7 +22,10 @@
 namespace gnc::replay {
 
 struct PublishOptions {
-  dds::DdsConfig dds;                 // domain and write timeout; loopback transports
+  dds::DdsConfig dds;                 // domain, write timeout, DDS-Security identity; loopback transports
+  // Lockstep with live nodes on a secured run: the keystore whose node identities the
+  // stand-ins join with (the stand-in of node x as x); empty: dds.security for all, or none.
+  std::string keystore;
   std::vector<msg::Topic> topics;     // empty: every topic of the recording
   double rate = 1.0;                  // timed: 1 = recorded speed, 0 = as fast as possible
   double start_offset_s = 0.0;        // timed: skip this much of the recording's start
