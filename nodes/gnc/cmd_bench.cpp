@@ -16,7 +16,7 @@ gnc::cli::Registrar reg{"bench launch", [](CLI::App& app, int& rc) {
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* l = bench->add_subcommand("launch", "Dynamics evaluations per second; nominal wall time in process and distributed");
+  CLI::App* l = bench->add_subcommand("launch", "Dynamics evaluations per second; wall time in process and distributed with and without DDS-Security");
   l->add_option("scenario", o->scenario, "Scenario YAML (default scenarios/mpl_nominal.yaml)");
   l->add_option("--repeat", o->repeat, "Runs of each kind (median reported)")->check(CLI::Range(1, 100));
   l->add_flag("--json", o->json, "JSON output");
