@@ -4,6 +4,7 @@
 # serialisation for recording and DdsBus (docs/topics.md).
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
+find_package(OpenSSL REQUIRED)  # HMAC-SHA256 of the launch identity
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 find_package(Java COMPONENTS Runtime REQUIRED)  # fastddsgen needs it but does not declare it
 
@@ -51,6 +52,8 @@ add_library(gnc_dds STATIC
   src/security_events.cpp
   src/dds_bus.cpp
   src/domain_lease.cpp
+  src/launch_identity.cpp
+  src/participant.cpp
   src/shm_clean.cpp
   src/topic_qos.cpp
   src/topic_types.cpp)
@@ -59,5 +62,5 @@ add_library(gnc_dds STATIC
 add_custom_target(gnc_dds_idl DEPENDS ${gen_outputs})
 add_dependencies(gnc_dds gnc_dds_idl)
 target_include_directories(gnc_dds PUBLIC include ${gen_dir} PRIVATE src)
-target_link_libraries(gnc_dds PUBLIC gnc_bus gnc_msg fastrtps fastcdr Threads::Threads)
+target_link_libraries(gnc_dds PUBLIC gnc_bus gnc_msg fastrtps fastcdr Threads::Threads PRIVATE OpenSSL::Crypto)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_dds)

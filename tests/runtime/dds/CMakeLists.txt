@@ -17,6 +17,7 @@ add_executable(gnc_dds_tests
   cdr_test.cpp
   config_test.cpp
   domain_lease_test.cpp
+  launch_identity_test.cpp
   bus_local_test.cpp
   bus_two_process_test.cpp
   shm_test.cpp)

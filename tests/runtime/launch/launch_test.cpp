@@ -275,3 +275,53 @@ TEST(Launch, ASecondLaunchOnTheDomainOfARunningOneIsRefusedNamingIt) {
   fs::remove(slow);
   fs::remove(yaml);
 }
+
+// A second process on the run's domain that answers every tick with a forged sample (see
+// intruder_main.cpp) changes nothing: the trajectory is bit-identical to the in-process run's,
+// and summary.json names the intruder, what it wrote and that its samples were refused.
+class Intruder : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Intruder, ChangesNothingAndIsReported) {
+  const std::string mode = GetParam();
+  // Slowed down (40 simulated seconds per second), so that the intruder is in from early on.
+  const fs::path yaml = scenario_with("intruded", "simulation:\n  realtime_factor: 40\ntransport:\n  timeout_s: 10\n");
+  static const fs::path reference = [&] {
+    const fs::path d = fresh_dir("intruded_inproc");
+    const Result r = run(gnc_bin() + " launch " + yaml.string() + " --in-process --out " + d.string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    return d;
+  }();
+  const fs::path out = fresh_dir("intruded_" + mode);
+  Background launch(gnc_bin() + " launch " + yaml.string() + " --out " + out.string());
+  const int d = leased_domain_of(launch.pid(), 20.0);
+  ASSERT_GE(d, 0) << launch.err();
+  Background intruder(std::string(GNC_INTRUDER) + " " + std::to_string(d) + " " + mode + " 60");
+  EXPECT_EQ(launch.wait(), 0) << launch.err();
+  EXPECT_EQ(intruder.wait(), 0) << intruder.err();  // it took part and forged samples
+  EXPECT_EQ(slurp(out / "trajectory.csv"), slurp(reference / "trajectory.csv"));
+
+  nlohmann::json sd = nlohmann::json::parse(slurp(out / "summary.json"));
+  nlohmann::json si = nlohmann::json::parse(slurp(reference / "summary.json"));
+  const std::string topic = mode == "status" ? "gnc/node_status" : mode == "tick" ? "gnc/tick" : "gnc/bank_command";
+  const std::string name = mode == "copycat" ? "gnc-drag_tracking" : "intruder";
+  bool reported = false;
+  for (const auto& p : sd["foreign_participants"]) {
+    if (p["name"] != name) continue;
+    reported = true;
+    EXPECT_EQ(p["identity"], mode == "copycat" ? "claims to be drag_tracking of this launch, but its MAC does not check"
+                                               : "no launch identity")
+        << p;
+    EXPECT_TRUE(std::set<std::string>(p["writes"].begin(), p["writes"].end()).count(topic)) << p;
+    std::uint64_t refused = 0;
+    for (const auto& [node, n] : p["refused"].items()) refused += n.get<std::uint64_t>();
+    EXPECT_GT(refused, 0u) << p;
+  }
+  EXPECT_TRUE(reported) << sd["foreign_participants"];
+  EXPECT_EQ(si["foreign_participants"], nlohmann::json::array());
+  for (auto* s : {&sd, &si})
+    for (const char* k : {"transport", "nodes", "foreign_participants"}) s->erase(k);
+  EXPECT_EQ(sd.dump(), si.dump());
+  fs::remove(yaml);
+}
+
+INSTANTIATE_TEST_SUITE_P(Launch, Intruder, ::testing::Values("bank", "status", "tick", "copycat"));

@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/common/InstanceHandle.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <mutex>
@@ -19,6 +20,7 @@
 #include <stdexcept>
 
 #include "duration.hpp"
+#include "gnc/dds/participant.hpp"
 #include "gnc/dds/topic_qos.hpp"
 #include "security_events.hpp"
 #include "topic_ops.hpp"
@@ -34,11 +36,11 @@ struct TopicEndpoints final : public fdds::DataWriterListener, public fdds::Data
   TopicEndpoints(DdsBus& b, msg::Topic t) : bus(b), topic(t), ops(topic_ops(t)) {}
 
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
-    count(s.last_subscription_handle, s.current_count_change, remote_readers);
+    match(s.last_subscription_handle, s.current_count_change, remote_readers);
   }
   void on_subscription_matched(fdds::DataReader*,
                                const fdds::SubscriptionMatchedStatus& s) override {
-    count(s.last_publication_handle, s.current_count_change, remote_writers);
+    match(s.last_publication_handle, s.current_count_change, remote_writers);
   }
 
   void on_data_available(fdds::DataReader* r) override {
@@ -53,37 +55,65 @@ struct TopicEndpoints final : public fdds::DataWriterListener, public fdds::Data
         continue;
       }
       // Own samples were delivered locally at publish().
-      if (m && info.sample_identity.writer_guid().guidPrefix != own_prefix) bus.push(std::move(*m));
+      const GuidPrefix writer = prefix_of(info.sample_identity.writer_guid().guidPrefix);
+      if (m && writer != bus.own_prefix_) bus.receive(std::move(*m), writer);
     }
   }
 
-  void count(const rtps::InstanceHandle_t& h, int change, int& counter) {
-    if (rtps::iHandle2GUID(h).guidPrefix == own_prefix) return;
+  // The remote endpoints matched with this topic's writer (readers) or reader (writers).
+  void match(const rtps::InstanceHandle_t& h, int change, std::set<rtps::GUID_t>& remote) {
+    const rtps::GUID_t guid = rtps::iHandle2GUID(h);
+    if (prefix_of(guid.guidPrefix) == bus.own_prefix_) return;
     std::lock_guard<std::mutex> lk(bus.mutex_);
-    counter += change;
+    if (change > 0) remote.insert(guid);
+    if (change < 0) remote.erase(guid);
     bus.matched_.notify_all();
+  }
+
+  // With bus.mutex_ held: how many of `remote` belong to trusted participants.
+  int trusted_count(const std::set<rtps::GUID_t>& remote) const {
+    int n = 0;
+    for (const rtps::GUID_t& g : remote) n += bus.trusted(prefix_of(g.guidPrefix)) ? 1 : 0;
+    return n;
   }
 
   DdsBus& bus;
   const msg::Topic topic;
   const TopicOps& ops;
-  rtps::GuidPrefix_t own_prefix;
   fdds::Topic* dds_topic = nullptr;
   fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reader = nullptr;
-  int remote_readers = 0;  // guarded by bus.mutex_
-  int remote_writers = 0;
+  std::set<rtps::GUID_t> remote_readers;  // guarded by bus.mutex_
+  std::set<rtps::GUID_t> remote_writers;
 };
 
-// The participant's listener: what the participant learns about other participants. No status
-// mask is given for it, so the endpoints' own listeners keep receiving their events.
-struct ParticipantEvents final : public fdds::DomainParticipantListener {
+// The participant's listener: discovery of remote participants and of their endpoints, and
+// DDS-Security's refusals. No status mask is given for it, so the endpoints' own listeners keep
+// receiving their events.
+struct ParticipantWatch final : public fdds::DomainParticipantListener {
+  explicit ParticipantWatch(DdsBus& b) : bus(b) {}
+
+  void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = rtps::ParticipantDiscoveryInfo;
+    const bool gone = info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT;
+    bus.discovered(prefix_of(info.info.m_guid.guidPrefix), info.info.m_participantName.to_string(),
+                   info.info.m_userData.data_vec(), gone);
+  }
+  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    bus.discovered_endpoint(prefix_of(info.info.guid().guidPrefix), info.info.topicName().to_string(), true);
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
+    bus.discovered_endpoint(prefix_of(info.info.guid().guidPrefix), info.info.topicName().to_string(), false);
+  }
+  // DDS-Security: a remote participant that failed authentication.
   void onParticipantAuthentication(fdds::DomainParticipant*, rtps::ParticipantAuthenticationInfo&& info) override {
     if (info.status != rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
     std::ostringstream guid;
     guid << info.guid.guidPrefix;
     note_refused(guid.str(), "failed authentication (no identity, or one the CA did not issue)");
   }
+
+  DdsBus& bus;
 };
 
 }  // namespace detail
@@ -92,11 +122,9 @@ using detail::dds_duration;
 using detail::steady_duration;
 
 DdsBus::DdsBus(const DdsConfig& cfg, const std::string& name)
-    : cfg_(cfg), events_(std::make_unique<detail::ParticipantEvents>()) {
+    : cfg_(cfg), name_(name), watch_(std::make_unique<detail::ParticipantWatch>(*this)) {
   detail::install_log_consumers();
-  const fdds::DomainParticipantQos qos = participant_qos(cfg, name);  // validates cfg
-  participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(cfg.domain_id), qos, events_.get(), fdds::StatusMask::none());
+  participant_ = create_participant(cfg, name, watch_.get());  // validates cfg
   if (participant_ == nullptr) {
     throw std::runtime_error("gnc::dds::DdsBus: cannot create a participant on domain " +
                              std::to_string(cfg.domain_id) +
@@ -104,6 +132,10 @@ DdsBus::DdsBus(const DdsConfig& cfg, const std::string& name)
                                                  "' (certificate, key, governance or permissions rejected: "
                                                  "see Fast DDS's message above)"
                                            : std::string()));
+  }
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    own_prefix_ = detail::prefix_of(participant_->guid().guidPrefix);
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -131,7 +163,6 @@ detail::TopicEndpoints& DdsBus::endpoints(msg::Topic t) {
   auto& ep = topics_.at(static_cast<std::size_t>(t));
   if (ep) return *ep;
   auto fresh = std::make_unique<detail::TopicEndpoints>(*this, t);
-  fresh->own_prefix = participant_->guid().guidPrefix;
   fdds::TypeSupport type(fresh->ops.new_type_support());
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(std::string("gnc::dds::DdsBus: cannot register type ") +
@@ -194,6 +225,89 @@ void DdsBus::push(msg::Message m) {
   arrived_.notify_one();
 }
 
+bool DdsBus::trusted(const GuidPrefix& who) const {
+  if (!cfg_.launch) return true;
+  const auto it = peers_.find(who);
+  return it != peers_.end() && it->second.identity.kind == PeerIdentity::Kind::Member;
+}
+
+void DdsBus::refuse(const GuidPrefix& who, Peer& p, const msg::Message& m) {
+  ++p.refused;
+  if (!p.reported.insert(msg::topic_of(m)).second) return;
+  std::fprintf(stderr,
+               "%s: refused a sample of %s from participant %s \"%s\" (%s); further ones are counted, not printed\n",
+               name_.c_str(), msg::topic_name(msg::topic_of(m)), guid_text(who).c_str(), p.name.c_str(),
+               p.identity.kind == PeerIdentity::Kind::Member
+                   ? ("a " + p.identity.text() + " whose roles do not send it").c_str()
+                   : p.identity.text().c_str());
+}
+
+void DdsBus::receive(msg::Message m, const GuidPrefix& writer) {
+  if (!cfg_.launch) return push(std::move(m));
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    Peer& p = peers_[writer];  // discovery announces a participant before its endpoints match
+    switch (p.identity.kind) {
+      case PeerIdentity::Kind::Member:
+        if (!admits(*cfg_.launch, m, p.identity.roles)) return refuse(writer, p, m);
+        queue_.push_back(std::move(m));
+        break;
+      case PeerIdentity::Kind::Unverified:
+        if (p.held.size() >= kHeldSamples) return refuse(writer, p, m);
+        p.held.push_back(std::move(m));
+        return;
+      default:
+        return refuse(writer, p, m);
+    }
+  }
+  arrived_.notify_one();
+}
+
+void DdsBus::discovered(const GuidPrefix& who, const std::string& name, const std::vector<std::uint8_t>& user_data,
+                        bool gone) {
+  if (!cfg_.launch) return;
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    Peer& p = peers_[who];
+    p.name = name;
+    if (gone) {
+      for (const msg::Message& m : p.held) refuse(who, p, m);
+      p.held.clear();
+    } else {
+      p.identity = read_identity(cfg_.launch->key, user_data, who);
+      if (p.identity.kind == PeerIdentity::Kind::Member) {  // its held samples are its own after all
+        for (msg::Message& m : p.held) {
+          if (admits(*cfg_.launch, m, p.identity.roles)) {
+            queue_.push_back(std::move(m));
+          } else {
+            refuse(who, p, m);
+          }
+        }
+        p.held.clear();
+      }
+    }
+  }
+  arrived_.notify_all();
+  matched_.notify_all();  // its endpoints may count now
+}
+
+void DdsBus::discovered_endpoint(const GuidPrefix& who, const std::string& topic, bool writer) {
+  if (!cfg_.launch || who == own_prefix_) return;
+  std::lock_guard<std::mutex> lk(mutex_);
+  Peer& p = peers_[who];
+  (writer ? p.writes : p.reads).insert(topic);
+}
+
+std::vector<ForeignParticipant> DdsBus::foreign_participants() const {
+  std::vector<ForeignParticipant> out;
+  std::lock_guard<std::mutex> lk(mutex_);
+  for (const auto& [guid, p] : peers_) {
+    if (p.identity.kind == PeerIdentity::Kind::Member) continue;
+    out.push_back({guid_text(guid), p.name, p.identity.text(), p.writes, p.reads, p.refused + p.held.size()});
+  }
+  return out;
+}
+
 bool DdsBus::poll(double timeout_s) {
   std::unique_lock<std::mutex> lk(mutex_);
   if (!arrived_.wait_for(lk, steady_duration(timeout_s), [this] { return !queue_.empty(); })) {
@@ -226,8 +340,8 @@ bool DdsBus::wait_matched(const std::vector<msg::Topic>& topics, int n, double t
   std::unique_lock<std::mutex> lk(mutex_);
   return matched_.wait_for(lk, steady_duration(timeout_s), [&] {
     for (const detail::TopicEndpoints* ep : eps) {
-      if (ep->writer != nullptr && ep->remote_readers < n) return false;
-      if (ep->reader != nullptr && ep->remote_writers < n) return false;
+      if (ep->writer != nullptr && ep->trusted_count(ep->remote_readers) < n) return false;
+      if (ep->reader != nullptr && ep->trusted_count(ep->remote_writers) < n) return false;
     }
     return true;
   });
@@ -249,13 +363,13 @@ std::vector<RefusedParticipant> DdsBus::refused_participants() const {
 int DdsBus::matched_readers(msg::Topic t) const {
   const auto& ep = topics_.at(static_cast<std::size_t>(t));
   std::lock_guard<std::mutex> lk(mutex_);
-  return ep ? ep->remote_readers : 0;
+  return ep ? ep->trusted_count(ep->remote_readers) : 0;
 }
 
 int DdsBus::matched_writers(msg::Topic t) const {
   const auto& ep = topics_.at(static_cast<std::size_t>(t));
   std::lock_guard<std::mutex> lk(mutex_);
-  return ep ? ep->remote_writers : 0;
+  return ep ? ep->trusted_count(ep->remote_writers) : 0;
 }
 
 bool DdsBus::flush(double timeout_s) {

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,6 +30,7 @@
 #include "gnc/scenario/derived.hpp"
 #include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
+#include "peer_report.hpp"
 
 namespace gnc::launch {
 
@@ -40,16 +43,18 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
   if (!f) throw std::runtime_error(p.string() + ": cannot write");
 }
 
-// summary.json = the deterministic summary plus transport, DDS-Security (distributed runs)
-// and node processes (and, for a LEON2 guest, the bridge's link statistics: frames, drops,
-// guest memory, round trips).
+// summary.json = the deterministic summary plus transport, DDS-Security (distributed runs),
+// node processes and the foreign participants seen on the domain (and, for a LEON2 guest, the
+// bridge's link statistics: frames, drops, guest memory, round trips).
 std::string full_summary(const std::string& core_json, const std::string& transport, const nlohmann::ordered_json& nodes,
-                         const std::string& leon2_link_json = {}, const nlohmann::ordered_json& security = {}) {
+                         const nlohmann::ordered_json& foreign, const std::string& leon2_link_json = {},
+                         const nlohmann::ordered_json& security = {}) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(core_json);
   nlohmann::ordered_json out;
   out["transport"] = transport;
   if (!security.is_null()) out["security"] = security;
   out["nodes"] = nodes;
+  out["foreign_participants"] = foreign;
   if (!leon2_link_json.empty()) out["leon2_link"] = nlohmann::ordered_json::parse(leon2_link_json);
   for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = it.value();
   return out.dump(2) + "\n";
@@ -98,6 +103,28 @@ std::string refused_line(const std::map<std::string, Refused>& refused) {
   return lines;
 }
 
+// A folder only this user can read, removed with everything in it when the launch ends: the
+// node processes' reports of foreign participants.
+class PrivateDir {
+ public:
+  PrivateDir() {
+    char tmpl[] = "/tmp/gnc-launch-XXXXXX";
+    if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error(std::string("cannot create a private folder in /tmp: ") +
+                                                             std::strerror(errno));
+    path_ = tmpl;
+  }
+  ~PrivateDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  PrivateDir(const PrivateDir&) = delete;
+  PrivateDir& operator=(const PrivateDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 // lost: samples the recorder could not take in time (it never slows the run instead).
 std::string recording_line(const std::string& path, const recorder::TopicCounts& c, std::uint64_t lost = 0) {
   std::uint64_t total = 0;
@@ -141,8 +168,12 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   // The recorder's readers exist before any node starts, and the nodes (--recording) wait for
   // them before they report Ready: every sample of the run reaches the file.
   std::optional<recorder::Recorder> rec;
+  // The launch's identity: its key goes to the node processes only (their environment).
+  const dds::LaunchKey key = dds::LaunchKey::generate();
+  const PrivateDir reports;
   std::vector<std::string> args = {"--scenario", std::filesystem::absolute(o.scenario_path).string(), "--domain",
-                                   std::to_string(domain), "--out", std::filesystem::absolute(dir).string()};
+                                   std::to_string(domain), "--out", std::filesystem::absolute(dir).string(),
+                                   "--report-dir", reports.path()};
   if (scenario::uses_catalog(s.guidance.trajectory_update))
     args.insert(args.end(), {"--catalog", s.guidance.trajectory_update.catalog});
   for (const std::string& a : sec.node_args()) args.push_back(a);
@@ -153,6 +184,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     ro.dds.peers = s.transport.peers;
     ro.dds.timeout_s = s.transport.timeout_s;
     ro.dds.security = sec.recorder();
+    ro.dds.launch = launch_membership(key, "recorder", {});  // the nodes count its readers
     ro.topics = recorder::select_topics({}, "");
     ro.out_path = record;
     ro.metadata = {recorder::scenario_metadata(scenario::dump_scenario(s))};  // for gnc replay --drive
@@ -161,8 +193,13 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     args.push_back("--recording");
   }
   // With a recorder alive, the supervisor may not remove the domain's port files: done below.
-  const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir, args, domain,
-                                      picked && !rec, s.transport.timeout_s, err, executables);
+  SuperviseOptions so;
+  so.domain_id = domain;
+  so.exclusive_domain = picked && !rec;
+  so.timeout_s = s.transport.timeout_s;
+  so.env = {std::string(dds::kLaunchKeyEnv) + "=" + key.hex()};
+  so.executables = executables;
+  const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir, args, so, err);
   std::string recorded;
   if (rec) {
     const recorder::TopicCounts counts = rec->stop();
@@ -177,19 +214,20 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   const std::string link_json =
       std::filesystem::exists(dir / bridge::kLinkStatsFile) ? read_text(dir / bridge::kLinkStatsFile) : std::string();
   const auto refused = collect_refused(dir);
+  const nlohmann::ordered_json foreign = detail::merge_peer_reports(reports.path());
   if (!run.completed || !std::filesystem::exists(dir / "summary.json")) {
     err << "run failed (dds, domain " << domain << "): "
-        << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n" << recorded
-        << refused_line(refused);
+        << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n"
+        << detail::foreign_lines(foreign, domain) << recorded << refused_line(refused);
     if (!link_json.empty()) err << "  leon2 link " << (dir / bridge::kLinkStatsFile).string() << ": " << link_json;
     return 1;
   }
   const std::string summary =
-      full_summary(read_text(dir / "summary.json"), "dds", nodes, link_json, security_json(sec, refused));
+      full_summary(read_text(dir / "summary.json"), "dds", nodes, foreign, link_json, security_json(sec, refused));
   write_text(dir / "summary.json", summary);
   write_text(dir / "scenario.yaml", scenario::dump_scenario(s));
   const nodes::RunSummary r = nodes::parse_summary_json(summary);
-  out << result_table(s, r, "dds, domain " + std::to_string(domain));
+  out << result_table(s, r, "dds, domain " + std::to_string(domain)) << detail::foreign_lines(foreign, domain);
   out << "  security   " << sec.describe() << "\n" << refused_line(refused);
   out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string() << "   wall "
       << wall_s << " s\n" << recorded;
@@ -269,7 +307,8 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
       nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
       for (const char* n : {"environment", "navigation", "trajectory_update", "drag_tracking"})
         nodes.push_back({{"name", n}, {"pid", static_cast<int>(::getpid())}});
-      write_text(dir / "summary.json", full_summary(r.summary_json, "in-process", nodes, r.leon2_link_json));
+      write_text(dir / "summary.json",
+                 full_summary(r.summary_json, "in-process", nodes, nlohmann::ordered_json::array(), r.leon2_link_json));
       out << result_table(s, r.summary, "in-process");
       out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string()
           << "   wall " << r.summary.wall_s << " s\n";

@@ -20,6 +20,7 @@
 #include "gnc/nodes/run_scenario.hpp"
 #include "gnc/nodes/topology.hpp"
 #include "gnc/scenario/scenario_error.hpp"
+#include "peer_report.hpp"
 
 namespace gnc::launch {
 
@@ -79,6 +80,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
   bool recording = false;
   int heartbeat_fd = -1;
   std::string catalog;
+  std::string report_dir;
   app.add_option("--scenario", scenario_path, "Scenario YAML")->required();
   app.add_option("--catalog", catalog, "The prepared sensitivity catalog (the launcher's file for the scenario's auto)");
   app.add_option("--domain", domain, "DDS domain id")->required();
@@ -86,26 +88,41 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
   app.add_flag("--recording", recording, "A recorder takes part: wait for its readers too");
   app.add_option(kHeartbeatFdOption, heartbeat_fd, "Socket to send heartbeats to the supervisor on");
   app.add_option("--keystore", keystore, "DDS-Security keystore folder (the launch's; transport.security)");
+  app.add_option("--report-dir", report_dir, "Folder to write the participants not of this launch to, at exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   scenario::Scenario s;
-  std::optional<dds::SecurityFiles> security;
+  dds::DdsConfig cfg;
   try {
     s = nodes::load_run_scenario(scenario_path);
-    security = process_security(id, s, keystore);
+    cfg = dds_config(s, domain, process_security(id, s, keystore));
+    if (const std::optional<dds::LaunchKey> key = dds::LaunchKey::from_environment())
+      cfg.launch = launch_membership(*key, name, process_roles(id, s));
   } catch (const std::exception& e) {
     std::cerr << name << ": " << e.what() << "\n";
     return 2;
   }
   if (!catalog.empty()) s.guidance.trajectory_update.catalog = catalog;
   const std::string prefix = name + ": ";
+  if (!cfg.launch)
+    std::cerr << prefix << "no launch identity (" << dds::kLaunchKeyEnv << " unset): samples of every participant on domain "
+              << domain << " are accepted\n";
   const HeartbeatSender heartbeat(heartbeat_fd, heartbeat_period_s(s.transport.timeout_s));
   try {
-    dds::DdsBus bus(dds_config(s, domain, security), "gnc-" + name);
+    dds::DdsBus bus(cfg, "gnc-" + name);
     const RefusedReport refused{bus, id, out_dir};
+    // At every exit from here on: what the bus saw of participants not of this launch.
+    const struct PeerReport {
+      const dds::DdsBus& bus;
+      const std::string& dir;
+      const std::string& node;
+      ~PeerReport() {
+        if (!dir.empty()) detail::write_peer_report(dir, node, bus.foreign_participants());
+      }
+    } report{bus, report_dir, name};
     std::unique_ptr<nodes::Node> node = make(s, bus, out_dir);
     const std::vector<nodes::EndpointNeed> needs = process_endpoint_needs(id, s, recording);
     for (const nodes::EndpointNeed& n : needs)

@@ -17,12 +17,23 @@ std::vector<std::pair<msg::NodeId, std::set<msg::NodeId>>> launch_processes(cons
   return v;
 }
 
+std::set<msg::NodeId> process_roles(msg::NodeId process, const scenario::Scenario& s) {
+  for (const auto& [id, roles] : launch_processes(s))
+    if (id == process) return roles;
+  return {};
+}
+
+dds::LaunchMembership launch_membership(const dds::LaunchKey& key, const std::string& process,
+                                        const std::set<msg::NodeId>& roles) {
+  dds::LaunchMembership m{key, process, roles, {}};
+  for (int i = 0; i < msg::kTopicCount; ++i) m.publishers[i] = nodes::publishers(static_cast<msg::Topic>(i));
+  return m;
+}
+
 std::vector<nodes::EndpointNeed> process_endpoint_needs(msg::NodeId process, const scenario::Scenario& s,
                                                         bool recording) {
   const auto processes = launch_processes(s);
-  std::set<msg::NodeId> mine;
-  for (const auto& [id, roles] : processes)
-    if (id == process) mine = roles;
+  const std::set<msg::NodeId> mine = process_roles(process, s);
   auto plays = [](const std::set<msg::NodeId>& roles, const std::set<msg::NodeId>& who) {
     for (msg::NodeId r : roles)
       if (who.count(r)) return true;

@@ -37,7 +37,8 @@ struct Heartbeat {
 
 // Starts exe with args and the child end of a heartbeat socket pair (--heartbeat-fd); returns
 // the pid and stores the supervisor's end in beat.
-pid_t spawn(const std::string& exe, const std::vector<std::string>& args, Heartbeat& beat) {
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const std::vector<std::string>& env,
+            Heartbeat& beat) {
   int pair[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0, pair) != 0)
     throw std::runtime_error(std::string("socketpair failed: ") + std::strerror(errno));
@@ -47,6 +48,17 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, Heartb
   std::vector<char*> argv;
   for (std::string& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env_s = env;  // replacing inherited variables of the same names
+  auto replaced = [&env](const char* e) {
+    for (const std::string& x : env)
+      if (std::strncmp(e, x.c_str(), x.find('=') + 1) == 0) return true;
+    return false;
+  };
+  for (char** e = environ; *e != nullptr; ++e)
+    if (!replaced(*e)) env_s.emplace_back(*e);
+  std::vector<char*> envp;
+  for (std::string& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -60,7 +72,7 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, Heartb
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
     ::fcntl(pair[1], F_SETFD, 0);  // this one end survives the exec
-    ::execv(exe.c_str(), argv.data());
+    ::execve(exe.c_str(), argv.data(), envp.data());
     std::fprintf(stderr, "cannot start %s: %s\n", exe.c_str(), std::strerror(errno));
     ::_exit(127);
   }
@@ -151,8 +163,7 @@ std::string node_executable(msg::NodeId id) {
 }
 
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
-                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain, double timeout_s,
-                        std::ostream& err, const std::map<msg::NodeId, std::string>& executables) {
+                        const std::vector<std::string>& args, const SuperviseOptions& o, std::ostream& err) {
   SupervisedRun run;
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
@@ -165,20 +176,20 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
   for (msg::NodeId id : nodes) {
     ChildReport c;
     c.node = id;
-    const auto named = executables.find(id);
-    c.executable = bin_dir + "/" + (named != executables.end() ? named->second : node_executable(id));
+    const auto named = o.executables.find(id);
+    c.executable = bin_dir + "/" + (named != o.executables.end() ? named->second : node_executable(id));
     if (::access(c.executable.c_str(), X_OK) != 0) {
       run.message = "node executable missing: " + c.executable;
       end_children(run.children, running, 2.0);
       return run;
     }
     beats.emplace_back();
-    c.pid = spawn(c.executable, args, beats.back());
+    c.pid = spawn(c.executable, args, o.env, beats.back());
     run.children.push_back(c);
     running.push_back(true);
   }
-  const auto silence_limit = std::chrono::duration<double>(heartbeat_silence_limit_s(timeout_s));
-  const auto start_limit = std::chrono::duration<double>(timeout_s);
+  const auto silence_limit = std::chrono::duration<double>(heartbeat_silence_limit_s(o.timeout_s));
+  const auto start_limit = std::chrono::duration<double>(o.timeout_s);
   std::size_t left = run.children.size();
   bool environment_done = false;
   while (left > 0) {
@@ -226,11 +237,11 @@ SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string
     if ((c.signal || c.exit_code != 0) && run.message.empty())
       run.message = std::string("node ") + msg::node_name(c.node) + " (pid " + std::to_string(c.pid) + ") " + c.status_text();
   run.completed = environment_done && run.message.empty();
-  const dds::ShmCleanReport shm = dds::clean_stale_shm(domain_id);
-  const int ports = exclusive_domain ? dds::remove_domain_ports(domain_id) : 0;
+  const dds::ShmCleanReport shm = dds::clean_stale_shm(o.domain_id);
+  const int ports = o.exclusive_domain ? dds::remove_domain_ports(o.domain_id) : 0;
   if (shm.segments_removed + shm.ports_removed + ports > 0)
     err << "removed " << shm.segments_removed << " stale shared-memory segments and " << shm.ports_removed + ports
-        << " port files of domain " << domain_id << "\n";
+        << " port files of domain " << o.domain_id << "\n";
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
   return run;

@@ -16,6 +16,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "gnc/dds/participant.hpp"
 #include "gnc/dds/topic_qos.hpp"
 #include "gnc/dds/topic_types.hpp"
 #include "type_ops.hpp"
@@ -89,8 +90,8 @@ struct RawReaders::Endpoint final : fdds::DataReaderListener {
 };
 
 RawReaders::RawReaders(const dds::DdsConfig& cfg, const std::vector<NamedTopic>& topics, const RawReaderSettings& s) {
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(cfg.domain_id), recorder_qos(cfg, s));
+  // A launch's recorder (cfg.launch) announces its launch identity: the nodes count its readers.
+  participant_ = dds::create_participant(cfg, recorder_qos(cfg, s), nullptr);
   if (!participant_) throw std::runtime_error("cannot create a participant on domain " + std::to_string(cfg.domain_id));
   fdds::Subscriber* sub = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   std::map<std::string, fdds::TypeSupport> types;

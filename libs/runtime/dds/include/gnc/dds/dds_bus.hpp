@@ -12,22 +12,35 @@
 // locally (queued in the same FIFO at publish()), never through DDS: the readers drop samples
 // whose writer belongs to this participant.
 //
+// Launch members (cfg.launch, launch_identity.hpp): the participant announces its launch
+// identity, and the bus admits a sample only from a member of its launch whose roles publish
+// the topic; matched endpoints of other participants do not count in wait_matched() and
+// matched_readers()/matched_writers() (a stranger's reader cannot make a node Ready). Samples of
+// a participant that claims the launch but whose MAC does not check (yet) are held, up to
+// kHeldSamples, until it checks. Everything else is refused (counted per participant, the
+// first sample of each topic reported on stderr) and never reaches a handler; every other
+// participant seen on the domain is listed by foreign_participants().
+//
 // Threads: every member function is called from the owner's thread (the node's loop); only
-// the listeners run on Fast DDS's threads, and they touch nothing but the FIFO and the match
-// counters.
+// the listeners run on Fast DDS's threads, and they touch nothing but the FIFO, the match sets
+// and the table of remote participants.
 #pragma once
 
 #include <array>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "gnc/bus/bus.hpp"
 #include "gnc/dds/dds_config.hpp"
+#include "gnc/dds/launch_identity.hpp"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
@@ -44,8 +57,20 @@ struct RefusedParticipant {
 
 namespace detail {
 struct TopicEndpoints;
-struct ParticipantEvents;
+struct ParticipantWatch;
 }
+
+// A participant on the bus's domain that is not a member of its launch.
+struct ForeignParticipant {
+  std::string guid;      // guid_text of its prefix
+  std::string name;      // its participant name, as announced
+  std::string identity;  // PeerIdentity::text()
+  std::set<std::string> writes, reads;  // topics of its endpoints
+  std::uint64_t refused = 0;            // its samples refused by this bus
+};
+
+// Samples held per participant whose launch identity does not check yet.
+inline constexpr std::size_t kHeldSamples = 1000;
 
 class DdsBus final : public bus::Bus {
  public:
@@ -89,25 +114,52 @@ class DdsBus final : public bus::Bus {
   // cfg.security.
   std::vector<RefusedParticipant> refused_participants() const;
 
+  // With cfg.launch: the participants seen on the domain that are not members of the launch
+  // (empty without cfg.launch).
+  std::vector<ForeignParticipant> foreign_participants() const;
+
  private:
+  // A remote participant, as its discovery data and its samples showed it.
+  struct Peer {
+    PeerIdentity identity;
+    std::string name;
+    std::set<std::string> writes, reads;
+    std::uint64_t refused = 0;
+    std::set<msg::Topic> reported;     // topics whose refusal was printed
+    std::deque<msg::Message> held;     // Unverified: samples waiting for the identity to check
+  };
+
   detail::TopicEndpoints& endpoints(msg::Topic t);
-  void push(msg::Message m);  // called by the listeners (any thread) and publish()
+  void push(msg::Message m);  // called by publish()
   std::string denied_by_permissions() const;  // what an endpoint-creation error adds
+  // Called by the listeners (Fast DDS's threads).
+  void receive(msg::Message m, const GuidPrefix& writer);
+  void discovered(const GuidPrefix& who, const std::string& name, const std::vector<std::uint8_t>& user_data,
+                  bool gone);
+  void discovered_endpoint(const GuidPrefix& who, const std::string& topic, bool writer);
+  // With mutex_ held: whether the participant's endpoints and samples count (a launch member, or
+  // anyone without cfg.launch).
+  bool trusted(const GuidPrefix& who) const;
+  void refuse(const GuidPrefix& who, Peer& p, const msg::Message& m);  // mutex_ held
 
   DdsConfig cfg_;
-  std::unique_ptr<detail::ParticipantEvents> events_;  // the participant's listener
+  std::string name_;
+  GuidPrefix own_prefix_{};
+  std::unique_ptr<detail::ParticipantWatch> watch_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::array<std::unique_ptr<detail::TopicEndpoints>, msg::kTopicCount> topics_;
   std::array<std::vector<bus::Handler>, msg::kTopicCount> handlers_;
 
-  mutable std::mutex mutex_;  // guards queue_, matched_cv_ waits
+  mutable std::mutex mutex_;  // guards queue_, peers_, the match sets, matched_ waits
   std::condition_variable arrived_;
   std::condition_variable matched_;
   std::deque<msg::Message> queue_;
+  std::map<GuidPrefix, Peer> peers_;
 
   friend struct detail::TopicEndpoints;
+  friend struct detail::ParticipantWatch;
 };
 
 }  // namespace gnc::dds

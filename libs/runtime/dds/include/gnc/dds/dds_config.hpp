@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "gnc/dds/dds_security.hpp"
+#include "gnc/dds/launch_identity.hpp"
 
 namespace gnc::dds {
 
@@ -28,6 +29,9 @@ struct DdsConfig {
   std::vector<std::string> peers;       // empty: 127.0.0.1 only
   double timeout_s = 10.0;              // longest blocking write / flush on shutdown
   std::optional<SecurityFiles> security;  // DDS-Security with this identity; empty: none
+  // A member of a launch: announces its identity and admits only samples of the launch's
+  // members on their own topics (launch_identity.hpp, DdsBus); unset: admits every sample.
+  std::optional<LaunchMembership> launch;
 };
 
 // Checks the configuration; throws std::invalid_argument naming the offending key and value.

@@ -7,8 +7,10 @@
 #pragma once
 
 #include <set>
+#include <string>
 #include <vector>
 
+#include "gnc/dds/launch_identity.hpp"
 #include "gnc/msg/messages.hpp"
 #include "gnc/nodes/topology.hpp"
 #include "gnc/scenario/scenario.hpp"
@@ -17,6 +19,15 @@ namespace gnc::launch {
 
 // The processes (by the node id they are started as) and their roles.
 std::vector<std::pair<msg::NodeId, std::set<msg::NodeId>>> launch_processes(const scenario::Scenario& s);
+
+// The roles of the process started as `process` (empty when the launch has no such process).
+std::set<msg::NodeId> process_roles(msg::NodeId process, const scenario::Scenario& s);
+
+// The launch membership of a participant of the launch: a node process (its roles) or a tool
+// taking part (the launcher's recorder: no roles); topics are admitted from the roles that
+// publish them (nodes::publishers).
+dds::LaunchMembership launch_membership(const dds::LaunchKey& key, const std::string& process,
+                                        const std::set<msg::NodeId>& roles);
 
 // What the process started as `process` must have matched before it is Ready: for every topic
 // one of its roles writes, a reader in every other process with a role that reads it (plus the

@@ -29,14 +29,22 @@ struct SupervisedRun {
   std::vector<ChildReport> children;
 };
 
+struct SuperviseOptions {
+  int domain_id = 0;
+  // The launch holds the domain alone (a lease), so all its shared-memory port files can be
+  // removed at the end.
+  bool exclusive_domain = false;
+  double timeout_s = 30.0;        // transport.timeout_s: the heartbeat limits derive from it
+  std::vector<std::string> env;   // NAME=VALUE added to the children's environment
+  // A node's executable name instead of node_executable(id) (e.g. gnc-bridge in the
+  // drag-tracking role).
+  std::map<msg::NodeId, std::string> executables;
+};
+
 // bin_dir holds the node executables; args are appended to each (--scenario, --domain, --out),
-// then --heartbeat-fd. exclusive_domain: the launch holds the domain alone (a lease), so all its
-// shared-memory port files can be removed at the end. timeout_s: transport.timeout_s (the
-// heartbeat limits derive from it). executables: a node's executable name instead of
-// node_executable(id) (e.g. gnc-bridge in the drag-tracking role).
+// then --heartbeat-fd.
 SupervisedRun supervise(const std::vector<msg::NodeId>& nodes, const std::string& bin_dir,
-                        const std::vector<std::string>& args, int domain_id, bool exclusive_domain, double timeout_s,
-                        std::ostream& err, const std::map<msg::NodeId, std::string>& executables = {});
+                        const std::vector<std::string>& args, const SuperviseOptions& o, std::ostream& err);
 
 // gnc-environment, gnc-navigation, ...
 std::string node_executable(msg::NodeId id);

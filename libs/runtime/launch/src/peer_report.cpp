@@ -1,0 +1,72 @@
+#include "peer_report.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+namespace gnc::launch::detail {
+
+void write_peer_report(const std::string& dir, const std::string& node, const std::vector<dds::ForeignParticipant>& seen) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const dds::ForeignParticipant& p : seen)
+    all.push_back({{"guid", p.guid},
+                   {"name", p.name},
+                   {"identity", p.identity},
+                   {"writes", p.writes},
+                   {"reads", p.reads},
+                   {"refused", p.refused}});
+  std::ofstream(std::filesystem::path(dir) / (node + ".json")) << all.dump() << "\n";
+}
+
+nlohmann::ordered_json merge_peer_reports(const std::string& dir) {
+  struct Merged {
+    std::string name, identity;
+    std::set<std::string> writes, reads;
+    std::map<std::string, std::uint64_t> refused;
+  };
+  std::map<std::string, Merged> by_guid;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream f(e.path());
+    const nlohmann::json all = nlohmann::json::parse(f, nullptr, false);
+    if (!all.is_array()) continue;  // a node that died while writing
+    for (const auto& p : all) {
+      Merged& m = by_guid[p.value("guid", "")];
+      m.name = p.value("name", "");
+      m.identity = p.value("identity", "");
+      for (const auto& t : p.value("writes", nlohmann::json::array())) m.writes.insert(t.get<std::string>());
+      for (const auto& t : p.value("reads", nlohmann::json::array())) m.reads.insert(t.get<std::string>());
+      const std::uint64_t n = p.value("refused", std::uint64_t{0});
+      if (n > 0) m.refused[e.path().stem().string()] = n;
+    }
+  }
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& [guid, m] : by_guid)
+    out.push_back({{"guid", guid},
+                   {"name", m.name},
+                   {"identity", m.identity},
+                   {"writes", m.writes},
+                   {"reads", m.reads},
+                   {"refused", m.refused}});
+  return out;
+}
+
+std::string foreign_lines(const nlohmann::ordered_json& foreign, int domain) {
+  if (foreign.empty()) return {};
+  std::string out = "  foreign    " + std::to_string(foreign.size()) + " participant" + (foreign.size() > 1 ? "s" : "") +
+                    " on domain " + std::to_string(domain) + " not of this launch; none of their samples was accepted\n";
+  for (const auto& p : foreign) {
+    std::uint64_t refused = 0;
+    for (const auto& [node, n] : p["refused"].items()) refused += n.get<std::uint64_t>();
+    std::string writes;
+    for (const auto& t : p["writes"]) writes += (writes.empty() ? "" : ", ") + t.get<std::string>();
+    out += "             \"" + p["name"].get<std::string>() + "\" " + p["guid"].get<std::string>() + " (" +
+           p["identity"].get<std::string>() + "): " + (writes.empty() ? "wrote nothing" : "wrote " + writes) + ", " +
+           std::to_string(refused) + " samples refused\n";
+  }
+  return out;
+}
+
+}  // namespace gnc::launch::detail
