@@ -278,13 +278,15 @@ TEST(Launch, ASecondLaunchOnTheDomainOfARunningOneIsRefusedNamingIt) {
 
 // A second process on the run's domain that answers every tick with a forged sample (see
 // intruder_main.cpp) changes nothing: the trajectory is bit-identical to the in-process run's,
-// and summary.json names the intruder, what it wrote and that its samples were refused.
+// and summary.json names the intruder, what it wrote and that its samples were refused. The run
+// has transport.security: off, so that the launch identity is all that keeps the intruder out
+// (with DDS-Security: tests/runtime/security/intrusion_test.cpp).
 class Intruder : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Intruder, ChangesNothingAndIsReported) {
   const std::string mode = GetParam();
   // Slowed down (40 simulated seconds per second), so that the intruder is in from early on.
-  const fs::path yaml = scenario_with("intruded", "simulation:\n  realtime_factor: 40\ntransport:\n  timeout_s: 10\n");
+  const fs::path yaml = scenario_with("intruded", "simulation:\n  realtime_factor: 40\ntransport:\n  timeout_s: 10\n  security: off\n");
   static const fs::path reference = [&] {
     const fs::path d = fresh_dir("intruded_inproc");
     const Result r = run(gnc_bin() + " launch " + yaml.string() + " --in-process --out " + d.string());
@@ -319,7 +321,7 @@ TEST_P(Intruder, ChangesNothingAndIsReported) {
   EXPECT_TRUE(reported) << sd["foreign_participants"];
   EXPECT_EQ(si["foreign_participants"], nlohmann::json::array());
   for (auto* s : {&sd, &si})
-    for (const char* k : {"transport", "nodes", "foreign_participants"}) s->erase(k);
+    for (const char* k : {"transport", "security", "nodes", "foreign_participants"}) s->erase(k);
   EXPECT_EQ(sd.dump(), si.dump());
   fs::remove(yaml);
 }

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -220,6 +221,31 @@ TEST(Intrusion, ValidIdentitiesWriteOnlyWhatTheirPermissionsAllow) {
   EXPECT_TRUE(refused(l, rf)) << l.summary["security"].dump() << rf.dump();
   fs::remove_all(run_keys);
   fs::remove_all(other);
+}
+
+// A lasting keystore serves several launches, so its identities do not tell one launch from
+// another: an intruder holding the run's own drag_tracking identity passes DDS-Security (its
+// writers match the nodes' readers) and is permitted to write BankCommand and NodeStatus, and
+// the launch identity (docs/topics.md, "Who a node listens to") is what keeps its samples out.
+TEST(Intrusion, ARunsOwnKeystoreIdentityWithoutTheLaunchKeyChangesNothingAndIsReported) {
+  in_process_trajectory();
+  const int d = gnc::dds::test::private_domain();
+  const fs::path run_keys = keystore("shared");
+  Intruder copy(d, {"bank,status", "keystore", run_keys.string(), "drag_tracking"});
+  const Launch l = launch(scenario("shared", d, "  security: " + run_keys.string() + "\n"));
+  const nlohmann::json r = copy.stop();
+  expect_unchanged(l);
+  EXPECT_GT(r["written"].get<int>(), 0) << r.dump();
+  EXPECT_GT(r["matched_readers"].get<int>(), 0) << r.dump();  // DDS-Security let it in
+  EXPECT_FALSE(refused(l, r));
+  std::uint64_t refused_samples = 0;
+  for (const auto& p : l.summary["foreign_participants"]) {
+    if (p["name"] != "intruder") continue;
+    EXPECT_EQ(p["identity"], "no launch identity") << p;
+    for (const auto& [node, n] : p["refused"].items()) refused_samples += n.get<std::uint64_t>();
+  }
+  EXPECT_GT(refused_samples, 0u) << l.summary["foreign_participants"].dump();
+  fs::remove_all(run_keys);
 }
 
 TEST(Intrusion, TheEphemeralKeystoreIsPrivateAndGoneAfterTheRunAndAfterAFailedOne) {
