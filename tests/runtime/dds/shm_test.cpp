@@ -1,9 +1,11 @@
 // Shared-memory files: none left by a normal exit; stale ones of a crashed process removed by
-// clean_stale_shm, files in use never.
+// clean_stale_shm (also without their lock files), files in use and files not Fast DDS's never.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -109,7 +111,7 @@ TEST(DdsShm, CleanRemovesOnlyUnlockedFilesOfTheDomain) {
   ASSERT_EQ(flock(port_fd, LOCK_SH), 0);
   ASSERT_EQ(flock(seg_fd, LOCK_SH), 0);
 
-  const ShmCleanReport r = clean_stale_shm(1, dir);
+  const ShmCleanReport r = clean_stale_shm(1, dir, "/proc", dir);
   EXPECT_EQ(r.ports_removed, 1);
   EXPECT_EQ(r.segments_removed, 1);
   EXPECT_EQ(r.in_use, 2);
@@ -121,7 +123,90 @@ TEST(DdsShm, CleanRemovesOnlyUnlockedFilesOfTheDomain) {
                                    "fastrtps_fedcba9876543210_el", "unrelated_el"}));
   close(port_fd);
   close(seg_fd);
-  EXPECT_EQ(clean_stale_shm(std::nullopt, dir).ports_removed, 2);  // all domains, now unlocked
+  EXPECT_EQ(clean_stale_shm(std::nullopt, dir, "/proc", dir).ports_removed, 2);  // all domains, now unlocked
+  fs::remove_all(dir);
+}
+
+
+// A child process that runs hold() (opening, mapping or locking files) and then waits to be
+// killed; the constructor returns once hold() has run.
+class Holder {
+ public:
+  template <class F>
+  explicit Holder(F hold) {
+    int fds[2];
+    if (pipe(fds) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      close(fds[0]);
+      hold();
+      const char c = 1;
+      if (write(fds[1], &c, 1) != 1) _exit(1);
+      for (;;) pause();
+    }
+    close(fds[1]);
+    char c = 0;
+    EXPECT_EQ(read(fds[0], &c, 1), 1);
+    close(fds[0]);
+  }
+  ~Holder() {
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// Files a SIGKILLed writer leaves without their lock file: removed when no live process maps or
+// holds them and no other process holds the lease of the port's domain; never a file a live
+// process holds, a file that is not Fast DDS's, or a port of a domain leased by a live launch.
+TEST(DdsShm, CleanRemovesFilesWithoutLockFilesThatNoLiveProcessHolds) {
+  char tmpl[] = "/tmp/gnc-dds-shm-test-XXXXXX";
+  const std::string dir = mkdtemp(tmpl);
+  const std::string gone_port = "fastrtps_port7670", gone_sem = "sem.fastrtps_port7670_mutex",
+                    gone_segment = "fastrtps_0011223344556677", open_here = "fastrtps_port7672",
+                    mapped_here = "fastrtps_8899aabbccddeeff", open_elsewhere = "fastrtps_port7674",
+                    mapped_elsewhere = "sem.fastrtps_port7676_mutex", leased = "fastrtps_port7911";
+  const std::set<std::string> not_ours = {"fastrtps_port123456", "fastrtps_short", "fastrtps_0011223344556677.bak",
+                                          "sem.fastrtps_port7670", "other_el"};
+  for (const std::string& f : {gone_port, gone_sem, gone_segment, open_here, mapped_here, open_elsewhere,
+                               mapped_elsewhere, leased})
+    touch(dir + "/" + f);
+  for (const std::string& f : not_ours) touch(dir + "/" + f);
+  const auto map_file = [](const std::string& path) {
+    const int fd = open(path.c_str(), O_RDONLY);
+    void* m = mmap(nullptr, 1, PROT_READ, MAP_SHARED, fd, 0);
+    close(fd);  // the mapping stays
+    return m;
+  };
+  const int fd_here = open((dir + "/" + open_here).c_str(), O_RDONLY);
+  void* map_here = map_file(dir + "/" + mapped_here);
+  ASSERT_NE(map_here, MAP_FAILED);
+  const Holder elsewhere([&] {
+    if (open((dir + "/" + open_elsewhere).c_str(), O_RDONLY) < 0) _exit(1);
+    if (map_file(dir + "/" + mapped_elsewhere) == MAP_FAILED) _exit(1);
+  });
+  // Domain 2 (ports 7900..8149) leased by another process.
+  const std::string lease = lease_lock_path(2, dir);
+  const Holder launch([&] {
+    const int fd = open(lease.c_str(), O_RDWR | O_CREAT, 0600);
+    if (fd < 0 || flock(fd, LOCK_EX) != 0) _exit(1);
+  });
+
+  const ShmCleanReport r = clean_stale_shm(std::nullopt, dir, "/proc", dir);
+  EXPECT_EQ(r.ports_removed, 1);
+  EXPECT_EQ(r.segments_removed, 1);
+  EXPECT_EQ(r.files_removed, 3);
+  EXPECT_EQ(r.in_use, 5);
+  EXPECT_EQ(r.unknown, 0);
+  std::set<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.insert(e.path().filename().string());
+  std::set<std::string> expected = not_ours;
+  expected.insert({open_here, mapped_here, open_elsewhere, mapped_elsewhere, leased, fs::path(lease).filename().string()});
+  EXPECT_EQ(left, expected);
+  close(fd_here);
+  munmap(map_here, 1);
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -13,8 +14,10 @@
 #include <iterator>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -136,6 +139,37 @@ int leased_domain_of(int pid, double timeout_s) {
   return -1;
 }
 
+
+// The pids of the processes whose parent is pid (from /proc/<pid>/stat).
+std::vector<int> children_of(int pid) {
+  std::vector<int> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string n = e.path().filename().string();
+    if (n.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string stat = slurp(e.path() / "stat");
+    const std::size_t close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 2));
+    char state = 0;
+    int ppid = 0;
+    if (rest >> state >> ppid && ppid == pid) out.push_back(std::stoi(n));
+  }
+  return out;
+}
+
+// The files in /dev/shm a process maps (names only).
+std::set<std::string> shm_files_mapped_by(int pid) {
+  std::set<std::string> out;
+  std::istringstream maps(slurp("/proc/" + std::to_string(pid) + "/maps"));
+  std::string line;
+  while (std::getline(maps, line)) {
+    const std::size_t at = line.find("/dev/shm/");
+    if (at != std::string::npos && line.find("(deleted)") == std::string::npos) out.insert(line.substr(at + 9));
+  }
+  return out;
+}
+
+bool shm_exists(const std::string& name) { return fs::exists(fs::path("/dev/shm") / name); }
 }  // namespace
 
 TEST(Launch, DistributedEqualsInProcessAndMeetsTheNominalTargets) {
@@ -327,3 +361,49 @@ TEST_P(Intruder, ChangesNothingAndIsReported) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Launch, Intruder, ::testing::Values("bank", "status", "tick", "copycat"));
+
+// A launch killed whole (SIGKILL of its nodes and of the launcher) leaves its shared-memory
+// files in /dev/shm (nobody is left to remove them); the next launch removes them, and nothing
+// a live process holds. The files compared are the killed run's: its domain's ports and what its
+// processes mapped when they were killed.
+TEST(Launch, SharedMemoryAKilledLaunchLeftIsRemovedByTheNextLaunch) {
+  const fs::path yaml = scenario_with("killed_whole", "simulation:\n  realtime_factor: 40\n");
+  const fs::path out = fresh_dir("killed_whole");
+  std::set<std::string> killed;
+  {
+    Background launch(gnc_bin() + " launch " + yaml.string() + " --out " + out.string());
+    const int d = leased_domain_of(launch.pid(), 20.0);
+    ASSERT_GE(d, 0) << launch.err();
+    std::vector<int> nodes;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < end && (nodes.size() < 4 || shm_files_of_domain(d).size() < 4)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      nodes = children_of(launch.pid());
+    }
+    ASSERT_EQ(nodes.size(), 4u) << launch.err();
+    std::this_thread::sleep_for(std::chrono::seconds(2));  // the lockstep runs
+    killed = shm_files_of_domain(d);
+    for (int pid : nodes) {
+      const std::set<std::string> m = shm_files_mapped_by(pid);
+      killed.insert(m.begin(), m.end());
+    }
+    for (int pid : nodes) ::kill(pid, SIGKILL);
+    ::kill(launch.pid(), SIGKILL);
+    launch.wait();
+    for (int i = 0; i < 100 && std::any_of(nodes.begin(), nodes.end(), process_alive); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::set<std::string> left;
+  for (const std::string& f : killed)
+    if (shm_exists(f)) left.insert(f);
+  ASSERT_FALSE(left.empty()) << "a launch killed whole should leave shared memory behind";
+
+  const fs::path next = scenario_with("after_killed", "");
+  const Result r = run(gnc_bin() + " launch " + next.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("shared-memory files that earlier runs left"), std::string::npos) << r.err;
+  for (const std::string& f : left) EXPECT_FALSE(shm_exists(f)) << f << " is still in /dev/shm";
+  fs::remove_all(out);
+  fs::remove(yaml);
+  fs::remove(next);
+}

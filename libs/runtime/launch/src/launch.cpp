@@ -156,6 +156,12 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     return 2;
   }
   const LaunchSecurity& sec = *security;
+  // What earlier launches left in shared memory: a launch killed whole (launcher and nodes)
+  // removes nothing itself (docs/topics.md, "Stale shared memory").
+  const dds::ShmCleanReport left = dds::clean_stale_shm();
+  if (left.files_removed > 0)
+    err << "removed " << left.files_removed << " shared-memory files that earlier runs left (" << left.ports_removed
+        << " ports, " << left.segments_removed << " segments; no live process held them)\n";
   std::vector<msg::NodeId> ids;  // the node processes (the bridge may play two roles)
   for (const auto& p : launch_processes(s)) ids.push_back(p.first);
   // Stale outputs must not pass for this run's.
