@@ -149,6 +149,7 @@ class Holder {
     EXPECT_EQ(read(fds[0], &c, 1), 1);
     close(fds[0]);
   }
+  pid_t pid() const { return pid_; }
   ~Holder() {
     kill(pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
@@ -194,7 +195,13 @@ TEST(DdsShm, CleanRemovesFilesWithoutLockFilesThatNoLiveProcessHolds) {
     if (fd < 0 || flock(fd, LOCK_EX) != 0) _exit(1);
   });
 
-  const ShmCleanReport r = clean_stale_shm(std::nullopt, dir, "/proc", dir);
+  // The processes of this test, seen through their real /proc entries: a host may hide other
+  // processes' maps even from root (a supervisor as process 1), which the last check covers.
+  const std::string proc = dir + "/proc";
+  fs::create_directory(proc);
+  for (pid_t pid : {getpid(), elsewhere.pid(), launch.pid()})
+    fs::create_directory_symlink("/proc/" + std::to_string(pid), proc + "/" + std::to_string(pid));
+  const ShmCleanReport r = clean_stale_shm(std::nullopt, dir, proc, dir);
   EXPECT_EQ(r.ports_removed, 1);
   EXPECT_EQ(r.segments_removed, 1);
   EXPECT_EQ(r.files_removed, 3);
@@ -203,8 +210,18 @@ TEST(DdsShm, CleanRemovesFilesWithoutLockFilesThatNoLiveProcessHolds) {
   std::set<std::string> left;
   for (const auto& e : fs::directory_iterator(dir)) left.insert(e.path().filename().string());
   std::set<std::string> expected = not_ours;
-  expected.insert({open_here, mapped_here, open_elsewhere, mapped_elsewhere, leased, fs::path(lease).filename().string()});
+  expected.insert({"proc", open_here, mapped_here, open_elsewhere, mapped_elsewhere, leased, fs::path(lease).filename().string()});
   EXPECT_EQ(left, expected);
+
+  // A process whose descriptors cannot be read might hold a file without a lock file: it stays.
+  fs::create_directories(proc + "/999999999");
+  touch(proc + "/999999999/maps");
+  touch(proc + "/999999999/fd");  // not a folder: unreadable
+  touch(dir + "/" + gone_port);
+  const ShmCleanReport hidden = clean_stale_shm(std::nullopt, dir, proc, dir);
+  EXPECT_EQ(hidden.unknown, 1);
+  EXPECT_EQ(hidden.files_removed, 0);
+  EXPECT_TRUE(fs::exists(dir + "/" + gone_port));
   close(fd_here);
   munmap(map_here, 1);
   fs::remove_all(dir);

@@ -9,4 +9,8 @@ target_link_libraries(gnc_launch_tests PRIVATE gnc_dds GTest::gtest_main nlohman
 target_compile_definitions(gnc_launch_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" GNC_INTRUDER="$<TARGET_FILE:gnc_launch_test_intruder>")
 add_dependencies(gnc_launch_tests gnc_launch_test_intruder gnc gnc-environment gnc-navigation gnc-trajectory-update gnc-drag-tracking)
-gtest_discover_tests(gnc_launch_tests PROPERTIES LABELS launch TIMEOUT 300)
+# A launch removes the shared memory earlier launches left (docs/topics.md): the test that checks
+# what a killed launch leaves runs alone, or a concurrent launch's clean-up takes the files first.
+set(shm_after_kill "Launch.SharedMemoryAKilledLaunchLeftIsRemovedByTheNextLaunch")
+gtest_discover_tests(gnc_launch_tests TEST_FILTER "-${shm_after_kill}" PROPERTIES LABELS launch TIMEOUT 300)
+gtest_discover_tests(gnc_launch_tests TEST_FILTER "${shm_after_kill}" PROPERTIES LABELS launch TIMEOUT 300 RUN_SERIAL TRUE)

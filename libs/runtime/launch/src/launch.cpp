@@ -162,6 +162,9 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   if (left.files_removed > 0)
     err << "removed " << left.files_removed << " shared-memory files that earlier runs left (" << left.ports_removed
         << " ports, " << left.segments_removed << " segments; no live process held them)\n";
+  if (left.unknown > 0)
+    err << "left " << left.unknown << " shared-memory ports or segments without lock files in place: the memory maps of "
+        << "some processes cannot be read, so whether they are held is unknown\n";
   std::vector<msg::NodeId> ids;  // the node processes (the bridge may play two roles)
   for (const auto& p : launch_processes(s)) ids.push_back(p.first);
   // Stale outputs must not pass for this run's.
