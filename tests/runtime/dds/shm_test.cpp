@@ -213,15 +213,22 @@ TEST(DdsShm, CleanRemovesFilesWithoutLockFilesThatNoLiveProcessHolds) {
   expected.insert({"proc", open_here, mapped_here, open_elsewhere, mapped_elsewhere, leased, fs::path(lease).filename().string()});
   EXPECT_EQ(left, expected);
 
-  // A process whose descriptors cannot be read might hold a file without a lock file: it stays.
+  // Processes /proc does not show (one whose descriptors cannot be read, one outside the view):
+  // the kernel's lease still tells a lockless file they map from one nobody holds.
   fs::create_directories(proc + "/999999999");
   touch(proc + "/999999999/maps");
   touch(proc + "/999999999/fd");  // not a folder: unreadable
+  const std::string hidden_map = "fastrtps_port7678";
   touch(dir + "/" + gone_port);
+  touch(dir + "/" + hidden_map);
+  const Holder hidden_holder([&] {
+    if (map_file(dir + "/" + hidden_map) == MAP_FAILED) _exit(1);
+  });
   const ShmCleanReport hidden = clean_stale_shm(std::nullopt, dir, proc, dir);
-  EXPECT_EQ(hidden.unknown, 1);
-  EXPECT_EQ(hidden.files_removed, 0);
-  EXPECT_TRUE(fs::exists(dir + "/" + gone_port));
+  EXPECT_EQ(hidden.ports_removed, 1);
+  EXPECT_EQ(hidden.unknown, 0);
+  EXPECT_FALSE(fs::exists(dir + "/" + gone_port));
+  EXPECT_TRUE(fs::exists(dir + "/" + hidden_map));
   close(fd_here);
   munmap(map_here, 1);
   fs::remove_all(dir);

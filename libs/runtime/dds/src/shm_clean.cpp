@@ -92,6 +92,26 @@ bool is_locked(const std::string& path) {
   return locked;
 }
 
+// Whether another open file description (a descriptor or a memory map, of any process) refers to
+// the file, asked of the kernel: a write lease is granted only when there is none
+// (fcntl(2), F_SETLEASE). CannotTell when the lease cannot be asked for (not the file's owner
+// without CAP_LEASE, leases disabled, a file that is not there to open).
+enum class Openers { None, Some, CannotTell };
+
+Openers other_openers(const std::string& path) {
+  const int fd = open(path.c_str(), O_RDWR | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return Openers::CannotTell;
+  Openers o = Openers::CannotTell;
+  if (fcntl(fd, F_SETLEASE, F_WRLCK) == 0) {
+    o = Openers::None;
+    fcntl(fd, F_SETLEASE, F_UNLCK);
+  } else if (errno == EAGAIN) {
+    o = Openers::Some;
+  }
+  close(fd);
+  return o;
+}
+
 using FileId = std::pair<dev_t, ino_t>;
 
 // The files on device dev that live processes map or hold open; complete is false when a
@@ -174,17 +194,24 @@ ShmCleanReport clean_stale_shm(std::optional<int> domain_id, const std::string& 
     const std::string base = key.substr(key.find(':') + 1);
     const std::string lock = shm_dir + "/" + (group.port >= 0 ? "fastrtps_port" : "fastrtps_") + base + "_el";
     bool in_use = group.has_lock && is_locked(lock);
+    bool kernel_says_free = true;  // the kernel knows of no other opener of any file of the group
     for (const std::string& f : group.files) {
+      const std::string path = shm_dir + "/" + f;
       struct stat st {};
-      if (!in_use && lstat((shm_dir + "/" + f).c_str(), &st) == 0 && held.files.count({st.st_dev, st.st_ino}))
-        in_use = true;
+      if (!in_use && lstat(path.c_str(), &st) == 0 && held.files.count({st.st_dev, st.st_ino})) in_use = true;
+      if (in_use) break;
+      const Openers o = other_openers(path);
+      in_use = o == Openers::Some;
+      kernel_says_free = kernel_says_free && o == Openers::None;
     }
     if (!in_use && group.port >= 0) in_use = domain_leased_by_another(group.port, lock_dir);
     if (in_use) {
       ++report.in_use;
       continue;
     }
-    if (!group.has_lock && !held.complete) {
+    // Without a lock file, a process /proc does not show might still hold the group, unless the
+    // kernel says nobody has its files open or mapped.
+    if (!group.has_lock && !held.complete && !kernel_says_free) {
       ++report.unknown;
       continue;
     }

@@ -6,11 +6,13 @@
 //   - its "_el" lock file, if there is one, can be locked exclusively (what `fastdds shm clean`
 //     checks; a SIGKILLed writer can leave a port or segment without its lock file), and
 //   - no live process maps or holds open any of its files (/proc/<pid>/maps and
-//     /proc/<pid>/fd, matched by device and inode), and
+//     /proc/<pid>/fd, matched by device and inode; and the kernel grants a write lease on each,
+//     which it does only when no other descriptor or map refers to the file), and
 //   - for a port, no other process holds the lease of its domain (domain_lease.hpp: a launch
 //     starting on that domain may be opening the port right now).
-// When /proc does not show every process (another user's, without privileges), files without a
-// lock file are left alone. Files in use are never touched.
+// When /proc does not show every process (another user's, or a supervisor that hides its maps
+// even from root) and the lease cannot be asked for, files without a lock file are left alone.
+// Files in use are never touched.
 #pragma once
 
 #include <optional>
@@ -25,7 +27,7 @@ struct ShmCleanReport {
   int ports_removed = 0;
   int files_removed = 0;  // of those segments and ports
   int in_use = 0;         // segments and ports left alone because a live process holds them
-  int unknown = 0;        // left alone: no lock file, and /proc did not show every process
+  int unknown = 0;        // left alone: no lock file, /proc did not show every process, no lease to ask
 };
 
 // domain_id: only the SHM ports of that domain (7400 + 250 * id ... + 249); segments are not
