@@ -15,5 +15,5 @@ add_library(gnc_scenario STATIC
   src/validate.cpp
   src/value_kinds.cpp)
 target_include_directories(gnc_scenario PUBLIC include PRIVATE src)
-target_link_libraries(gnc_scenario PUBLIC yaml-cpp PRIVATE gnc_models)
+target_link_libraries(gnc_scenario PUBLIC yaml-cpp PRIVATE gnc_models gnc_models_io)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_scenario)

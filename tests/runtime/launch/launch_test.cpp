@@ -215,6 +215,32 @@ TEST(Launch, DistributedEqualsInProcessAndMeetsTheNominalTargets) {
             0u);
 }
 
+// stdout of a command.
+std::string stdout_of(const std::string& cmd) {
+  std::string out;
+  if (std::FILE* p = ::popen((cmd + " 2>/dev/null").c_str(), "r")) {
+    char buf[4096];
+    for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    ::pclose(p);
+  }
+  return out;
+}
+
+// gnc launch prints the parachute limit it judged the stop against: the derived default of
+// docs/scenario.md (0.5 rho_nominal(10 km) (500 m/s)^2 = 723 Pa) or the scenario's own number.
+TEST(Launch, PrintsTheParachuteLimitItUsed) {
+  const fs::path d = fresh_dir("chute_limit");
+  const std::string derived =
+      stdout_of(gnc_bin() + " launch " + scenario("mpl_nominal.yaml") + " --in-process --out " + (d / "a").string());
+  EXPECT_NE(derived.find("limit 723 Pa (0.5 rho_nominal(h_f) (500 m/s)^2, (6.2)): within"), std::string::npos)
+      << derived;
+  const fs::path given = scenario_with("chute_limit", "target: {max_dynamic_pressure_pa: 400}\n");
+  const std::string over = stdout_of(gnc_bin() + " launch " + given.string() + " --in-process --out " + (d / "b").string());
+  EXPECT_NE(over.find("limit 400 Pa (target.max_dynamic_pressure_pa): OVER the limit"), std::string::npos) << over;
+  fs::remove_all(d);
+  fs::remove(given);
+}
+
 TEST(Launch, KilledNodeEndsTheRunNamingIt) {
   const fs::path out = fresh_dir("killed");
   const Result r = run("GNC_FAULT=kill:drag_tracking@400 " + gnc_bin() + " launch " + scenario("mpl_nominal.yaml") +

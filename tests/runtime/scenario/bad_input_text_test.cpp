@@ -58,6 +58,15 @@ TEST(BadInputText, DragFeedbackOffWithAnEngageDrag) {
                "false never engages the feedback; parameters.engage_drag_mps2 would be ignored, remove one of them");
 }
 
+TEST(BadInputText, ParachuteLimit) {
+  expect_error("target:\n  max_dynamic_pressure_pa: 0\n", 2, 28, "target.max_dynamic_pressure_pa",
+               "must be > 0, got 0");
+  expect_error("target:\n  max_dynamic_pressure_pa: -550\n", 2, 28, "target.max_dynamic_pressure_pa",
+               "must be > 0, got -550");
+  expect_error("target:\n  max_dynamic_pressure_pa: 0.55 kPa\n", 2, 28, "target.max_dynamic_pressure_pa",
+               "expected a number, got 0.55 kPa");
+}
+
 TEST(BadInputText, AttitudeReversal) {
   expect_error("attitude:\n  reversal: liftup\n", 2, 13, "attitude.reversal",
                "must be one of lift_up, shortest; got 'liftup' (did you mean 'lift_up'?)");

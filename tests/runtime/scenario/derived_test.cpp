@@ -29,6 +29,30 @@ TEST(Derived, StopEnergyIsTheTargetEnergyUnlessGiven) {
   EXPECT_EQ(stop_energy_jkg(parse_text("stop: {energy_jkg: 123456}\n")), 123456.0);
 }
 
+// The parachute limit (docs/scenario.md, target.max_dynamic_pressure_pa): by default the
+// thesis's critical velocity of 500 m/s (6.2) at the opening altitude on the nominal atmosphere.
+TEST(Derived, ParachuteLimitDefaultsToTheCriticalVelocityOnTheNominalAtmosphere) {
+  const Scenario s = parse_text("");
+  EXPECT_FALSE(s.target.max_dynamic_pressure_pa.has_value());
+  const double rho = nominal_density_at_target_kgm3(s);
+  EXPECT_NEAR(rho, 5.78e-3, 0.05e-3);  // docs/models.md: 5.783e-3 kg/m3 at 10 km
+  EXPECT_DOUBLE_EQ(max_dynamic_pressure_pa(s), 0.5 * rho * 500.0 * 500.0);
+  EXPECT_NEAR(max_dynamic_pressure_pa(s), 722.9, 1.0);
+  // Higher opening altitude, thinner air: a lower limit for the same critical velocity.
+  const Scenario high = parse_text("target: {altitude_m: 12000}\n");
+  EXPECT_LT(max_dynamic_pressure_pa(high), max_dynamic_pressure_pa(s));
+  EXPECT_DOUBLE_EQ(max_dynamic_pressure_pa(high), 0.5 * nominal_density_at_target_kgm3(high) * 250000.0);
+}
+
+TEST(Derived, ParachuteLimitGivenOverridesAndNullRestoresTheDefault) {
+  const Scenario s = parse_text("target: {max_dynamic_pressure_pa: 550}\n");
+  ASSERT_TRUE(s.target.max_dynamic_pressure_pa.has_value());
+  EXPECT_EQ(max_dynamic_pressure_pa(s), 550.0);
+  const Scenario n = parse_text("target: {max_dynamic_pressure_pa: null}\n");
+  EXPECT_FALSE(n.target.max_dynamic_pressure_pa.has_value());
+  EXPECT_EQ(max_dynamic_pressure_pa(n), max_dynamic_pressure_pa(parse_text("")));
+}
+
 TEST(Derived, TickCounts) {
   Scenario s = parse_text("");
   EXPECT_EQ(step_s(s), 0.1);

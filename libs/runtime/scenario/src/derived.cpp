@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "gnc/models/atmosphere_model.hpp"
+#include "gnc/models/csv_loaders.hpp"
 #include "gnc/models/energy.hpp"
 
 namespace gnc::scenario {
@@ -16,6 +18,19 @@ double specific_energy_jkg(double altitude_m, double velocity_mps) {
 
 double stop_energy_jkg(const Scenario& s) {
   return s.stop.energy_jkg ? *s.stop.energy_jkg : specific_energy_jkg(s.target.altitude_m, s.target.velocity_mps);
+}
+
+double nominal_density_at_target_kgm3(const Scenario& s) {
+  const models::AtmosphereTable t = s.atmosphere.table == "builtin"
+                                        ? models::make_atmosphere(models::AtmosphereVariant::Nominal)
+                                        : models::load_atmosphere_csv(s.atmosphere.table);
+  return t.density(s.target.altitude_m);
+}
+
+double max_dynamic_pressure_pa(const Scenario& s) {
+  if (s.target.max_dynamic_pressure_pa) return *s.target.max_dynamic_pressure_pa;
+  const double v = kParachuteCriticalVelocityMps;
+  return 0.5 * nominal_density_at_target_kgm3(s) * v * v;  // (6.1) with v_max_f of (6.2)
 }
 
 double step_s(const Scenario& s) { return 1.0 / s.simulation.rate_hz; }

@@ -41,6 +41,7 @@ void visit(V& v, Target& t) {
   v(Key{"longitude_deg", "deg"}, t.longitude_deg, Number{kLongitude});
   v(Key{"latitude_deg", "deg"}, t.latitude_deg, Number{kLatitude});
   v(Key{"velocity_mps", "m/s"}, t.velocity_mps, Number{greater_than(0.0)});
+  v(Key{"max_dynamic_pressure_pa", "Pa"}, t.max_dynamic_pressure_pa, OptionalNumber{greater_than(0.0)});
 }
 
 template <class V>

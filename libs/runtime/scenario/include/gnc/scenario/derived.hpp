@@ -14,6 +14,19 @@ double specific_energy_jkg(double altitude_m, double velocity_mps);
 // stop.energy_jkg if given, else E(target.altitude_m, target.velocity_mps).
 double stop_energy_jkg(const Scenario& s);
 
+// The thesis's critical parachute velocity at the opening altitude, (6.2): 0.55 kPa on its MCD
+// atmosphere at 10 km (docs/models.md, "Parachute limit").
+inline constexpr double kParachuteCriticalVelocityMps = 500.0;
+
+// The nominal atmosphere's density at target.altitude_m [kg/m^3]: the builtin nominal table, or
+// the scenario's atmosphere table (which has no variants). Throws for an unreadable table.
+double nominal_density_at_target_kgm3(const Scenario& s);
+
+// The parachute dynamic-pressure limit [Pa]: target.max_dynamic_pressure_pa if given, else
+// 0.5 rho_nominal(h_f) v_crit^2 with v_crit = kParachuteCriticalVelocityMps (6.2) (about 722 Pa
+// on the builtin table at 10 km).
+double max_dynamic_pressure_pa(const Scenario& s);
+
 // Lockstep step 1 / simulation.rate_hz, s.
 double step_s(const Scenario& s);
 

@@ -26,6 +26,9 @@ struct Target {
   double longitude_deg = 11.3;
   double latitude_deg = 23.3;
   double velocity_mps = 430.0;
+  // Parachute dynamic-pressure limit at opening; unset: the thesis's critical velocity turned
+  // into a dynamic pressure on the nominal atmosphere (derived.hpp: max_dynamic_pressure_pa).
+  std::optional<double> max_dynamic_pressure_pa;
 };
 
 // The run ends at the first tick whose estimated energy is at or below the stop energy
