@@ -103,7 +103,20 @@ TEST_F(Campaign, FourCasesBothModesComplete) {
     EXPECT_TRUE(mj.contains("constraint_violations"));
     EXPECT_TRUE(mj.contains("chute_q_over_limit"));
     EXPECT_TRUE(mj.contains("chute_q_target_over_limit"));
+    EXPECT_TRUE(mj.contains("chute_q_over_550"));
+    EXPECT_NEAR(mj.at("chute_q_limit_pa").get<double>(), 722.9, 0.1);  // the derived default (6.2)
+    EXPECT_GT(mj.at("chute_mach").at("p50").get<double>(), 1.0);
   }
+  // Every row carries the parachute limit it was judged against and the Mach number at the stop
+  // (the last trajectory row's): supersonic, near the thesis's 2.2 at 430 m/s.
+  for (const gc::CaseRow& r : rows) {
+    EXPECT_EQ(r.chute_q_limit_pa, rows[0].chute_q_limit_pa);
+    EXPECT_GT(r.chute_mach, 1.5) << r.mode;
+    EXPECT_LT(r.chute_mach, 3.0) << r.mode;
+    EXPECT_EQ(r.chute_q_over_limit(), r.chute_q_pa > r.chute_q_limit_pa);
+  }
+  EXPECT_FALSE(s.contains("ratios_to_oracle"));
+  EXPECT_FALSE(fs::exists(full_ / "preparation.csv"));
   EXPECT_TRUE(s.at("ratios").contains("fixed_reference/two_dof"));
   EXPECT_TRUE(s.at("ratios").contains("open_loop/two_dof"));
   EXPECT_TRUE(s.at("ratios").contains("predictor_corrector/two_dof"));
@@ -219,6 +232,51 @@ TEST_F(Campaign, DdsTransportReproducesTheInProcessRow) {
   ASSERT_EQ(dds.size(), 1 + 2 * kModes);
   for (size_t i = 0; i < dds.size(); ++i) EXPECT_EQ(dds[i], all[i]);
   fs::remove_all(d);
+}
+
+// The oracle mode: its solves run before the runs in worker processes (the rows do not depend on
+// --jobs), its rows carry its note, every mode is paired with it by case, its solve times go to
+// preparation.csv and the summary, and the miss-against-oracle figure is drawn.
+TEST(CampaignOracle, RowsRatiosPreparationAndFigure) {
+  const fs::path two = dir("oracle2"), one = dir("oracle1"), merged = dir("oracle_merged");
+  for (const fs::path& d : {two, one, merged}) fs::remove_all(d);
+  ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --modes open_loop,oracle --jobs 2 --out " + two.string()), 0);
+  const std::vector<gc::CaseRow> rows = gc::parse_cases_csv(slurp(two / "cases.csv"), "cases.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (const gc::CaseRow& r : rows) {
+    ASSERT_TRUE(r.completed) << r.message;
+    if (r.mode != "oracle") continue;
+    EXPECT_EQ(r.message.rfind("oracle: ", 0), 0u) << r.message;
+    EXPECT_NE(r.message.find("; target energy reached"), std::string::npos) << r.message;
+    EXPECT_LT(r.miss.horizontal_km, 0.1);
+    EXPECT_LE(r.chute_q_pa, r.chute_q_limit_pa);
+  }
+  const nlohmann::json s = nlohmann::json::parse(slurp(two / "summary.json"));
+  const auto& o = s.at("ratios_to_oracle").at("open_loop");
+  EXPECT_EQ(o.at("paired_cases"), 2);
+  EXPECT_GT(o.at("miss_ratio").at("p50").get<double>(), 1.0);
+  EXPECT_GT(o.at("excess_km").at("mean").get<double>(), 0.0);
+  EXPECT_EQ(s.at("preparation").at("oracle").at("cases"), 2);
+  EXPECT_GT(s.at("preparation").at("wall_s").get<double>(), 0.0);
+  const std::vector<gc::PreparationTime> prep =
+      gc::parse_preparation_csv(slurp(two / "preparation.csv"), "preparation.csv");
+  ASSERT_EQ(prep.size(), 2u);
+  EXPECT_EQ(prep[1].index, 1u);
+  EXPECT_EQ(prep[1].mode, "oracle");
+  EXPECT_GT(prep[1].wall_s, 0.0);
+  EXPECT_EQ(slurp(two / "miss_vs_oracle.png").substr(0, 4), "\x89PNG");
+  // Shards run in the calling process (--jobs 1) give the same rows; merged, their preparations too.
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(run("mc " + base_scenario() + " --cases 2 --modes open_loop,oracle --jobs 1 --no-plots --shard " +
+                  std::to_string(i) + "/2 --out " + (i ? one : merged).string()),
+              0);
+  const fs::path m = dir("oracle_m");
+  fs::remove_all(m);
+  ASSERT_EQ(run("mc merge " + one.string() + " " + merged.string() + " --out " + m.string()), 0);
+  EXPECT_EQ(slurp(m / "cases.csv"), slurp(two / "cases.csv"));
+  EXPECT_EQ(gc::parse_preparation_csv(slurp(m / "preparation.csv"), "preparation.csv").size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(slurp(m / "summary.json")).at("preparation").at("oracle").at("cases"), 2);
+  for (const fs::path& d : {two, one, merged, m}) fs::remove_all(d);
 }
 
 TEST(CampaignFailure, AFailingCaseIsReportedAndTheRestComplete) {

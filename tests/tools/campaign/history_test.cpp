@@ -1,4 +1,4 @@
-// State histories: 1 Hz decimation of a 10 Hz trajectory.csv, the terminal heading, and the
+// State histories: 1 Hz decimation of a 10 Hz trajectory.csv, the terminal values, and the
 // histories.csv round trip and its errors.
 #include <gtest/gtest.h>
 
@@ -37,11 +37,18 @@ TEST(History, DecimatesToOneHertzPlusTheLastRow) {
     EXPECT_NEAR(h.columns[gc::kHeading][i], 90 + expect[i], 1e-12);
     EXPECT_NEAR(h.columns[gc::kLoadFactor][i], 10 + expect[i], 1e-12);
   }
-  EXPECT_DOUBLE_EQ(gc::terminal_heading_deg(trajectory()), 90 + 5.3);
+  EXPECT_DOUBLE_EQ(gc::terminal_value(trajectory(), "heading_deg"), 90 + 5.3);
+  EXPECT_EQ(gc::terminal_value(trajectory(), "mach"), 7.0);
   EXPECT_EQ(gc::decimate_trajectory(trajectory(), 0.1).size(), 54u);  // every row
 }
 
 TEST(History, MissingColumnOrBadNumberIsNamed) {
+  try {
+    gc::terminal_value(trajectory(), "density_kgm3");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("density_kgm3"), std::string::npos) << e.what();
+  }
   try {
     gc::decimate_trajectory("time_s,altitude_m\n0,1\n", 1.0);
     FAIL();

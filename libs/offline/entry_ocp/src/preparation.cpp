@@ -1,14 +1,11 @@
 #include "gnc/entry_ocp/preparation.hpp"
 
-#include <sys/mman.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -17,6 +14,7 @@
 #include "gnc/entry_ocp/bound_activation.hpp"
 #include "gnc/feedback_law/norm_weights.hpp"
 #include "gnc/ocp/kkt_point.hpp"
+#include "gnc/ocp/process_pool.hpp"
 #include "gnc/sensitivity/transcription.hpp"
 
 namespace gnc::entry_ocp {
@@ -38,38 +36,47 @@ Eigen::VectorXd subproblem_parameters(const Eigen::VectorXd& p0, const Eigen::Ma
   return p;
 }
 
-// --- worker results through a file: the primal-dual solution of each sub-problem ---
-void write_vec(std::FILE* f, const Eigen::VectorXd& v) {
+// --- worker results as bytes: the primal-dual solution of each sub-problem ---
+void put_vec(std::string& out, const Eigen::VectorXd& v) {
   const int n = static_cast<int>(v.size());
-  std::fwrite(&n, sizeof n, 1, f);
-  std::fwrite(v.data(), sizeof(double), n, f);
+  out.append(reinterpret_cast<const char*>(&n), sizeof n);
+  out.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * static_cast<size_t>(n));
 }
-bool read_vec(std::FILE* f, Eigen::VectorXd& v) {
+bool get_vec(const std::string& in, size_t& at, Eigen::VectorXd& v) {
   int n = 0;
-  if (std::fread(&n, sizeof n, 1, f) != 1 || n < 0) return false;
+  if (at + sizeof n > in.size()) return false;
+  std::memcpy(&n, in.data() + at, sizeof n);
+  at += sizeof n;
+  if (n < 0 || at + sizeof(double) * static_cast<size_t>(n) > in.size()) return false;
   v.resize(n);
-  return std::fread(v.data(), sizeof(double), n, f) == static_cast<size_t>(n);
+  std::memcpy(v.data(), in.data() + at, sizeof(double) * static_cast<size_t>(n));
+  at += sizeof(double) * static_cast<size_t>(n);
+  return true;
 }
-void write_result(std::FILE* f, int k, const ocp::NlpSolution& s, double wall) {
-  const int head[4] = {k, s.status, s.success ? 1 : 0, s.iterations};
-  std::fwrite(head, sizeof head, 1, f);
-  std::fwrite(&s.f, sizeof s.f, 1, f);
-  std::fwrite(&wall, sizeof wall, 1, f);
-  write_vec(f, s.z);
-  write_vec(f, s.lambda);
-  write_vec(f, s.z_L);
-  write_vec(f, s.z_U);
+std::string encode_result(const ocp::NlpSolution& s, double wall) {
+  const int head[3] = {s.status, s.success ? 1 : 0, s.iterations};
+  std::string out(reinterpret_cast<const char*>(head), sizeof head);
+  out.append(reinterpret_cast<const char*>(&s.f), sizeof s.f);
+  out.append(reinterpret_cast<const char*>(&wall), sizeof wall);
+  put_vec(out, s.z);
+  put_vec(out, s.lambda);
+  put_vec(out, s.z_L);
+  put_vec(out, s.z_U);
+  return out;
 }
-bool read_result(std::FILE* f, int& k, ocp::NlpSolution& s, double& wall) {
-  int head[4];
-  if (std::fread(head, sizeof head, 1, f) != 1) return false;
-  k = head[0];
-  s.status = head[1];
-  s.success = head[2] != 0;
-  s.iterations = head[3];
+bool decode_result(const std::string& in, ocp::NlpSolution& s, double& wall) {
+  int head[3];
+  if (in.size() < sizeof head + 2 * sizeof(double)) return false;
+  std::memcpy(head, in.data(), sizeof head);
+  size_t at = sizeof head;
+  std::memcpy(&s.f, in.data() + at, sizeof s.f);
+  std::memcpy(&wall, in.data() + at + sizeof s.f, sizeof wall);
+  at += sizeof s.f + sizeof wall;
+  s.status = head[0];
+  s.success = head[1] != 0;
+  s.iterations = head[2];
   s.status_name = ocp::ipopt_status_name(s.status);
-  return std::fread(&s.f, sizeof s.f, 1, f) == 1 && std::fread(&wall, sizeof wall, 1, f) == 1 && read_vec(f, s.z) &&
-         read_vec(f, s.lambda) && read_vec(f, s.z_L) && read_vec(f, s.z_U);
+  return get_vec(in, at, s.z) && get_vec(in, at, s.lambda) && get_vec(in, at, s.z_L) && get_vec(in, at, s.z_U);
 }
 
 }  // namespace
@@ -119,72 +126,25 @@ Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, con
     wall = r.wall_s;
   };
 
-  // Solves in worker processes; a shared counter drives the progress display.
+  // Solves in worker processes (ocp::run_in_workers: Ipopt is not thread-safe).
   const auto t1 = Clock::now();
-  const int jobs = std::max(1, std::min(o.jobs, n));
-  auto* done = static_cast<std::atomic<int>*>(
-      mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
-  if (done == MAP_FAILED) throw std::runtime_error("prepare: mmap failed");
-  new (done) std::atomic<int>(0);
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path();
-  std::vector<std::filesystem::path> files;
-  std::vector<pid_t> pids;
-  for (int r = 0; r < jobs; ++r) {
-    files.push_back(tmp / ("gnc_prepare_" + std::to_string(getpid()) + "_" + std::to_string(r) + ".bin"));
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("prepare: fork failed");
-    if (pid == 0) {
-      std::FILE* f = std::fopen(files[r].c_str(), "wb");
-      if (!f) _exit(3);
-      for (int k = r; k < n; k += jobs) {
+  const std::vector<std::string> results = ocp::run_in_workers(
+      n, o.jobs,
+      [&](int k) {
         ocp::NlpSolution s;
         double wall = 0.0;
         solve_one(k, s, wall);
-        write_result(f, k, s, wall);
-        done->fetch_add(1);
-      }
-      _exit(std::fclose(f) == 0 ? 0 : 4);
-    }
-    pids.push_back(pid);
-  }
-  int last_shown = -1;
-  for (;;) {
-    const int d = done->load();
-    if (progress && d != last_shown) {
-      const double el = since(t1);
-      *progress << "\rsub-problems " << d << "/" << n << "  elapsed " << static_cast<int>(el) << " s  ETA "
-                << (d > 0 ? static_cast<int>(el / d * (n - d)) : -1) << " s   " << std::flush;
-      last_shown = d;
-    }
-    if (d >= n) break;
-    bool alive = false;
-    for (pid_t p : pids) alive = alive || waitpid(p, nullptr, WNOHANG) == 0;
-    if (!alive && done->load() < n) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
+        return encode_result(s, wall);
+      },
+      [&](int d, int total) {
+        if (!progress) return;
+        const double el = since(t1);
+        *progress << "\rsub-problems " << d << "/" << total << "  elapsed " << static_cast<int>(el) << " s  ETA "
+                  << (d > 0 ? static_cast<int>(el / d * (total - d)) : -1) << " s   " << std::flush;
+      });
   if (progress) *progress << "\n";
-  std::string failure;
-  for (size_t r = 0; r < pids.size(); ++r) {
-    int st = 0;
-    waitpid(pids[r], &st, 0);
-    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) failure = "prepare: worker " + std::to_string(r) + " failed";
-  }
-  munmap(done, sizeof(std::atomic<int>));
   std::vector<int> got(n, 0);
-  for (const auto& path : files) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (f) {
-      int k = 0;
-      ocp::NlpSolution s;
-      double wall = 0;
-      while (read_result(f, k, s, wall))
-        if (k >= 0 && k < n) prep.subproblems[k].solution = s, prep.subproblems[k].solve_s = wall, got[k] = 1;
-      std::fclose(f);
-    }
-    std::filesystem::remove(path);
-  }
-  if (!failure.empty()) throw std::runtime_error(failure);
+  for (int k = 0; k < n; ++k) got[k] = decode_result(results[k], prep.subproblems[k].solution, prep.subproblems[k].solve_s);
   for (int k = 0; k < n; ++k) {
     const SubProblem& sp = prep.subproblems[k];
     if (!got[k]) throw std::runtime_error("prepare: no result for sub-problem " + std::to_string(k));
@@ -194,6 +154,7 @@ Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, con
   }
 
   // Sensitivity analysis (no Ipopt: threads are safe here), results by index.
+  const int jobs = std::max(1, std::min(o.jobs, n));
   std::atomic<int> next{0};
   std::vector<std::string> errors(n);
   auto analyse_all = [&]() {

@@ -175,6 +175,8 @@ NlpSolution solve(Nlp& nlp, const SolverOptions& o, const NlpSolution* warm) {
   app->Options()->SetNumericValue("constr_viol_tol", o.constr_viol_tol);
   app->Options()->SetNumericValue("dual_inf_tol", o.dual_inf_tol);
   app->Options()->SetIntegerValue("max_iter", o.max_iter);
+  app->Options()->SetNumericValue("acceptable_tol", o.acceptable_tol);
+  app->Options()->SetIntegerValue("acceptable_iter", o.acceptable_iter);
   app->Options()->SetIntegerValue("print_level", o.print_level);
   app->Options()->SetStringValue("sb", "yes");  // no banner
   app->Options()->SetStringValue("nlp_scaling_method", o.use_scaling ? "user-scaling" : "none");

@@ -1,8 +1,5 @@
 #include "gnc/sim/wind_profile.hpp"
 
-#include "gnc/models/altitude_taper.hpp"
-#include "gnc/models/constants.hpp"
-
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -26,37 +23,6 @@ WindProfile WindProfile::sine(const WindSineProfile& p) {
   WindProfile w;
   w.sine_ = true;
   w.sine_profile_ = p;
-  return w;
-}
-
-models::Vector3<double> WindProfile::at(double h) const {
-  if (!sine_) return table_at(h);
-  const WindSineProfile& p = sine_profile_;
-  const double a = models::altitude_taper(h, p.altitude_chute_m, p.amplitude_chute_mps, p.altitude_entry_m,
-                                          p.amplitude_entry_mps);
-  const double speed = a * std::sin(2.0 * models::kPi * h / p.wavelength_m + p.phase_rad);
-  models::Vector3<double> w;
-  w << speed * std::cos(p.direction_rad), speed * std::sin(p.direction_rad), 0.0;
-  return w;
-}
-
-models::Vector3<double> WindProfile::table_at(double h) const {
-  models::Vector3<double> w = models::Vector3<double>::Zero();
-  if (table_.empty()) return w;
-  if (!(h > table_.front().altitude_m)) {  // below the table, or NaN: the first row
-    w << table_.front().north_mps, table_.front().east_mps, 0.0;
-    return w;
-  }
-  if (h >= table_.back().altitude_m) {
-    w << table_.back().north_mps, table_.back().east_mps, 0.0;
-    return w;
-  }
-  std::size_t i = 1;
-  while (table_[i].altitude_m < h) ++i;
-  const WindPoint& a = table_[i - 1];
-  const WindPoint& b = table_[i];
-  const double t = (h - a.altitude_m) / (b.altitude_m - a.altitude_m);
-  w << a.north_mps + t * (b.north_mps - a.north_mps), a.east_mps + t * (b.east_mps - a.east_mps), 0.0;
   return w;
 }
 

@@ -101,22 +101,49 @@ class Progress {
 
 void print_table(std::ostream& out, const std::string& summary_json, const std::vector<std::string>& modes) {
   const nlohmann::json j = nlohmann::json::parse(summary_json);
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "  %-16s %-14s %9s %9s %9s %9s %9s %9s\n", "mode", "quantity", "mean", "std", "p50",
-                "p95", "p99", "max");
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "  %-16s %-14s %9s %9s %9s %9s %9s %9s %9s\n", "mode", "quantity", "mean", "std", "p50",
+                "p95", "p99", "p99.7", "max");
   out << buf;
   for (const std::string& m : modes) {
     const auto& mj = j.at("modes").at(m);
     for (const char* q : {"horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_mps"}) {
       const auto& s = mj.at(q);
-      std::snprintf(buf, sizeof buf, "  %-16s %-14s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", m.c_str(), q,
+      std::snprintf(buf, sizeof buf, "  %-16s %-14s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", m.c_str(), q,
                     s.at("mean").get<double>(), s.at("std").get<double>(), s.at("p50").get<double>(),
-                    s.at("p95").get<double>(), s.at("p99").get<double>(), s.at("max").get<double>());
+                    s.at("p95").get<double>(), s.at("p99").get<double>(), s.at("p997").get<double>(),
+                    s.at("max").get<double>());
       out << buf;
     }
+    const auto& mach = mj.at("chute_mach");
+    std::snprintf(buf, sizeof buf, "%.0f Pa", mj.at("chute_q_limit_pa").get<double>());
     out << "  " << m << ": " << mj.at("completed") << " completed, " << mj.at("failed") << " failed, "
         << mj.at("constraint_violations") << " constraint violations, " << mj.at("chute_q_over_limit")
-        << " chute q > 550 Pa (" << mj.at("chute_q_target_over_limit") << " at the target state itself)\n";
+        << " chute q over the limit " << buf << " (" << mj.at("chute_q_target_over_limit")
+        << " at the target state itself), " << mj.at("chute_q_over_550") << " over 550 Pa\n";
+    std::snprintf(buf, sizeof buf, "  %s: Mach at opening p50 %.2f, p95 %.2f, max %.2f\n", m.c_str(),
+                  mach.at("p50").get<double>(), mach.at("p95").get<double>(), mach.at("max").get<double>());
+    out << buf;
+    if (j.contains("ratios_to_oracle") && j.at("ratios_to_oracle").contains(m)) {
+      const auto& o = j.at("ratios_to_oracle").at(m);
+      std::snprintf(buf, sizeof buf,
+                    "  %s / oracle (paired by case): miss ratio p50 %.2f, p95 %.2f; excess p50 %.3f km, p95 %.3f km; "
+                    "p95 ratio %.2f\n",
+                    m.c_str(), o.at("miss_ratio").at("p50").get<double>(), o.at("miss_ratio").at("p95").get<double>(),
+                    o.at("excess_km").at("p50").get<double>(), o.at("excess_km").at("p95").get<double>(),
+                    o.at("statistic_ratio").at("p95").get<double>());
+      out << buf;
+    }
+    if (j.contains("preparation") && j.at("preparation").contains(m)) {
+      const auto& pj = j.at("preparation").at(m);
+      const auto& pc = pj.at("per_case_s");
+      std::snprintf(buf, sizeof buf,
+                    "  %s: preparation of %d cases %.1f s of one process in all, per case mean %.2f s, p95 %.2f s, "
+                    "max %.2f s\n",
+                    m.c_str(), pj.at("cases").get<int>(), pj.at("sum_s").get<double>(), pc.at("mean").get<double>(),
+                    pc.at("p95").get<double>(), pc.at("max").get<double>());
+      out << buf;
+    }
   }
 }
 
@@ -151,13 +178,16 @@ std::vector<std::string> modes_of(const std::vector<CaseRow>& rows) {
 }  // namespace
 
 void write_campaign(const std::string& dir, const std::vector<CaseRow>& rows, const std::vector<std::string>& modes,
-                    double wall_s, const std::vector<History>& histories) {
+                    double wall_s, const std::vector<History>& histories,
+                    const std::vector<PreparationTime>& preparations, double preparation_wall_s) {
   fs::create_directories(dir);
   std::string csv = csv_header();
   for (const CaseRow& r : rows) csv += csv_row(r);
   write_text(fs::path(dir) / "cases.csv", csv);
-  write_text(fs::path(dir) / "summary.json", campaign_summary_json(rows, modes, wall_s));
+  write_text(fs::path(dir) / "summary.json",
+             campaign_summary_json(rows, modes, wall_s, preparations, preparation_wall_s));
   if (!histories.empty()) write_text(fs::path(dir) / "histories.csv", histories_csv(histories));
+  if (!preparations.empty()) write_text(fs::path(dir) / "preparation.csv", preparation_csv(preparations));
 }
 
 // The gnc program the workers run: beside this program, or in bin_dir.
@@ -250,6 +280,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   std::snprintf(ready, sizeof ready, "  mc  %zu runs to fly on %d workers, ready after %.2f s\n", to_fly, workers,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   err << ready;
+  c.preparation_log = &err;
   Progress progress(err);
   std::string journal_error;
   c.finished = [&](size_t done, size_t total, const CaseRow& r, const History* h) {
@@ -270,14 +301,16 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   for (const CaseRow& r : rows) failed += !r.completed;
   progress.finish(runs.flown, (runs.flown + modes.size() - 1) / modes.size(), failed, workers, runs.worker_peak_rss_kb);
   try {
-    write_campaign(o.out_dir, rows, names, wall_s, runs.histories);
+    write_campaign(o.out_dir, rows, names, wall_s, runs.histories, runs.preparations, runs.preparation_wall_s);
   } catch (const std::exception& e) {
     err << e.what() << "\n";
     return 2;
   }
   if (!journal_error.empty()) return 2;
   print_table(out, read_text(fs::path(o.out_dir) / "summary.json"), names);
-  out << "  outputs    " << (fs::path(o.out_dir) / "cases.csv").string() << ", "
+  out << "  wall       campaign " << seconds(wall_s);
+  if (!runs.preparations.empty()) out << ", of which the preparations (oracle solves) " << seconds(runs.preparation_wall_s);
+  out << "\n  outputs    " << (fs::path(o.out_dir) / "cases.csv").string() << ", "
       << (fs::path(o.out_dir) / "summary.json").string() << "\n";
   if (o.plots) plots(o.out_dir, rows, names, runs.histories, out, err);
   return failed ? 1 : 0;
@@ -292,6 +325,8 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
   std::vector<std::string> absent;  // folders without a campaign (e.g. a shard that never started)
   std::vector<RunKey> missing;
   double wall_s = 0.0;
+  std::vector<PreparationTime> preparations;
+  double preparation_wall_s = 0.0;
   try {
     if (dirs.empty()) throw std::invalid_argument("merge: no input folders");
     std::optional<uint64_t> cases;  // of the folders' plans (--case folders have none)
@@ -320,10 +355,14 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
       if (f.torn_lines) err << "  " << d << ": a last line cut short (a killed campaign) is not merged\n";
       for (CaseRow& r : f.rows) rows.push_back(std::move(r));
       for (History& h : f.histories) histories.push_back(std::move(h));
+      if (const fs::path p = fs::path(d) / "preparation.csv"; fs::exists(p))
+        for (const PreparationTime& t : parse_preparation_csv(read_text(p), p.string())) preparations.push_back(t);
       const fs::path summary = fs::path(d) / "summary.json";
       if (!fs::exists(summary)) continue;  // a shard that did not finish
       try {
-        wall_s += nlohmann::json::parse(read_text(summary)).at("wall_s").get<double>();
+        const nlohmann::json sj = nlohmann::json::parse(read_text(summary));
+        wall_s += sj.at("wall_s").get<double>();
+        if (sj.contains("preparation")) preparation_wall_s += sj.at("preparation").at("wall_s").get<double>();
       } catch (const nlohmann::json::exception& e) {
         throw std::invalid_argument(summary.string() + ": " + e.what());
       }
@@ -343,6 +382,9 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
     std::stable_sort(histories.begin(), histories.end(), [&rank](const History& a, const History& b) {
       return a.index != b.index ? a.index < b.index : rank[a.mode] < rank[b.mode];
     });
+    std::stable_sort(preparations.begin(), preparations.end(), [&rank](const PreparationTime& a, const PreparationTime& b) {
+      return rank[a.mode] != rank[b.mode] ? rank[a.mode] < rank[b.mode] : a.index < b.index;
+    });
     // The whole campaign: its cases 0 .. N-1 (of --case folders only: just their rows).
     CampaignManifest merged{campaign->identity, CampaignPlan{}};
     if (cases) {
@@ -361,7 +403,7 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
       const std::string diff = first_difference(there.identity, merged.identity);
       if (!diff.empty()) throw std::invalid_argument(out_dir + ": holds another campaign (" + diff + "): choose another --out");
     }
-    write_campaign(out_dir, rows, modes, wall_s, histories);
+    write_campaign(out_dir, rows, modes, wall_s, histories, preparations, preparation_wall_s);
     if (cases) write_text(fs::path(out_dir) / kManifestFile, manifest_json(merged));
     if (!missing.empty()) {  // --allow-missing: the summary says what it lacks
       nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_text(fs::path(out_dir) / "summary.json"));

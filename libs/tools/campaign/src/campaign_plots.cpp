@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
+#include "gnc/campaign/campaign_summary.hpp"
 #include "gnc/campaign/ellipse.hpp"
 #include "gnc/plot/plot.hpp"
 
@@ -156,10 +158,11 @@ fs::path peaks_png(const fs::path& dir, const std::vector<CaseRow>& rows, const 
       {"peak dynamic pressure", "kPa", kDynamicPressureLimitKpa,
        [](const CaseRow& r) { return r.peaks.dynamic_pressure_kpa; }},
       {"peak load factor", "g", kLoadFactorLimitG, [](const CaseRow& r) { return r.peaks.load_factor_g; }},
-      {"dynamic pressure at parachute opening", "Pa", kChuteDynamicPressureLimitPa,
-       [](const CaseRow& r) { return r.chute_q_pa; }}};
+      {"dynamic pressure at parachute opening", "Pa", 0.0, [](const CaseRow& r) { return r.chute_q_pa; }}};
+  double chute_limit = 0.0;
+  for (const CaseRow& r : rows) chute_limit = std::max(chute_limit, r.chute_q_limit_pa);
   Figure f;
-  f.title = "Path constraints per case (limits: Table 6.2, chute 550 Pa)";
+  f.title = "Path constraints per case (limits: Table 6.2; parachute limit, thesis 550 Pa)";
   f.columns = 2;
   f.width_px = 1400;
   f.height_px = 1000;
@@ -175,10 +178,44 @@ fs::path peaks_png(const fs::path& dir, const std::vector<CaseRow>& rows, const 
       }
       p.series.push_back(std::move(s));
     }
-    p.series.push_back(level(q.limit, 0.0, last_case, "limit"));
+    if (q.limit > 0.0) {
+      p.series.push_back(level(q.limit, 0.0, last_case, "limit"));
+    } else {
+      p.series.push_back(level(chute_limit, 0.0, last_case, "parachute limit"));
+      p.series.push_back(level(kThesisChuteDynamicPressurePa, 0.0, last_case, "thesis 550 Pa"));
+    }
     f.panels.push_back(std::move(p));
   }
   return figure(dir, "peaks.png", f);
+}
+
+// Each mode's miss against the oracle's, case by case, with the line of equal miss: how far each
+// case is from what no guidance can beat (docs/montecarlo.md, "Oracle").
+fs::path oracle_png(const fs::path& dir, const std::vector<CaseRow>& rows, const std::vector<std::string>& modes) {
+  std::map<uint64_t, double> oracle;
+  for (const CaseRow* r : completed(rows, kOracleMode)) oracle[r->index] = r->miss.horizontal_km;
+  Figure f;
+  f.title = "Horizontal miss against the oracle's, paired by case";
+  f.columns = std::max<int>(1, static_cast<int>(modes.size()) - 1);
+  f.width_px = 600 * f.columns;
+  f.height_px = 640;
+  for (const std::string& m : modes) {
+    if (m == kOracleMode) continue;
+    Panel p{m, "oracle miss [km]", m + " miss [km]", {}, true};
+    Series pts{"cases", {}, {}, "points"};
+    double top = 1.0;
+    for (const CaseRow* r : completed(rows, m)) {
+      const auto it = oracle.find(r->index);
+      if (it == oracle.end()) continue;
+      pts.x.push_back(it->second);
+      pts.y.push_back(r->miss.horizontal_km);
+      top = std::max({top, it->second, r->miss.horizontal_km});
+    }
+    p.series.push_back(std::move(pts));
+    p.series.push_back({"equal miss", {0.0, top}, {0.0, top}, "lines"});
+    f.panels.push_back(std::move(p));
+  }
+  return figure(dir, "miss_vs_oracle.png", f);
 }
 
 // One panel of column c (scaled) against time (or against column xc) for every history of mode m.
@@ -203,6 +240,8 @@ std::vector<fs::path> write_campaign_plots(const fs::path& dir, const std::vecto
   fs::create_directories(dir);
   std::vector<fs::path> out = {footprint_png(dir, rows, modes), ellipses_png(dir, rows, modes),
                                miss_cdf_png(dir, rows, modes), peaks_png(dir, rows, modes)};
+  if (std::find(modes.begin(), modes.end(), kOracleMode) != modes.end() && modes.size() > 1)
+    out.push_back(oracle_png(dir, rows, modes));
   for (const std::string& m : modes) {
     if (std::none_of(histories.begin(), histories.end(), [&m](const History& h) { return h.mode == m; })) continue;
     Figure s;

@@ -1,6 +1,7 @@
 #include "gnc/campaign/campaign_summary.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -51,9 +52,47 @@ nlohmann::ordered_json ellipse_json(const std::vector<double>& down, const std::
 
 double ratio(double a, double b) { return b != 0.0 ? a / b : 0.0; }
 
+// Every other mode's horizontal miss against the oracle's, paired by case (both runs completed):
+// the per-case ratio miss / max(oracle miss, kOracleResolutionKm) and excess miss - oracle miss,
+// the ratios of the miss statistics over the same cases, and the cases a mode beat the oracle by
+// more than the resolution (docs/montecarlo.md, "Oracle").
+nlohmann::ordered_json oracle_ratios(const std::vector<CaseRow>& rows, const std::vector<std::string>& modes) {
+  std::map<uint64_t, double> oracle;
+  for (const CaseRow& r : rows)
+    if (r.mode == kOracleMode && r.completed) oracle[r.index] = r.miss.horizontal_km;
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const std::string& m : modes) {
+    if (m == kOracleMode) continue;
+    std::vector<double> ratio_k, excess, mine, theirs;
+    int better = 0;
+    for (const CaseRow& r : rows) {
+      if (r.mode != m || !r.completed || !oracle.count(r.index)) continue;
+      const double o = oracle.at(r.index), x = r.miss.horizontal_km;
+      ratio_k.push_back(x / std::max(o, kOracleResolutionKm));
+      excess.push_back(x - o);
+      mine.push_back(x);
+      theirs.push_back(o);
+      better += x < o - kOracleResolutionKm;
+    }
+    const Stats rk = describe(ratio_k), a = describe(mine), b = describe(theirs);
+    // The excess is signed (a mode may end closer than the oracle): signed percentiles.
+    const auto signed_at = [&excess](double p) { return excess.empty() ? 0.0 : percentile(excess, p); };
+    out[m] = {{"paired_cases", ratio_k.size()},
+              {"miss_ratio", {{"mean", rk.mean}, {"p50", rk.p50}, {"p95", rk.p95}, {"max", rk.max}}},
+              {"excess_km", {{"mean", mean(excess)}, {"p50", signed_at(0.5)}, {"p95", signed_at(0.95)},
+                             {"max", signed_at(1.0)}}},
+              {"statistic_ratio",
+               {{"mean", ratio(a.mean, b.mean)}, {"p50", ratio(a.p50, b.p50)}, {"p95", ratio(a.p95, b.p95)},
+                {"p99", ratio(a.p99, b.p99)}, {"p997", ratio(a.p997, b.p997)}, {"max", ratio(a.max, b.max)}}},
+              {"better_than_oracle", better}};
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::vector<std::string>& modes, double wall_s) {
+std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::vector<std::string>& modes, double wall_s,
+                                  const std::vector<PreparationTime>& preparations, double preparation_wall_s) {
   std::set<uint64_t> cases;
   for (const CaseRow& r : rows) {
     if (std::find(modes.begin(), modes.end(), r.mode) == modes.end())
@@ -68,7 +107,9 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   for (const std::string& m : modes) {
     std::vector<std::vector<double>> x(5);
-    int n_failed = 0, violations = 0, chute = 0, chute_target = 0;
+    int n_failed = 0, violations = 0, chute = 0, chute_target = 0, chute_thesis = 0;
+    std::vector<double> mach;
+    double limit = 0.0;
     for (const CaseRow& r : rows) {
       if (r.mode != m) continue;
       if (!r.completed) {
@@ -80,6 +121,9 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
       violations += r.constraint_violated();
       chute += r.chute_q_over_limit();
       chute_target += r.chute_q_target_over_limit();
+      chute_thesis += r.chute_q_over_thesis_limit();
+      mach.push_back(r.chute_mach);
+      limit = std::max(limit, r.chute_q_limit_pa);
     }
     nlohmann::ordered_json mj;
     mj["completed"] = x[0].size();
@@ -91,8 +135,12 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
     }
     mj["ellipse_km"] = ellipse_json(x[1], x[2]);
     mj["constraint_violations"] = violations;
+    mj["chute_q_limit_pa"] = limit;
     mj["chute_q_over_limit"] = chute;
     mj["chute_q_target_over_limit"] = chute_target;
+    mj["chute_q_over_550"] = chute_thesis;
+    const Stats ms = describe(mach);
+    mj["chute_mach"] = {{"p50", ms.p50}, {"p95", ms.p95}, {"max", ms.max}};
     j["modes"][m] = mj;
     all.push_back(st);
   }
@@ -110,6 +158,22 @@ std::string campaign_summary_json(const std::vector<CaseRow>& rows, const std::v
     ratios[modes[m] + "/" + modes[0]] = rj;
   }
   j["ratios"] = ratios;
+  if (!preparations.empty()) {
+    nlohmann::ordered_json pj = {{"wall_s", preparation_wall_s}};
+    for (const std::string& m : modes) {
+      std::vector<double> t;
+      for (const PreparationTime& p : preparations)
+        if (p.mode == m) t.push_back(p.wall_s);
+      if (t.empty()) continue;
+      const Stats st = describe(t);
+      double sum = 0.0;
+      for (double v : t) sum += v;
+      pj[m] = {{"cases", t.size()}, {"sum_s", sum}, {"per_case_s", {{"mean", st.mean}, {"p50", st.p50},
+                                                                      {"p95", st.p95}, {"max", st.max}}}};
+    }
+    j["preparation"] = pj;
+  }
+  if (std::find(modes.begin(), modes.end(), kOracleMode) != modes.end()) j["ratios_to_oracle"] = oracle_ratios(rows, modes);
   j["failed_runs"] = failed;
   return j.dump(2) + "\n";
 }

@@ -18,7 +18,8 @@ const char* const kNumberColumns[] = {
     "wind_amplitude_chute_mps", "wind_wavelength_m", "wind_phase_deg", "wind_direction_deg",
     "horizontal_km", "downrange_km", "crossrange_km", "altitude_km", "velocity_error_mps", "terminal_course_deg",
     "time_s",
-    "chute_q_pa", "chute_q_target_pa", "peak_heat_flux_kw_m2", "peak_dynamic_pressure_kpa", "peak_load_factor_g",
+    "chute_q_pa", "chute_q_target_pa", "chute_q_limit_pa", "chute_mach", "peak_heat_flux_kw_m2",
+    "peak_dynamic_pressure_kpa", "peak_load_factor_g",
     "ticks",
     "reversals", "references", "references_flown", "updates_accepted", "updates_rejected", "tau_last_accepted"};
 constexpr size_t kNumbers = sizeof(kNumberColumns) / sizeof(kNumberColumns[0]);
@@ -51,7 +52,7 @@ std::vector<double*> number_fields(CaseRow& r, Counts& n) {
           &d.wind_sine.direction_deg,
           &r.miss.horizontal_km, &r.miss.downrange_km, &r.miss.crossrange_km, &r.miss.altitude_km,
           &r.velocity_error_mps, &r.terminal_course_deg, &r.time_s, &r.chute_q_pa, &r.chute_q_target_pa,
-          &r.peaks.heat_flux_kw_m2,
+          &r.chute_q_limit_pa, &r.chute_mach, &r.peaks.heat_flux_kw_m2,
           &r.peaks.dynamic_pressure_kpa, &r.peaks.load_factor_g, &n.ticks, &n.reversals, &n.references, &n.flown,
           &n.accepted, &n.rejected, &r.tau_last_accepted};
 }
@@ -170,6 +171,35 @@ std::vector<CaseRow> parse_cases_csv(const std::string& text, const std::string&
     rows.push_back(r);
   }
   return rows;
+}
+
+std::string preparation_csv(const std::vector<PreparationTime>& p) {
+  std::string out = "case,mode,wall_s\n";
+  for (const PreparationTime& t : p) out += std::to_string(t.index) + "," + t.mode + "," + number(t.wall_s) + "\n";
+  return out;
+}
+
+std::vector<PreparationTime> parse_preparation_csv(const std::string& text, const std::string& file_name) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != "case,mode,wall_s")
+    throw std::invalid_argument(file_name + ":1: expected the header case,mode,wall_s");
+  std::vector<PreparationTime> out;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const size_t a = line.find(','), b = line.rfind(',');
+    PreparationTime t;
+    char* end = nullptr;
+    const std::string k = line.substr(0, a), w = b == std::string::npos ? "" : line.substr(b + 1);
+    t.index = std::strtoull(k.c_str(), &end, 10);
+    const bool k_ok = a != std::string::npos && !k.empty() && !*end;
+    t.wall_s = std::strtod(w.c_str(), &end);
+    if (!k_ok || a == b || w.empty() || *end)
+      throw std::invalid_argument(file_name + ":" + std::to_string(n) + ": expected case,mode,wall_s");
+    t.mode = line.substr(a + 1, b - a - 1);
+    out.push_back(t);
+  }
+  return out;
 }
 
 }  // namespace gnc::campaign

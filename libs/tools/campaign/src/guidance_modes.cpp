@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "gnc/campaign/oracle_mode.hpp"
 #include "gnc/catalog_cache/catalog_cache.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
@@ -16,7 +17,7 @@ constexpr double kDeg = 57.295779513082320876798;
 
 const std::vector<std::string>& known_mode_names() {
   static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop", "predictor_corrector",
-                                                      "hybrid", "fixed_design"};
+                                                      "hybrid", "fixed_design", "oracle"};
   return names;
 }
 
@@ -36,6 +37,10 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
                                      std::ostream* progress) {
   std::vector<GuidanceMode> modes;
   std::shared_ptr<const std::vector<scenario::BankPoint>> schedule;
+  auto nominal_schedule = [&] {
+    if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));
+    return schedule;
+  };
   std::string catalog;  // resolved on first use
   auto resolved_catalog = [&] {
     if (catalog.empty()) {
@@ -94,11 +99,13 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
                          s.guidance.tracking.drag_feedback = false;
                        }});
     } else if (n == "open_loop") {
-      if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));
-      modes.push_back({n, [schedule](scenario::Scenario& s) {
+      modes.push_back({n, [schedule = nominal_schedule()](scenario::Scenario& s) {
                          s.guidance.trajectory_update.mode = scenario::UpdateMode::OpenLoop;
                          s.guidance.open_loop.schedule = *schedule;
                        }});
+    } else if (n == "oracle") {
+      // The open-loop nominal schedule is the oracle's fallback (it is never worse than it).
+      modes.push_back(make_oracle_mode(base, nominal_schedule(), progress));
     }
   }
   if (modes.empty()) throw std::invalid_argument("no guidance mode given");

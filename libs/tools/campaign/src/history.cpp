@@ -81,14 +81,17 @@ History decimate_trajectory(const std::string& trajectory_csv, double period_s) 
   return h;
 }
 
-double terminal_heading_deg(const std::string& trajectory_csv) {
+double terminal_value(const std::string& trajectory_csv, const std::string& column) {
   const std::vector<std::string> ls = lines(trajectory_csv);
   if (ls.size() < 2) throw std::invalid_argument("trajectory.csv: no rows");
-  const std::array<size_t, kHistoryColumns> idx = column_index(ls[0]);
+  const std::vector<std::string> names = fields(ls[0]);
+  size_t i = 0;
+  while (i < names.size() && names[i] != column) ++i;
+  if (i == names.size()) throw std::invalid_argument("trajectory.csv: no column " + column);
   const std::vector<std::string> f = fields(ls.back());
   const std::string where = "trajectory.csv:" + std::to_string(ls.size());
-  if (f.size() <= idx[kHeading]) throw std::invalid_argument(where + ": too few columns");
-  return number(f[idx[kHeading]], where);
+  if (f.size() <= i) throw std::invalid_argument(where + ": too few columns");
+  return number(f[i], where);
 }
 
 std::string histories_csv(const std::vector<History>& hs) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/models/constants.hpp"
 #include "gnc/random/random_source.hpp"
+#include "gnc/scenario/derived.hpp"
 #include "gnc/scenario/dump.hpp"
 
 namespace gnc::campaign {
@@ -55,6 +57,32 @@ CampaignRuns run_campaign(const scenario::Scenario& base, const std::vector<Guid
     if (const auto h = kept_history.find(key); h != kept_history.end()) histories[i] = o.kept_histories[h->second];
   }
   const size_t total = todo.size();
+  CampaignRuns out;
+  // The modes' preparations of the cases they fly, first, while the process has one thread (they
+  // may fork workers). prepared[m][c]: case c's, where mode m prepared it.
+  std::vector<std::vector<CasePreparation>> prepared(modes.size());
+  const auto prep_start = std::chrono::steady_clock::now();
+  for (size_t m = 0; m < modes.size(); ++m) {
+    if (!modes[m].prepare) continue;
+    std::vector<size_t> which;
+    std::vector<scenario::Scenario> cases;
+    for (size_t i : todo) {
+      if (i % modes.size() != m) continue;
+      const uint64_t seed = case_seed(o.seed, o.cases[i / modes.size()]);
+      which.push_back(i / modes.size());
+      cases.push_back(apply_dispersion(base, draw_dispersion(seed), seed));
+    }
+    if (cases.empty()) continue;
+    const std::vector<CasePreparation> p = modes[m].prepare(cases, std::max(1, o.jobs), o.preparation_log);
+    if (p.size() != cases.size())
+      throw std::runtime_error("mode " + modes[m].name + ": its preparation gave a wrong number of cases");
+    prepared[m].resize(o.cases.size());
+    for (size_t c = 0; c < p.size(); ++c) {
+      prepared[m][which[c]] = p[c];
+      out.preparations.push_back({o.cases[which[c]], modes[m].name, p[c].wall_s});
+    }
+  }
+  out.preparation_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_start).count();
   std::atomic<size_t> next{0};
   std::mutex finished_mutex;
   size_t done = 0;
@@ -81,9 +109,14 @@ CampaignRuns run_campaign(const scenario::Scenario& base, const std::vector<Guid
           row.message = r.failure;
         } else {
           set_outcome(row, nodes::parse_summary_json(r.summary_json), s.target.velocity_mps);
+          if (!prepared[i % modes.size()].empty())
+            row.message = prepared[i % modes.size()][i / modes.size()].note + "; " + row.message;
           row.chute_q_target_pa = target_dynamic_pressure_pa(s);
-          row.terminal_course_deg = guidance::wrap_angle(terminal_heading_deg(r.trajectory_csv) * models::kPi / 180.0 -
-                                                         approach_course_rad(s)) * 180.0 / models::kPi;
+          row.chute_q_limit_pa = scenario::max_dynamic_pressure_pa(s);
+          row.chute_mach = terminal_value(r.trajectory_csv, "mach");
+          row.terminal_course_deg =
+              guidance::wrap_angle(terminal_value(r.trajectory_csv, "heading_deg") * models::kPi / 180.0 -
+                                   approach_course_rad(s)) * 180.0 / models::kPi;
           if (k < o.histories && row.completed) {
             histories[i] = decimate_trajectory(r.trajectory_csv, o.history_period_s);
             histories[i].index = k;
@@ -109,7 +142,6 @@ CampaignRuns run_campaign(const scenario::Scenario& base, const std::vector<Guid
   for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
-  CampaignRuns out;
   out.rows = std::move(rows);
   out.flown = total;
   out.worker_peak_rss_kb = peak_rss_kb;

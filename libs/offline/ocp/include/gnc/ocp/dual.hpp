@@ -11,22 +11,54 @@
 
 namespace gnc::ocp::ad {
 
-template <bool Second>
+// N: the number of local variables, Eigen::Dynamic (sized at run time, heap storage) or fixed at
+// compile time (stack storage, several times faster for the small local dimensions of one RK4
+// step; a problem chooses it by specialising DualsFor, below). The arithmetic is the same.
+template <bool Second, int N = Eigen::Dynamic>
 struct Dual {
+  static constexpr bool kFixed = N != Eigen::Dynamic;
+  static constexpr int kHessian = Second ? N : 0;  // no Hessian storage for first order
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, kHessian, kHessian>;
+
   double v = 0.0;
-  Eigen::VectorXd g;  // gradient (empty: zero)
-  Eigen::MatrixXd H;  // Hessian (empty: zero; only with Second)
+  // Fixed size: zero until active (storage is copied with every result, so it is never left
+  // indeterminate); dynamic: empty = zero.
+  Vec g = empty<Vec>();  // gradient
+  Mat H = empty<Mat>();  // Hessian (only with Second)
+  bool active = false;  // fixed size only: g and H hold derivatives
+
+  template <class M>
+  static M empty() {
+    if constexpr (kFixed) return M::Zero();
+    else return M();
+  }
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: implicit, constants in model code
-  // Independent variable number i of n.
+  // Independent variable number i of n (fixed size: n <= N, the rest of g stays zero).
   static Dual variable(double value, int i, int n) {
     Dual d(value);
-    d.g = Eigen::VectorXd::Unit(n, i);
-    if constexpr (Second) d.H = Eigen::MatrixXd::Zero(n, n);
+    if constexpr (kFixed) {
+      d.g = Vec::Unit(i);
+      if constexpr (Second) d.H = Mat::Zero();
+      d.active = true;
+      (void)n;
+    } else {
+      d.g = Vec::Unit(n, i);
+      if constexpr (Second) d.H = Mat::Zero(n, n);
+    }
     return d;
   }
-  bool constant() const { return g.size() == 0; }
+  bool constant() const {
+    if constexpr (kFixed) return !active;
+    else return g.size() == 0;
+  }
+  // Marks a result as carrying derivatives (fixed size; dynamic storage says so by its size).
+  Dual& derived() {
+    if constexpr (kFixed) active = true;
+    return *this;
+  }
 
   Dual& operator+=(const Dual& b) { return *this = *this + b; }
   Dual& operator-=(const Dual& b) { return *this = *this - b; }
@@ -39,7 +71,7 @@ struct Dual {
     if (constant()) return r;
     r.g = f1 * g;
     if constexpr (Second) r.H = f1 * H + (f2 * g) * g.transpose();
-    return r;
+    return r.derived();
   }
 
   friend Dual operator+(const Dual& a, const Dual& b) {
@@ -48,7 +80,7 @@ struct Dual {
     Dual r(a.v + b.v);
     r.g = a.g + b.g;
     if constexpr (Second) r.H = a.H + b.H;
-    return r;
+    return r.derived();
   }
   friend Dual operator+(Dual a, double b) { a.v += b; return a; }
   friend Dual operator+(double a, Dual b) { b.v += a; return b; }
@@ -61,7 +93,7 @@ struct Dual {
     if (a.constant()) return r;
     r.g = b * a.g;
     if constexpr (Second) r.H = b * a.H;
-    return r;
+    return r.derived();
   }
   friend Dual operator*(double a, const Dual& b) { return b * a; }
   friend Dual operator*(const Dual& a, const Dual& b) {
@@ -70,7 +102,7 @@ struct Dual {
     Dual r(a.v * b.v);
     r.g = a.v * b.g + b.v * a.g;
     if constexpr (Second) r.H = a.v * b.H + b.v * a.H + a.g * b.g.transpose() + b.g * a.g.transpose();
-    return r;
+    return r.derived();
   }
   friend Dual operator/(const Dual& a, double b) { return a * (1.0 / b); }
   friend Dual operator/(const Dual& a, const Dual& b) {
@@ -144,18 +176,29 @@ using Dual1 = Dual<false>;
 using Dual2 = Dual<true>;
 
 inline double value_of(double x) { return x; }
-template <bool S>
-double value_of(const Dual<S>& x) { return x.v; }
+template <bool S, int N>
+double value_of(const Dual<S, N>& x) { return x.v; }
 
 }  // namespace gnc::ocp::ad
 
+namespace gnc::ocp {
+// The AD scalars the transcription derivatives use for a problem: run-time sized by default; a
+// problem with a small fixed number of step variables may specialise this with fixed-size duals
+// (ad::Dual<false, N>, ad::Dual<true, N>, N >= the largest local dimension).
+template <class Problem>
+struct DualsFor {
+  using First = ad::Dual1;
+  using Second = ad::Dual2;
+};
+}  // namespace gnc::ocp
+
 // Lets Eigen vectors of duals (e.g. the models' Vector3<S>) use norm(), dot(), cross().
 namespace Eigen {
-template <bool S>
-struct NumTraits<gnc::ocp::ad::Dual<S>> : NumTraits<double> {
-  using Real = gnc::ocp::ad::Dual<S>;
-  using NonInteger = gnc::ocp::ad::Dual<S>;
-  using Nested = gnc::ocp::ad::Dual<S>;
+template <bool S, int N>
+struct NumTraits<gnc::ocp::ad::Dual<S, N>> : NumTraits<double> {
+  using Real = gnc::ocp::ad::Dual<S, N>;
+  using NonInteger = gnc::ocp::ad::Dual<S, N>;
+  using Nested = gnc::ocp::ad::Dual<S, N>;
   using Literal = double;
   enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 1, AddCost = 3, MulCost = 3 };
 };

@@ -15,6 +15,8 @@ struct SolverOptions {
   double constr_viol_tol = 1e-10;   // unscaled constraint violation
   double dual_inf_tol = 1e-8;       // unscaled dual infeasibility
   int max_iter = 500;
+  double acceptable_tol = 1e-6;     // Ipopt's "acceptable" level (its defaults) ...
+  int acceptable_iter = 15;         // ... reached this many times in a row ends the solve
   int print_level = 0;              // 0 quiet, 5 Ipopt default
   bool use_scaling = true;          // the Nlp's scaling (Appendix F) if it provides one
 };

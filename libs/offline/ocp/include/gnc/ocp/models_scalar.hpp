@@ -7,9 +7,9 @@
 
 namespace gnc::models {
 
-template <bool S>
-struct ValueOf<ocp::ad::Dual<S>> {
-  static double get(const ocp::ad::Dual<S>& x) { return x.v; }
+template <bool S, int N>
+struct ValueOf<ocp::ad::Dual<S, N>> {
+  static double get(const ocp::ad::Dual<S, N>& x) { return x.v; }
 };
 
 }  // namespace gnc::models

@@ -193,7 +193,7 @@ class TranscriptionDerivatives {
   }
 
   void arc_first_order(int k, const Eigen::VectorXd& z, const Eigen::VectorXd& p, FirstOrder& out) const {
-    using D = ad::Dual1;
+    using D = typename DualsFor<Problem>::First;
     const std::vector<int> map = arc_map(k);
     const int na = arc_na(k);
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(L_.nx, na);
@@ -236,8 +236,8 @@ class TranscriptionDerivatives {
 
   void arc_hessian(int k, const Eigen::VectorXd& z, const Eigen::VectorXd& p, double sigma,
                    const Eigen::VectorXd& lambda, Eigen::MatrixXd& H) const {
-    using D1 = ad::Dual1;
-    using D2 = ad::Dual2;
+    using D1 = typename DualsFor<Problem>::First;
+    using D2 = typename DualsFor<Problem>::Second;
     const std::vector<int> map = arc_map(k);
     const int na = arc_na(k);
     const int np_pts = arc_points(k);
@@ -288,7 +288,10 @@ class TranscriptionDerivatives {
         if (!end) lbar.setZero();
         continue;
       }
-      Ha.noalias() += Js[t].transpose() * (psi.H * Js[t]);
+      if constexpr (D2::kFixed)
+        Ha.noalias() += Js[t].transpose() * (psi.H.topLeftCorner(ny(), ny()) * Js[t]);
+      else
+        Ha.noalias() += Js[t].transpose() * (psi.H * Js[t]);
       if (end)
         lbar += psi.g.head(L_.nx);
       else
@@ -325,7 +328,7 @@ class TranscriptionDerivatives {
   }
 
   void boundary_first_order(const Eigen::VectorXd& z, const Eigen::VectorXd& p, FirstOrder& out) const {
-    using D = ad::Dual1;
+    using D = typename DualsFor<Problem>::First;
     std::array<D, sensitivity::kMaxDim> psi;
     const int last = L_.lx() - 1;
     {
@@ -359,7 +362,7 @@ class TranscriptionDerivatives {
 
   void boundary_hessian(const Eigen::VectorXd& z, const Eigen::VectorXd& p, double sigma,
                         const Eigen::VectorXd& lambda, Eigen::MatrixXd& H) const {
-    using D = ad::Dual2;
+    using D = typename DualsFor<Problem>::Second;
     std::array<D, sensitivity::kMaxDim> psi;
     const int last = L_.lx() - 1;
     auto add = [&](const std::vector<int>& map, const D& s) {
@@ -391,10 +394,12 @@ class TranscriptionDerivatives {
     }
   }
 
-  // Gradient of d over n local variables (a constant has none stored).
-  template <bool S>
-  static Eigen::VectorXd grad(const ad::Dual<S>& d, int n) {
-    return d.constant() ? Eigen::VectorXd::Zero(n) : d.g;
+  // Gradient of d over its first n local variables (a constant has none stored).
+  template <bool S, int N>
+  static Eigen::VectorXd grad(const ad::Dual<S, N>& d, int n) {
+    if (d.constant()) return Eigen::VectorXd::Zero(n);
+    if constexpr (N == Eigen::Dynamic) return d.g;
+    else return d.g.head(n);
   }
 
   template <class Row>

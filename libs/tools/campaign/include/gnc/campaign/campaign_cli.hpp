@@ -6,7 +6,8 @@
 //   gnc mc status DIR
 //   gnc mc plot DIR [--out DIR2]
 // write DIR/campaign.json (campaign_folder.hpp), DIR/cases.csv, DIR/summary.json,
-// DIR/histories.csv (the first H cases' state histories at 1 Hz) and the PNG figures of
+// DIR/histories.csv (the first H cases' state histories at 1 Hz), DIR/preparation.csv (the
+// oracle's per-case solve times, when it ran) and the PNG figures of
 // campaign_plots.hpp (a missing gnuplot is a warning). A DIR holding part of the same campaign is
 // resumed: only its missing and failed runs fly. Exit codes: 0 every run completed, 1 a run
 // failed (its row says so, with its seed), 2 bad input; status: 3 runs missing.
@@ -55,8 +56,10 @@ int status_mc(const std::string& dir, std::ostream& out, std::ostream& err);
 // The figures of DIR/cases.csv (and DIR/histories.csv when present) into out_dir.
 int plot_mc(const std::string& dir, const std::string& out_dir, std::ostream& out, std::ostream& err);
 
-// cases.csv + summary.json (+ histories.csv when histories is not empty) into dir (created).
+// cases.csv + summary.json (+ histories.csv when histories is not empty, + preparation.csv when
+// preparations is not empty) into dir (created).
 void write_campaign(const std::string& dir, const std::vector<CaseRow>& rows, const std::vector<std::string>& modes,
-                    double wall_s, const std::vector<History>& histories = {});
+                    double wall_s, const std::vector<History>& histories = {},
+                    const std::vector<PreparationTime>& preparations = {}, double preparation_wall_s = 0.0);
 
 }  // namespace gnc::campaign

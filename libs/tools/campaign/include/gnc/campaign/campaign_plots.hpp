@@ -7,6 +7,8 @@
 // - miss_cdf.png: empirical distribution of the horizontal miss, every mode in one panel;
 // - peaks.png: per case, peak heat flux, peak dynamic pressure, peak load factor and chute
 //   dynamic pressure against their limits (Table 6.2, 550 Pa);
+// - miss_vs_oracle.png (when the oracle mode ran): each mode's miss against the oracle's, case by
+//   case, with the line of equal miss;
 // - with histories: states_MODE.png (altitude, longitude, latitude, velocity, flight-path angle,
 //   heading, bank against time, and the ground track) and path_constraints_MODE.png (heat flux,
 //   dynamic pressure, load factor against time, with the limits).

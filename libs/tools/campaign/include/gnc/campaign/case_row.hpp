@@ -12,11 +12,13 @@
 
 namespace gnc::campaign {
 
-// Table 6.2 path-constraint limits and the parachute-opening dynamic pressure limit (6.5).
+// Table 6.2 path-constraint limits, and the thesis's 0.55 kPa at parachute opening (Table 6.1),
+// reported beside the scenario's own parachute limit (chute_q_limit_pa, docs/models.md
+// "Parachute limit").
 inline constexpr double kHeatFluxLimitKwM2 = 1600.0;
 inline constexpr double kDynamicPressureLimitKpa = 17.0;
 inline constexpr double kLoadFactorLimitG = 15.0;
-inline constexpr double kChuteDynamicPressureLimitPa = 550.0;
+inline constexpr double kThesisChuteDynamicPressurePa = 550.0;
 
 struct CaseRow {
   uint64_t index = 0;  // case number k
@@ -32,6 +34,8 @@ struct CaseRow {
   double time_s = 0.0;
   double chute_q_pa = 0.0;  // dynamic pressure at the terminal point
   double chute_q_target_pa = 0.0;  // the case's dynamic pressure at the target state (target_dynamic_pressure.hpp)
+  double chute_q_limit_pa = 0.0;   // the scenario's parachute limit (scenario::max_dynamic_pressure_pa)
+  double chute_mach = 0.0;         // Mach number at the terminal point
   nodes::Peaks peaks;
   uint32_t ticks = 0;
   int32_t reversals = 0;
@@ -45,9 +49,23 @@ struct CaseRow {
   std::string message;  // run end message, or the failure
 
   bool constraint_violated() const;
-  bool chute_q_over_limit() const { return completed && chute_q_pa > kChuteDynamicPressureLimitPa; }
-  bool chute_q_target_over_limit() const { return completed && chute_q_target_pa > kChuteDynamicPressureLimitPa; }
+  bool chute_q_over_limit() const { return completed && chute_q_pa > chute_q_limit_pa; }
+  bool chute_q_target_over_limit() const { return completed && chute_q_target_pa > chute_q_limit_pa; }
+  bool chute_q_over_thesis_limit() const { return completed && chute_q_pa > kThesisChuteDynamicPressurePa; }
 };
+
+// A mode's preparation of one case (GuidanceMode::prepare, e.g. the oracle's solves): its wall
+// time. Not deterministic, so it is written apart from cases.csv, to preparation.csv
+// (case,mode,wall_s).
+struct PreparationTime {
+  uint64_t index = 0;
+  std::string mode;
+  double wall_s = 0.0;
+};
+
+std::string preparation_csv(const std::vector<PreparationTime>& p);  // with the header
+// Throws std::invalid_argument naming the line for a malformed file.
+std::vector<PreparationTime> parse_preparation_csv(const std::string& text, const std::string& file_name);
 
 // Fills the outcome fields of row from a run summary (target velocity of the scenario flown).
 void set_outcome(CaseRow& row, const nodes::RunSummary& s, double target_velocity_mps);

@@ -16,7 +16,11 @@
 //   plans (tracking.drag_feedback false; docs/two_dof.md, "Predictor-corrector fallback");
 // - fixed_design (opt-in, not in the default --modes): drag tracking of the classical reference
 //   designed on the truth model (rotation and J2, docs/reference_design.md) without updates, the
-//   guidance of scenarios/mpl_nominal.yaml (trajectory_update.mode fixed, fixed_reference design).
+//   guidance of scenarios/mpl_nominal.yaml (trajectory_update.mode fixed, fixed_reference design);
+// - oracle (opt-in): the bank profile of an optimal-control problem that knows the case's world
+//   exactly (libs/offline/oracle, docs/montecarlo.md "Oracle"), flown open loop through the attitude loop
+//   (trajectory_update.mode open_loop with the oracle's command schedule). Its solves run before
+//   the runs, in worker processes (GuidanceMode::prepare).
 // The sensitivity catalog (docs/two_dof.md) is resolved once per campaign, prepared first when
 // the cache has none, and every case of both catalog modes reads that one file.
 #pragma once
@@ -30,9 +34,22 @@
 
 namespace gnc::campaign {
 
+// What a mode computed for one case before the runs: the wall time it took and a note that
+// starts the run's message in cases.csv.
+struct CasePreparation {
+  double wall_s = 0.0;
+  std::string note;
+};
+
 struct GuidanceMode {
   std::string name;
   std::function<void(scenario::Scenario&)> configure;
+  // Optional per-case work before any run (the oracle's solves): called once with every case's
+  // dispersed scenario (before configure), the number of worker processes and a progress stream
+  // (may be null); returns one CasePreparation per case, in order. configure then uses it.
+  std::function<std::vector<CasePreparation>(const std::vector<scenario::Scenario>& cases, int jobs,
+                                             std::ostream* progress)>
+      prepare = nullptr;  // none: the mode needs no preparation
 };
 
 // Names make_modes knows, in their canonical order.

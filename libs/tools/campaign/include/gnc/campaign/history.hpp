@@ -29,8 +29,9 @@ struct History {
 // Throws std::invalid_argument when a column is missing or a number malformed.
 History decimate_trajectory(const std::string& trajectory_csv, double period_s);
 
-// The heading [deg] of the last row of TRAJECTORY_CSV (the terminal velocity direction).
-double terminal_heading_deg(const std::string& trajectory_csv);
+// The value of COLUMN (a trajectory.csv name, e.g. heading_deg, mach) in the last row of
+// TRAJECTORY_CSV: the terminal state. Throws std::invalid_argument for a missing column.
+double terminal_value(const std::string& trajectory_csv, const std::string& column);
 
 std::string histories_csv(const std::vector<History>& h);  // header "case,mode,time_s,..."
 // Throws std::invalid_argument naming FILE_NAME and the line for a malformed file.

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -38,13 +39,18 @@ struct CampaignOptions {
   // State histories are kept for the cases k < histories (every mode), decimated to history_period_s.
   uint64_t histories = 0;
   double history_period_s = 1.0;
+  // Where the modes' preparations (GuidanceMode::prepare, e.g. the oracle's solves) report progress.
+  std::ostream* preparation_log = nullptr;
 };
+
 
 struct CampaignRuns {
   std::vector<CaseRow> rows;         // one per (case, mode), ordered by the order of o.cases, then of modes
   std::vector<History> histories;    // of the completed runs of cases k < o.histories, in the same order
   size_t flown = 0;                  // runs flown (not kept)
   long worker_peak_rss_kb = 0;       // the largest resident set of any worker
+  std::vector<PreparationTime> preparations;  // of the modes with a preparation, by mode then case
+  double preparation_wall_s = 0.0;   // the preparations' elapsed time (before the runs)
 };
 
 uint64_t case_seed(uint64_t campaign_seed, uint64_t case_index);
@@ -57,8 +63,10 @@ scenario::Scenario case_scenario(const scenario::Scenario& base, const GuidanceM
 // downrange axis of guidance::miss_distance.
 double approach_course_rad(const scenario::Scenario& s);
 
-// Every (case, mode) run not in o.kept. A run that throws, does not complete, crashes its worker
-// or exceeds o.run_timeout_s gives a row with completed = false and the reason; the rest go on.
+// Every (case, mode) run not in o.kept, after the modes' preparations of the cases they fly
+// (with o.jobs worker processes; a preparation's note starts its runs' messages). A run that
+// throws, does not complete, crashes its worker or exceeds o.run_timeout_s gives a row with
+// completed = false and the reason; the rest go on.
 CampaignRuns run_campaign(const scenario::Scenario& base, const std::vector<GuidanceMode>& modes,
                                   const CampaignOptions& o);
 
