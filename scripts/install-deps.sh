@@ -9,6 +9,7 @@ PKGS=(build-essential cmake pkg-config openssl libssl-dev default-jre-headless
   libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libzstd-dev liblz4-dev
   libgtest-dev libbenchmark-dev libadolc-dev libboost-system-dev gnuplot-nox
   slurm-wlm munge iproute2   # the one-node Slurm cluster of the tests (scripts/slurm/local_cluster.sh)
+  cyclonedds-dev cyclonedds-tools  # a second DDS vendor: idl/ with idlc, the C example node (nodes/examples)
   clang libclang-rt-dev      # the sanitized build and the fuzz harnesses (scripts/sanitize.sh, scripts/fuzz.sh)
   g++-12-sparc64-linux-gnu g++-12-multilib-sparc64-linux-gnu
   lib32stdc++-12-dev-sparc64-cross libc6-dev-sparc-sparc64-cross

@@ -9,7 +9,8 @@ namespace {
 // Field lists shared by both directions, so that a field cannot be converted one way only.
 // Enum fields are converted separately (checked on the way in).
 // clang-format off
-#define GNC_TICK_FIELDS(X) X(tick) X(time_s) X(refs_published) X(final)
+// Tick.tick is Tick.tick_number in IDL (idl/Tick.idl: a member may not be named like its struct).
+#define GNC_TICK_FIELDS(X) X(time_s) X(refs_published) X(final)
 #define GNC_TRUTH_FIELDS(X)                                                                   \
   X(tick) X(time_s) X(altitude_m) X(longitude_rad) X(latitude_rad) X(velocity_mps)            \
   X(flight_path_rad) X(heading_rad) X(bank_rad) X(bank_rate_rps) X(bank_cmd_rad) X(mass_kg)   \
@@ -68,11 +69,13 @@ IdlEnum idl_enum(MsgEnum v) {
 
 idl::Tick to_idl(const msg::Tick& m) {
   idl::Tick d;
+  d.tick_number(m.tick);
   GNC_TICK_FIELDS(GNC_TO)
   return d;
 }
 msg::Tick from_idl(const idl::Tick& d) {
   msg::Tick m;
+  m.tick = d.tick_number();
   GNC_TICK_FIELDS(GNC_FROM)
   return m;
 }
