@@ -1,4 +1,4 @@
-// gnc launch SCENARIO.yaml [--out DIR] [--in-process] [--record FILE.mcap]
+// gnc launch SCENARIO.yaml [--out DIR] [--in-process] [--record FILE.mcap] [--external ROLE]...
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -17,6 +17,9 @@ gnc::cli::Registrar reg{"launch", [](CLI::App& app, int& rc) {
   c->add_flag("--in-process", opts->in_process, "Run the node classes in one process over an in-memory bus");
   c->add_option("--record", opts->record_path,
                  "Record every message of the run to this MCAP file (default: the scenario's output.record)");
+  c->add_option("--external", opts->external,
+                 "A role (drag_tracking, trajectory_update) your own process plays: not started, the run waits for it "
+                 "(guidance.external; docs/topics.md, \"Writing your own node\")");
   c->callback([opts, &rc] { rc = gnc::launch::launch(*opts, std::cout, std::cerr); });
 }};
 }  // namespace

@@ -18,7 +18,7 @@ using msg::NodeId;
 using msg::Topic;
 
 LaunchMembership member(const LaunchKey& key, const std::string& process, std::set<NodeId> roles) {
-  LaunchMembership m{key, process, std::move(roles), {}};
+  LaunchMembership m{key, process, std::move(roles), {}, {}, {}, false};
   m.publishers[static_cast<int>(Topic::TruthState)] = {NodeId::Environment};
   m.publishers[static_cast<int>(Topic::BankCommand)] = {NodeId::DragTracking};
   m.publishers[static_cast<int>(Topic::NodeStatus)] = {NodeId::Environment, NodeId::Navigation, NodeId::DragTracking};
@@ -120,7 +120,7 @@ TEST(LaunchIdentity, AMembersBusAdmitsOnlyMembersOnTheirTopicsAndListsTheStrange
   // A bus without a launch counts every remote endpoint; a member's, members' only.
   ASSERT_TRUE(stranger.wait_matched({Topic::TruthState, Topic::BankCommand, Topic::NodeStatus}, 1, 10.0));
   ASSERT_TRUE(nav.wait_matched({Topic::TruthState}, 1, 10.0));
-  ASSERT_TRUE(env.wait_matched({Topic::BankCommand, Topic::NodeStatus}, 1, 10.0));
+  ASSERT_TRUE(env.wait_matched({Topic::NodeStatus}, 1, 10.0));
 
   // Strangers' samples, until each was seen (and refused) once.
   ASSERT_TRUE(until({&nav, &env}, [&] {
@@ -132,7 +132,9 @@ TEST(LaunchIdentity, AMembersBusAdmitsOnlyMembersOnTheirTopicsAndListsTheStrange
   }));
   EXPECT_EQ(stranger.matched_readers(Topic::TruthState), 1);
   EXPECT_EQ(nav.matched_writers(Topic::TruthState), 1);  // three writers matched, one counts
-  EXPECT_EQ(env.matched_writers(Topic::BankCommand), 1);
+  // Matching counts the roles: navigation's BankCommand writer is a member's, but navigation does
+  // not command the bank.
+  EXPECT_EQ(env.matched_writers(Topic::BankCommand), 0);
   // A member's samples: on its own topics only, and a status in its own name only.
   msg::TruthState t;
   t.tick = 7;

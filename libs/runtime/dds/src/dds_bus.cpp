@@ -70,11 +70,14 @@ struct TopicEndpoints final : public fdds::DataWriterListener, public fdds::Data
     bus.matched_.notify_all();
   }
 
-  // With bus.mutex_ held: how many of `remote` belong to trusted participants.
-  int trusted_count(const std::set<rtps::GUID_t>& remote) const {
-    int n = 0;
-    for (const rtps::GUID_t& g : remote) n += bus.trusted(prefix_of(g.guidPrefix)) ? 1 : 0;
-    return n;
+  // With bus.mutex_ held: how many of `remote` count (without a launch: every endpoint; in a
+  // launch: the participants whose roles read (readers) or write (writers) the topic, each once).
+  int trusted_count(const std::set<rtps::GUID_t>& remote, bool readers) const {
+    if (!bus.cfg_.launch) return static_cast<int>(remote.size());
+    std::set<GuidPrefix> who;
+    for (const rtps::GUID_t& g : remote)
+      if (bus.counts(prefix_of(g.guidPrefix), topic, readers)) who.insert(prefix_of(g.guidPrefix));
+    return static_cast<int>(who.size());
   }
 
   DdsBus& bus;
@@ -107,7 +110,8 @@ struct ParticipantWatch final : public fdds::DomainParticipantListener {
   }
   // DDS-Security: a remote participant that failed authentication.
   void onParticipantAuthentication(fdds::DomainParticipant*, rtps::ParticipantAuthenticationInfo&& info) override {
-    if (info.status != rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+    if (info.status == rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT)
+      return bus.authenticated(prefix_of(info.guid.guidPrefix));
     std::ostringstream guid;
     guid << info.guid.guidPrefix;
     note_refused(guid.str(), "failed authentication (no identity, or one the CA did not issue)");
@@ -228,7 +232,55 @@ void DdsBus::push(msg::Message m) {
 bool DdsBus::trusted(const GuidPrefix& who) const {
   if (!cfg_.launch) return true;
   const auto it = peers_.find(who);
-  return it != peers_.end() && it->second.identity.kind == PeerIdentity::Kind::Member;
+  return it != peers_.end() && (it->second.identity.kind == PeerIdentity::Kind::Member ||
+                                it->second.identity.kind == PeerIdentity::Kind::External);
+}
+
+bool DdsBus::counts(const GuidPrefix& who, msg::Topic t, bool reader) const {
+  if (!trusted(who)) return false;
+  const PeerIdentity& id = peers_.at(who).identity;
+  if (reader && id.kind == PeerIdentity::Kind::Member && id.roles.empty()) return true;  // the recorder
+  const std::set<msg::NodeId>& wanted = (reader ? cfg_.launch->subscribers : cfg_.launch->publishers)[static_cast<int>(t)];
+  for (msg::NodeId r : id.roles)
+    if (wanted.count(r)) return true;
+  return false;
+}
+
+void DdsBus::settle(const GuidPrefix& who, Peer& p) {
+  PeerIdentity& id = p.identity;
+  if (id.kind == PeerIdentity::Kind::Claimant) {
+    id.why.clear();
+    for (msg::NodeId r : id.roles)
+      if (!cfg_.launch->external.count(r)) id.why = std::string(msg::node_name(r)) + " is not an external role of this launch";
+    for (const auto& [guid, other] : peers_)
+      for (msg::NodeId r : id.roles)
+        if (id.why.empty() && guid != who && other.identity.kind == PeerIdentity::Kind::External && other.identity.roles.count(r))
+          id.why = std::string(msg::node_name(r)) + " is taken by participant " + guid_text(guid);
+    if (id.why.empty() && cfg_.launch->external_needs_authentication && !authenticated_.count(who))
+      id.why = "not authenticated by DDS-Security";
+    if (id.why.empty()) id.kind = PeerIdentity::Kind::External;
+  }
+  if (!trusted(who)) return;
+  for (msg::Message& m : p.held) {  // its held samples are its own after all
+    if (admits(*cfg_.launch, m, id.roles)) {
+      queue_.push_back(std::move(m));
+    } else {
+      refuse(who, p, m);
+    }
+  }
+  p.held.clear();
+}
+
+void DdsBus::authenticated(const GuidPrefix& who) {
+  if (!cfg_.launch) return;
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    authenticated_.insert(who);
+    const auto it = peers_.find(who);
+    if (it != peers_.end()) settle(who, it->second);
+  }
+  arrived_.notify_all();
+  matched_.notify_all();
 }
 
 void DdsBus::refuse(const GuidPrefix& who, Peer& p, const msg::Message& m) {
@@ -249,10 +301,12 @@ void DdsBus::receive(msg::Message m, const GuidPrefix& writer) {
     Peer& p = peers_[writer];  // discovery announces a participant before its endpoints match
     switch (p.identity.kind) {
       case PeerIdentity::Kind::Member:
+      case PeerIdentity::Kind::External:
         if (!admits(*cfg_.launch, m, p.identity.roles)) return refuse(writer, p, m);
         queue_.push_back(std::move(m));
         break;
       case PeerIdentity::Kind::Unverified:
+      case PeerIdentity::Kind::Claimant:
         if (p.held.size() >= kHeldSamples) return refuse(writer, p, m);
         p.held.push_back(std::move(m));
         return;
@@ -275,16 +329,7 @@ void DdsBus::discovered(const GuidPrefix& who, const std::string& name, const st
       p.held.clear();
     } else {
       p.identity = read_identity(cfg_.launch->key, user_data, who);
-      if (p.identity.kind == PeerIdentity::Kind::Member) {  // its held samples are its own after all
-        for (msg::Message& m : p.held) {
-          if (admits(*cfg_.launch, m, p.identity.roles)) {
-            queue_.push_back(std::move(m));
-          } else {
-            refuse(who, p, m);
-          }
-        }
-        p.held.clear();
-      }
+      settle(who, p);
     }
   }
   arrived_.notify_all();
@@ -302,9 +347,18 @@ std::vector<ForeignParticipant> DdsBus::foreign_participants() const {
   std::vector<ForeignParticipant> out;
   std::lock_guard<std::mutex> lk(mutex_);
   for (const auto& [guid, p] : peers_) {
-    if (p.identity.kind == PeerIdentity::Kind::Member) continue;
+    if (p.identity.kind == PeerIdentity::Kind::Member || p.identity.kind == PeerIdentity::Kind::External) continue;
     out.push_back({guid_text(guid), p.name, p.identity.text(), p.writes, p.reads, p.refused + p.held.size()});
   }
+  return out;
+}
+
+std::vector<ForeignParticipant> DdsBus::external_participants() const {
+  std::vector<ForeignParticipant> out;
+  std::lock_guard<std::mutex> lk(mutex_);
+  for (const auto& [guid, p] : peers_)
+    if (p.identity.kind == PeerIdentity::Kind::External)
+      out.push_back({guid_text(guid), p.name, p.identity.text(), p.writes, p.reads, p.refused});
   return out;
 }
 
@@ -340,8 +394,8 @@ bool DdsBus::wait_matched(const std::vector<msg::Topic>& topics, int n, double t
   std::unique_lock<std::mutex> lk(mutex_);
   return matched_.wait_for(lk, steady_duration(timeout_s), [&] {
     for (const detail::TopicEndpoints* ep : eps) {
-      if (ep->writer != nullptr && ep->trusted_count(ep->remote_readers) < n) return false;
-      if (ep->reader != nullptr && ep->trusted_count(ep->remote_writers) < n) return false;
+      if (ep->writer != nullptr && ep->trusted_count(ep->remote_readers, true) < n) return false;
+      if (ep->reader != nullptr && ep->trusted_count(ep->remote_writers, false) < n) return false;
     }
     return true;
   });
@@ -363,13 +417,13 @@ std::vector<RefusedParticipant> DdsBus::refused_participants() const {
 int DdsBus::matched_readers(msg::Topic t) const {
   const auto& ep = topics_.at(static_cast<std::size_t>(t));
   std::lock_guard<std::mutex> lk(mutex_);
-  return ep ? ep->trusted_count(ep->remote_readers) : 0;
+  return ep ? ep->trusted_count(ep->remote_readers, true) : 0;
 }
 
 int DdsBus::matched_writers(msg::Topic t) const {
   const auto& ep = topics_.at(static_cast<std::size_t>(t));
   std::lock_guard<std::mutex> lk(mutex_);
-  return ep ? ep->trusted_count(ep->remote_writers) : 0;
+  return ep ? ep->trusted_count(ep->remote_writers, false) : 0;
 }
 
 bool DdsBus::flush(double timeout_s) {

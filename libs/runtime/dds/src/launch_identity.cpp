@@ -130,6 +130,10 @@ std::string PeerIdentity::text() const {
              " of this launch, but its MAC does not check";
     case Kind::Other:
       return "identity of another launch (id " + launch_id + ")";
+    case Kind::Claimant:
+      return "claims the external role " + roles_text(roles) + " of this launch" + (why.empty() ? "" : ": " + why);
+    case Kind::External:
+      return "external " + roles_text(roles);
     case Kind::None:
       break;
   }
@@ -153,7 +157,9 @@ PeerIdentity read_identity(const LaunchKey& key, const std::vector<std::uint8_t>
   const std::string text(user_data.begin(), user_data.end());
   std::istringstream in(text);
   std::string field;
-  if (!std::getline(in, field, ';') || field != kMagic) return p;
+  if (!std::getline(in, field, ';')) return p;
+  const bool external = field == kExternalMagic;
+  if (field != kMagic && !external) return p;
   std::map<std::string, std::string> f;
   while (std::getline(in, field, ';')) {
     const std::size_t eq = field.find('=');
@@ -164,6 +170,16 @@ PeerIdentity read_identity(const LaunchKey& key, const std::vector<std::uint8_t>
   p.process = f["process"];
   p.kind = p.launch_id == key.id() ? PeerIdentity::Kind::Unverified : PeerIdentity::Kind::Other;
   if (p.kind == PeerIdentity::Kind::Other) return p;
+  if (external) {
+    const std::optional<std::set<msg::NodeId>> roles = parse_roles(f["roles"]);
+    if (!roles || roles->empty()) {
+      p.kind = PeerIdentity::Kind::None;
+      return p;
+    }
+    p.kind = PeerIdentity::Kind::Claimant;
+    p.roles = *roles;
+    return p;
+  }
   const std::optional<std::set<msg::NodeId>> roles = parse_roles(f["roles"]);
   const std::string expected = key.mac(signed_text(p.launch_id, p.process, f["roles"], guid));
   const std::string& got = f["mac"];
@@ -172,6 +188,10 @@ PeerIdentity read_identity(const LaunchKey& key, const std::vector<std::uint8_t>
   p.kind = PeerIdentity::Kind::Member;
   p.roles = *roles;
   return p;
+}
+
+std::string external_user_data(const std::string& launch_id, const std::set<msg::NodeId>& roles) {
+  return std::string(kExternalMagic) + ";id=" + launch_id + ";roles=" + roles_text(roles);
 }
 
 bool admits(const LaunchMembership& m, const msg::Message& sample, const std::set<msg::NodeId>& sender_roles) {

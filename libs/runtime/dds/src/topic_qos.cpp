@@ -26,6 +26,12 @@ Policy policy(msg::Topic t) {
   }
 }
 
+// Plain CDR (XCDR1), stated on every writer and reader (docs/topics.md): a peer of another vendor
+// that writes XCDR2 then fails to match visibly instead of by default. Fast DDS 2.9 keeps a
+// reader's representation in its type consistency.
+fdds::DataRepresentationQosPolicy& representation(fdds::DataWriterQos& q) { return q.representation(); }
+fdds::DataRepresentationQosPolicy& representation(fdds::DataReaderQos& q) { return q.type_consistency().representation; }
+
 template <typename Qos>
 void apply(Qos& q, msg::Topic t) {
   const Policy p = policy(t);
@@ -38,6 +44,7 @@ void apply(Qos& q, msg::Topic t) {
   q.resource_limits().max_instances = 1;  // keyless topics
   q.resource_limits().allocated_samples = p.depth < 100 ? p.depth : 100;
   q.data_sharing().off();
+  representation(q).m_value = {fdds::XCDR_DATA_REPRESENTATION};
 }
 
 }  // namespace

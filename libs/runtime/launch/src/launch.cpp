@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -141,6 +142,57 @@ dds::DomainLease lease_domain(const scenario::Scenario& s) {
                                : dds::DomainLease::acquire();
 }
 
+// What a process of the user's own needs to join the launch in an external role (docs/topics.md,
+// "Writing your own node"), on `out` before any node starts: the domain, the launch id and the
+// user_data that claims the role, and with DDS-Security the files of the role's identity.
+void print_external(const scenario::Scenario& s, int domain, const std::string& launch_id, const LaunchSecurity& sec,
+                    std::ostream& out) {
+  for (scenario::ExternalRole role : s.guidance.external) {
+    const char* name = scenario::to_string(role);
+    char timeout[32];
+    std::snprintf(timeout, sizeof timeout, "%g", s.transport.timeout_s);
+    out << "  external   " << name << ": domain " << domain << ", launch id " << launch_id
+        << "; start your node now, the run waits up to " << timeout << " s (transport.timeout_s) for it to report Ready\n"
+        << "    user_data    " << dds::external_user_data(launch_id, {role_node(role)}) << "\n";
+    const std::optional<dds::SecurityFiles> f = sec.identity(name);
+    if (!f) {
+      out << "    security     off: no identity needed\n";
+      continue;
+    }
+    out << "    identity     " << f->identity << " (DDS-Security: PKI-DH, Access-Permissions, AES-GCM-GMAC)\n"
+        << "    ca           " << f->ca << "\n"
+        << "    certificate  " << f->certificate << "\n"
+        << "    private_key  " << f->private_key << "\n"
+        << "    governance   " << f->governance << "\n"
+        << "    permissions  " << f->permissions << "\n";
+  }
+  out.flush();
+}
+
+// summary.json's entry for an external role: the participant admitted to it (as the nodes saw it).
+nlohmann::ordered_json external_node(const std::string& role, const nlohmann::ordered_json& external) {
+  nlohmann::ordered_json n = {{"name", role}, {"external", true}};
+  for (const auto& p : external)
+    if (p["identity"].get<std::string>() == "external " + role) {
+      n["participant"] = p["name"];
+      n["guid"] = p["guid"];
+      n["admitted_by"] = p["admitted_by"];
+    }
+  return n;
+}
+
+std::string external_lines(const scenario::Scenario& s, const nlohmann::ordered_json& external) {
+  std::string lines;
+  for (scenario::ExternalRole r : s.guidance.external) {
+    const nlohmann::ordered_json n = external_node(scenario::to_string(r), external);
+    lines += std::string("  external   ") + scenario::to_string(r) + ": participant " +
+             (n.contains("participant") ? "\"" + n["participant"].get<std::string>() + "\" " + n["guid"].get<std::string>()
+                                        : std::string("none admitted")) +
+             "\n";
+  }
+  return lines;
+}
+
 int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, const dds::DomainLease& lease,
                        const std::filesystem::path& dir, std::ostream& out, std::ostream& err) {
   const int domain = lease.domain_id();
@@ -165,8 +217,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   if (left.unknown > 0)
     err << "left " << left.unknown << " shared-memory ports or segments without lock files in place: the memory maps of "
         << "some processes cannot be read, so whether they are held is unknown\n";
-  std::vector<msg::NodeId> ids;  // the node processes (the bridge may play two roles)
-  for (const auto& p : launch_processes(s)) ids.push_back(p.first);
+  const std::vector<msg::NodeId> ids = started_processes(s);  // the bridge may play two roles; no external one
   // Stale outputs must not pass for this run's.
   std::filesystem::remove(dir / "summary.json");
   std::filesystem::remove(dir / "trajectory.csv");
@@ -186,6 +237,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   if (scenario::uses_catalog(s.guidance.trajectory_update))
     args.insert(args.end(), {"--catalog", s.guidance.trajectory_update.catalog});
   for (const std::string& a : sec.node_args()) args.push_back(a);
+  for (scenario::ExternalRole r : s.guidance.external) args.insert(args.end(), {"--external", scenario::to_string(r)});
   if (!record.empty()) {
     recorder::RecorderOptions ro;
     ro.dds.domain_id = domain;
@@ -193,7 +245,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     ro.dds.peers = s.transport.peers;
     ro.dds.timeout_s = s.transport.timeout_s;
     ro.dds.security = sec.recorder();
-    ro.dds.launch = launch_membership(key, "recorder", {});  // the nodes count its readers
+    ro.dds.launch = launch_membership(key, "recorder", {}, s);  // the nodes count its readers
     ro.topics = recorder::select_topics({}, "");
     ro.out_path = record;
     ro.metadata = {recorder::scenario_metadata(scenario::dump_scenario(s))};  // for gnc replay --drive
@@ -208,6 +260,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   so.timeout_s = s.transport.timeout_s;
   so.env = {std::string(dds::kLaunchKeyEnv) + "=" + key.hex()};
   so.executables = executables;
+  print_external(s, domain, key.id(), sec, out);
   const SupervisedRun run = supervise(ids, o.bin_dir.empty() ? default_bin_dir() : o.bin_dir, args, so, err);
   std::string recorded;
   if (rec) {
@@ -220,6 +273,8 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
   for (const ChildReport& c : run.children)
     nodes.push_back({{"name", msg::node_name(c.node)}, {"pid", c.pid}, {"status", c.status_text()}});
+  const nlohmann::ordered_json external = detail::merge_external_reports(reports.path());
+  for (scenario::ExternalRole r : s.guidance.external) nodes.push_back(external_node(scenario::to_string(r), external));
   const std::string link_json =
       std::filesystem::exists(dir / bridge::kLinkStatsFile) ? read_text(dir / bridge::kLinkStatsFile) : std::string();
   const auto refused = collect_refused(dir);
@@ -227,7 +282,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   if (!run.completed || !std::filesystem::exists(dir / "summary.json")) {
     err << "run failed (dds, domain " << domain << "): "
         << (run.message.empty() ? "the environment wrote no summary" : run.message) << "\n"
-        << detail::foreign_lines(foreign, domain) << recorded << refused_line(refused);
+        << external_lines(s, external) << detail::foreign_lines(foreign, domain) << recorded << refused_line(refused);
     if (!link_json.empty()) err << "  leon2 link " << (dir / bridge::kLinkStatsFile).string() << ": " << link_json;
     return 1;
   }
@@ -236,11 +291,25 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
   write_text(dir / "summary.json", summary);
   write_text(dir / "scenario.yaml", scenario::dump_scenario(s));
   const nodes::RunSummary r = nodes::parse_summary_json(summary);
-  out << result_table(s, r, "dds, domain " + std::to_string(domain)) << detail::foreign_lines(foreign, domain);
+  out << result_table(s, r, "dds, domain " + std::to_string(domain)) << external_lines(s, external)
+      << detail::foreign_lines(foreign, domain);
   out << "  security   " << sec.describe() << "\n" << refused_line(refused);
   out << "  outputs    " << (dir / "summary.json").string() << ", " << (dir / "trajectory.csv").string() << "   wall "
       << wall_s << " s\n" << recorded;
   return r.result.status == msg::RunStatus::Completed ? 0 : 1;
+}
+
+// An external role needs the nodes as processes, and not the LEON2 guest (which plays the
+// guidance roles); std::invalid_argument otherwise (bad input).
+void check_external(const LaunchOptions& o, const scenario::Scenario& s) {
+  if (s.guidance.external.empty()) return;
+  const std::string what = o.external.empty() ? "guidance.external" : "--external";
+  if (o.in_process)
+    throw std::invalid_argument(o.scenario_path + ": " + what + ": a process of your own joins a distributed launch only; "
+                                "--in-process runs every node in this process");
+  if (leon2_target(s))
+    throw std::invalid_argument(o.scenario_path + ": " + what + ": cannot be combined with guidance.target leon2-qemu: the "
+                                "LEON2 guest plays the guidance roles");
 }
 
 // The scenario's catalog file: as named, or `auto` resolved by o.resolve_catalog.
@@ -264,6 +333,14 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
   scenario::Scenario s;
   try {
     s = nodes::load_run_scenario(o.scenario_path);
+    for (const std::string& role : o.external) {
+      try {
+        scenario::add_external_role(s, role);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(o.scenario_path + ": --external " + role + ": " + e.what());
+      }
+    }
+    check_external(o, s);
     if (scenario::uses_catalog(s.guidance.trajectory_update)) s.guidance.trajectory_update.catalog = catalog_file(o, s);
   } catch (const scenario::ScenarioError& e) {
     err << e.what() << "\n";

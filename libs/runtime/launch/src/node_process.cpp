@@ -81,7 +81,9 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
   int heartbeat_fd = -1;
   std::string catalog;
   std::string report_dir;
+  std::vector<std::string> external;
   app.add_option("--scenario", scenario_path, "Scenario YAML")->required();
+  app.add_option("--external", external, "A role a process of the user's own plays (gnc launch --external)");
   app.add_option("--catalog", catalog, "The prepared sensitivity catalog (the launcher's file for the scenario's auto)");
   app.add_option("--domain", domain, "DDS domain id")->required();
   app.add_option("--out", out_dir, "Output folder");
@@ -98,9 +100,10 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
   dds::DdsConfig cfg;
   try {
     s = nodes::load_run_scenario(scenario_path);
+    for (const std::string& role : external) scenario::add_external_role(s, role);
     cfg = dds_config(s, domain, process_security(id, s, keystore));
     if (const std::optional<dds::LaunchKey> key = dds::LaunchKey::from_environment())
-      cfg.launch = launch_membership(*key, name, process_roles(id, s));
+      cfg.launch = launch_membership(*key, name, process_roles(id, s), s);
   } catch (const std::exception& e) {
     std::cerr << name << ": " << e.what() << "\n";
     return 2;
@@ -120,7 +123,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
       const std::string& dir;
       const std::string& node;
       ~PeerReport() {
-        if (!dir.empty()) detail::write_peer_report(dir, node, bus.foreign_participants());
+        if (!dir.empty()) detail::write_peer_report(dir, node, bus.foreign_participants(), bus.external_participants());
       }
     } report{bus, report_dir, name};
     std::unique_ptr<nodes::Node> node = make(s, bus, out_dir);

@@ -7,16 +7,21 @@
 
 namespace gnc::launch::detail {
 
-void write_peer_report(const std::string& dir, const std::string& node, const std::vector<dds::ForeignParticipant>& seen) {
-  nlohmann::ordered_json all = nlohmann::ordered_json::array();
-  for (const dds::ForeignParticipant& p : seen)
-    all.push_back({{"guid", p.guid},
-                   {"name", p.name},
-                   {"identity", p.identity},
-                   {"writes", p.writes},
-                   {"reads", p.reads},
-                   {"refused", p.refused}});
-  std::ofstream(std::filesystem::path(dir) / (node + ".json")) << all.dump() << "\n";
+void write_peer_report(const std::string& dir, const std::string& node, const std::vector<dds::ForeignParticipant>& seen,
+                       const std::vector<dds::ForeignParticipant>& external) {
+  auto list = [](const std::vector<dds::ForeignParticipant>& v) {
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const dds::ForeignParticipant& p : v)
+      all.push_back({{"guid", p.guid},
+                     {"name", p.name},
+                     {"identity", p.identity},
+                     {"writes", p.writes},
+                     {"reads", p.reads},
+                     {"refused", p.refused}});
+    return all;
+  };
+  const nlohmann::ordered_json report = {{"foreign", list(seen)}, {"external", list(external)}};
+  std::ofstream(std::filesystem::path(dir) / (node + ".json")) << report.dump() << "\n";
 }
 
 nlohmann::ordered_json merge_peer_reports(const std::string& dir) {
@@ -30,9 +35,9 @@ nlohmann::ordered_json merge_peer_reports(const std::string& dir) {
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     if (e.path().extension() != ".json") continue;
     std::ifstream f(e.path());
-    const nlohmann::json all = nlohmann::json::parse(f, nullptr, false);
-    if (!all.is_array()) continue;  // a node that died while writing
-    for (const auto& p : all) {
+    const nlohmann::json report = nlohmann::json::parse(f, nullptr, false);
+    if (!report.is_object() || !report.contains("foreign") || !report["foreign"].is_array()) continue;  // died while writing
+    for (const auto& p : report["foreign"]) {
       Merged& m = by_guid[p.value("guid", "")];
       m.name = p.value("name", "");
       m.identity = p.value("identity", "");
@@ -50,6 +55,31 @@ nlohmann::ordered_json merge_peer_reports(const std::string& dir) {
                    {"writes", m.writes},
                    {"reads", m.reads},
                    {"refused", m.refused}});
+  return out;
+}
+
+nlohmann::ordered_json merge_external_reports(const std::string& dir) {
+  struct Merged {
+    std::string name, identity;
+    std::set<std::string> admitted_by;
+  };
+  std::map<std::string, Merged> by_guid;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream f(e.path());
+    const nlohmann::json report = nlohmann::json::parse(f, nullptr, false);
+    if (!report.is_object() || !report.contains("external") || !report["external"].is_array()) continue;
+    for (const auto& p : report["external"]) {
+      Merged& m = by_guid[p.value("guid", "")];
+      m.name = p.value("name", "");
+      m.identity = p.value("identity", "");
+      m.admitted_by.insert(e.path().stem().string());
+    }
+  }
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& [guid, m] : by_guid)
+    out.push_back({{"guid", guid}, {"name", m.name}, {"identity", m.identity}, {"admitted_by", m.admitted_by}});
   return out;
 }
 

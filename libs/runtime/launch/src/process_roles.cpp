@@ -23,10 +23,32 @@ std::set<msg::NodeId> process_roles(msg::NodeId process, const scenario::Scenari
   return {};
 }
 
+msg::NodeId role_node(scenario::ExternalRole r) {
+  return r == scenario::ExternalRole::DragTracking ? msg::NodeId::DragTracking : msg::NodeId::TrajectoryUpdate;
+}
+
+std::set<msg::NodeId> external_roles(const scenario::Scenario& s) {
+  std::set<msg::NodeId> out;
+  for (scenario::ExternalRole r : s.guidance.external) out.insert(role_node(r));
+  return out;
+}
+
+std::vector<msg::NodeId> started_processes(const scenario::Scenario& s) {
+  const std::set<msg::NodeId> external = external_roles(s);
+  std::vector<msg::NodeId> out;
+  for (const auto& p : launch_processes(s))
+    if (!external.count(p.first)) out.push_back(p.first);
+  return out;
+}
+
 dds::LaunchMembership launch_membership(const dds::LaunchKey& key, const std::string& process,
-                                        const std::set<msg::NodeId>& roles) {
-  dds::LaunchMembership m{key, process, roles, {}};
-  for (int i = 0; i < msg::kTopicCount; ++i) m.publishers[i] = nodes::publishers(static_cast<msg::Topic>(i));
+                                        const std::set<msg::NodeId>& roles, const scenario::Scenario& s) {
+  dds::LaunchMembership m{key, process, roles, {}, {}, external_roles(s),
+                          s.transport.security.mode != scenario::SecurityMode::Off};
+  for (int i = 0; i < msg::kTopicCount; ++i) {
+    m.publishers[i] = nodes::publishers(static_cast<msg::Topic>(i));
+    m.subscribers[i] = nodes::subscribers(static_cast<msg::Topic>(i));
+  }
   return m;
 }
 

@@ -1,5 +1,7 @@
 #include "enum_names.hpp"
 
+#include <stdexcept>
+
 namespace gnc::scenario {
 
 const std::vector<std::pair<std::string, AtmosphereVariant>>& variant_names() {
@@ -52,6 +54,12 @@ const std::vector<std::pair<std::string, ReversalPath>>& reversal_path_names() {
   return n;
 }
 
+const std::vector<std::pair<std::string, ExternalRole>>& external_role_names() {
+  static const std::vector<std::pair<std::string, ExternalRole>> n{
+      {"trajectory_update", ExternalRole::TrajectoryUpdate}, {"drag_tracking", ExternalRole::DragTracking}};
+  return n;
+}
+
 namespace {
 template <class E>
 const char* name_of(const std::vector<std::pair<std::string, E>>& names, E v) {
@@ -71,5 +79,19 @@ const char* to_string(SecurityMode m) {
 const char* to_string(UpdateMode m) { return name_of(update_mode_names(), m); }
 const char* to_string(FixedReference r) { return name_of(fixed_reference_names(), r); }
 const char* to_string(ReversalPath r) { return name_of(reversal_path_names(), r); }
+const char* to_string(ExternalRole r) { return name_of(external_role_names(), r); }
+
+void add_external_role(Scenario& s, const std::string& name) {
+  std::string names;
+  for (const auto& [n, role] : external_role_names()) {
+    names += (names.empty() ? "" : ", ") + n;
+    if (n != name) continue;
+    for (ExternalRole r : s.guidance.external)
+      if (r == role) return;
+    s.guidance.external.push_back(role);
+    return;
+  }
+  throw std::invalid_argument("no external role '" + name + "' (there are " + names + ")");
+}
 
 }  // namespace gnc::scenario

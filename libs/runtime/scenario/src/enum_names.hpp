@@ -16,6 +16,7 @@ const std::vector<std::pair<std::string, GuestLoss>>& guest_loss_names();
 const std::vector<std::pair<std::string, UpdateMode>>& update_mode_names();
 const std::vector<std::pair<std::string, FixedReference>>& fixed_reference_names();
 const std::vector<std::pair<std::string, ReversalPath>>& reversal_path_names();
+const std::vector<std::pair<std::string, ExternalRole>>& external_role_names();
 
 // The same lists chosen by the enumeration's type (value_kinds.hpp: Choice<E>).
 inline const auto& names_of(AtmosphereVariant) { return variant_names(); }
@@ -25,5 +26,6 @@ inline const auto& names_of(GuestLoss) { return guest_loss_names(); }
 inline const auto& names_of(UpdateMode) { return update_mode_names(); }
 inline const auto& names_of(FixedReference) { return fixed_reference_names(); }
 inline const auto& names_of(ReversalPath) { return reversal_path_names(); }
+inline const auto& names_of(ExternalRole) { return external_role_names(); }
 
 }  // namespace gnc::scenario

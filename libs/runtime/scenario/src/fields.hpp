@@ -233,6 +233,7 @@ void visit(V& v, Tracking& t) {
 template <class V>
 void visit(V& v, Guidance& g) {
   v(Key{"target"}, g.target, Choice<GuidanceTarget>{});
+  v(Key{"external"}, g.external, RoleList{});
   v.section(Key{"leon2"}, g.leon2);
   v.section(Key{"trajectory_update"}, g.trajectory_update);
   v.section(Key{"open_loop"}, g.open_loop);

@@ -70,6 +70,9 @@ void check_sections(const Checker& c, const Scenario& s) {
   if (g.trajectory_update.sensitivity.predictor_corrector_fallback && g.target == GuidanceTarget::Leon2Qemu)
     c.fail("guidance.trajectory_update.sensitivity.predictor_corrector_fallback",
            "true is not available with guidance.target leon2-qemu: the guest runs Theta only (the predictor-corrector is host code)");
+  if (!g.external.empty() && g.target == GuidanceTarget::Leon2Qemu)
+    c.fail("guidance.external", "cannot be combined with guidance.target leon2-qemu: the LEON2 guest plays the guidance "
+                                "roles (give one of them)");
   if (!g.tracking.drag_feedback && g.tracking.parameters.engage_drag_mps2)
     c.fail("guidance.tracking.drag_feedback",
            "false never engages the feedback; parameters.engage_drag_mps2 would be ignored, remove one of them");

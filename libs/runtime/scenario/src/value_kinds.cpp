@@ -146,6 +146,42 @@ bool valid_ipv4(const std::string& t) {
 
 }  // namespace
 
+void RoleList::read(Section& s, const std::string& key, std::vector<ExternalRole>& out) const {
+  const YAML::Node* v = s.value(key);
+  if (!v) return;
+  out.clear();
+  if (v->IsNull()) return;
+  const std::string path = s.path_of(key);
+  auto one = [&](const YAML::Node& e, const std::string& at) {
+    std::vector<std::string> names;
+    for (const auto& [name, role] : external_role_names()) {
+      names.push_back(name);
+      if (e.IsScalar() && e.Scalar() == name) {
+        for (ExternalRole r : out)
+          if (r == role) s.context().fail(place_of(e.Mark()), at, "names " + name + " twice");
+        out.push_back(role);
+        return;
+      }
+    }
+    s.context().fail(place_of(e.Mark()), at,
+                     "must be " + doc() + "; got " + describe(e) + (e.IsScalar() ? did_you_mean(e.Scalar(), names) : ""));
+  };
+  if (!v->IsSequence()) return one(*v, path);
+  for (size_t i = 0; i < v->size(); ++i) one((*v)[i], path + "[" + std::to_string(i) + "]");
+}
+
+std::string RoleList::text(const std::vector<ExternalRole>& v) const {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::string(to_string(v[i]));
+  return out + "]";
+}
+
+std::string RoleList::doc() const {
+  std::string list;
+  for (const auto& [name, role] : external_role_names()) list += (list.empty() ? "`" : " or `") + name + "`";
+  return list + ", or a list of them";
+}
+
 void Ipv4List::read(Section& s, const std::string& key, std::vector<std::string>& out) const {
   const YAML::Node* v = s.value(key);
   if (!v) return;

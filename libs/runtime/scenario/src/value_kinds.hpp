@@ -134,6 +134,14 @@ struct SecurityChoice {
   std::string doc() const { return "`ephemeral`, `off`, or a keystore folder"; }
 };
 
+// guidance.external: one role or a list of roles (no role twice); [] = none.
+struct RoleList {
+  void read(Section& s, const std::string& key, std::vector<ExternalRole>& out) const;
+  std::string text(const std::vector<ExternalRole>& v) const;
+  std::string doc_default(const std::vector<ExternalRole>& v) const { return "`" + text(v) + "`"; }
+  std::string doc() const;
+};
+
 struct Ipv4List {
   void read(Section& s, const std::string& key, std::vector<std::string>& out) const;
   std::string text(const std::vector<std::string>& v) const;

@@ -13,9 +13,11 @@
 // whose writer belongs to this participant.
 //
 // Launch members (cfg.launch, launch_identity.hpp): the participant announces its launch
-// identity, and the bus admits a sample only from a member of its launch whose roles publish
-// the topic; matched endpoints of other participants do not count in wait_matched() and
-// matched_readers()/matched_writers() (a stranger's reader cannot make a node Ready). Samples of
+// identity, and the bus admits a sample only from a member of its launch (or the process of the
+// user's own admitted to an external role) whose roles publish the topic; matching counts
+// participants, not endpoints, and only those whose roles read (for a writer) or write (for a
+// reader) the topic, in wait_matched() and matched_readers()/matched_writers() (a stranger's
+// reader, or a second reader of one participant, cannot make a node Ready). Samples of
 // a participant that claims the launch but whose MAC does not check (yet) are held, up to
 // kHeldSamples, until it checks. Everything else is refused (counted per participant, the
 // first sample of each topic reported on stderr) and never reaches a handler; every other
@@ -117,6 +119,8 @@ class DdsBus final : public bus::Bus {
   // With cfg.launch: the participants seen on the domain that are not members of the launch
   // (empty without cfg.launch).
   std::vector<ForeignParticipant> foreign_participants() const;
+  // With cfg.launch: the participants admitted to external roles (identity "external <roles>").
+  std::vector<ForeignParticipant> external_participants() const;
 
  private:
   // A remote participant, as its discovery data and its samples showed it.
@@ -137,6 +141,13 @@ class DdsBus final : public bus::Bus {
   void discovered(const GuidPrefix& who, const std::string& name, const std::vector<std::uint8_t>& user_data,
                   bool gone);
   void discovered_endpoint(const GuidPrefix& who, const std::string& topic, bool writer);
+  void authenticated(const GuidPrefix& who);  // DDS-Security authenticated the participant
+  // With mutex_ held: admits a Claimant to its external roles when it may have them, and moves
+  // its held samples to the FIFO (or refuses them) once it is trusted.
+  void settle(const GuidPrefix& who, Peer& p);
+  // With mutex_ held: whether the participant's matched endpoint on t counts (trusted, and one of
+  // its roles reads t, for a reader, or writes t, for a writer).
+  bool counts(const GuidPrefix& who, msg::Topic t, bool reader) const;
   // With mutex_ held: whether the participant's endpoints and samples count (a launch member, or
   // anyone without cfg.launch).
   bool trusted(const GuidPrefix& who) const;
@@ -157,6 +168,7 @@ class DdsBus final : public bus::Bus {
   std::condition_variable matched_;
   std::deque<msg::Message> queue_;
   std::map<GuidPrefix, Peer> peers_;
+  std::set<GuidPrefix> authenticated_;  // by DDS-Security (cfg.security)
 
   friend struct detail::TopicEndpoints;
   friend struct detail::ParticipantWatch;

@@ -23,6 +23,9 @@
 namespace gnc::dds {
 
 inline constexpr const char* kLaunchKeyEnv = "GNC_LAUNCH_KEY";
+// The user_data of a process of the user's own that plays a role of the launch (guidance.external,
+// docs/topics.md "Writing your own node"): "gnc-external/1;id=<launch id>;roles=<role>[,<role>]".
+inline constexpr const char* kExternalMagic = "gnc-external/1";
 
 using GuidPrefix = std::array<std::uint8_t, 12>;
 
@@ -51,6 +54,15 @@ struct LaunchMembership {
   // The roles that publish each topic (the launch's topology): a sample on topic t is admitted
   // only from a member with one of publishers[t] among its roles.
   std::array<std::set<msg::NodeId>, msg::kTopicCount> publishers;
+  // The roles that read each topic: a remote reader counts as matched only when its participant
+  // plays one of them (or is a member without roles, the launcher's recorder).
+  std::array<std::set<msg::NodeId>, msg::kTopicCount> subscribers;
+  // The roles played by processes of the user's own (guidance.external). A participant that
+  // claims some of them (kExternalMagic user_data with this launch's id) is admitted in them,
+  // one participant per role: the first whose claim is admissible; with DDS-Security (the
+  // launch's keystore), only once DDS-Security has authenticated it.
+  std::set<msg::NodeId> external;
+  bool external_needs_authentication = false;
 };
 
 // What a remote participant's user_data says, checked against a launch key.
@@ -60,17 +72,24 @@ struct PeerIdentity {
     Unverified,  // claims this launch, the MAC does not check (a copycat, or not yet announced)
     Other,       // another launch's identity
     None,        // no launch identity at all
+    Claimant,    // claims external roles of this launch, not (yet) admitted to them
+    External,    // admitted to the external roles it claims
   };
   Kind kind = Kind::None;
   std::string launch_id;  // as claimed
   std::string process;    // as claimed
   std::set<msg::NodeId> roles;
+  std::string why;  // Claimant: why it is not admitted (yet)
   std::string text() const;  // "no launch identity", "identity of another launch (id …)", ...
 };
 
 // The user_data a member announces (its GUID prefix: the MAC binds the identity to it).
 std::vector<std::uint8_t> identity_user_data(const LaunchMembership& m, const GuidPrefix& guid);
+// A member's or an external claimant's (Kind::Claimant: roles as claimed; whether it is admitted
+// is the bus's decision, see LaunchMembership::external).
 PeerIdentity read_identity(const LaunchKey& key, const std::vector<std::uint8_t>& user_data, const GuidPrefix& guid);
+// The user_data of an external process playing `roles` in the launch with public id `launch_id`.
+std::string external_user_data(const std::string& launch_id, const std::set<msg::NodeId>& roles);
 
 // Whether a sample from a member with sender_roles is admitted: one of its roles publishes the
 // sample's topic, and a NodeStatus speaks for one of its roles.

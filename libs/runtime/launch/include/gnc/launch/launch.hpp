@@ -7,6 +7,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "gnc/scenario/scenario.hpp"
 
@@ -29,6 +30,9 @@ struct LaunchOptions {
   std::string record_path;
   // Empty: a scenario whose catalog is `auto` is refused as bad input (exit 2).
   CatalogResolver resolve_catalog;
+  // Roles played by the user's own processes (--external), added to guidance.external: not
+  // started; the launcher prints what such a process needs to join (print_external).
+  std::vector<std::string> external;
 };
 
 int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err);

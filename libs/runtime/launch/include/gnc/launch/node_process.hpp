@@ -1,7 +1,8 @@
 // The body of a node executable (gnc-environment, gnc-navigation, ...):
-//   NODE --scenario FILE --domain ID --out DIR [--catalog FILE] [--recording]
+//   NODE --scenario FILE --domain ID --out DIR [--catalog FILE] [--recording] [--external ROLE]...
 // loads and validates the scenario (with --catalog, the prepared catalog file the launcher
-// resolved for the scenario's `auto`: a node never prepares one), creates the node class over a DdsBus on the domain, waits
+// resolved for the scenario's `auto`: a node never prepares one; with --external, the roles the
+// user's own processes play, added to guidance.external as gnc launch --external does), creates the node class over a DdsBus on the domain, waits
 // until its endpoints are matched with the other nodes of the launch (topology.hpp; with
 // --recording also every writer with the launcher's recorder), reports
 // Ready, and dispatches messages until the run ends. The environment writes DIR/trajectory.csv

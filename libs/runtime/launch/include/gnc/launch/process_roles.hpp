@@ -17,17 +17,25 @@
 
 namespace gnc::launch {
 
-// The processes (by the node id they are started as) and their roles.
+// The processes (by the node id they are started as) and their roles, the user's own
+// (guidance.external) included.
 std::vector<std::pair<msg::NodeId, std::set<msg::NodeId>>> launch_processes(const scenario::Scenario& s);
+
+msg::NodeId role_node(scenario::ExternalRole r);
+// The roles of guidance.external, as node ids.
+std::set<msg::NodeId> external_roles(const scenario::Scenario& s);
+// The processes the launcher starts: launch_processes without the external ones.
+std::vector<msg::NodeId> started_processes(const scenario::Scenario& s);
 
 // The roles of the process started as `process` (empty when the launch has no such process).
 std::set<msg::NodeId> process_roles(msg::NodeId process, const scenario::Scenario& s);
 
 // The launch membership of a participant of the launch: a node process (its roles) or a tool
 // taking part (the launcher's recorder: no roles); topics are admitted from the roles that
-// publish them (nodes::publishers).
+// publish them (nodes::publishers), matched readers counted from the roles that read them; the
+// external roles of s are admitted to a claimant (authenticated, unless transport.security is off).
 dds::LaunchMembership launch_membership(const dds::LaunchKey& key, const std::string& process,
-                                        const std::set<msg::NodeId>& roles);
+                                        const std::set<msg::NodeId>& roles, const scenario::Scenario& s);
 
 // What the process started as `process` must have matched before it is Ready: for every topic
 // one of its roles writes, a reader in every other process with a role that reads it (plus the

@@ -253,8 +253,13 @@ struct Leon2 {
   GuestLoss on_guest_loss = GuestLoss::EndRun;
 };
 
+// A node role a process of the user's own plays in a distributed launch (docs/topics.md, "Writing
+// your own node"): the launcher starts the other nodes and waits for it.
+enum class ExternalRole { TrajectoryUpdate, DragTracking };
+
 struct Guidance {
   GuidanceTarget target = GuidanceTarget::Native;
+  std::vector<ExternalRole> external;  // guidance.external: roles played by the user's processes
   Leon2 leon2;
   TrajectoryUpdate trajectory_update;
   OpenLoop open_loop;
@@ -324,6 +329,10 @@ const char* to_string(GuidanceTarget t);
 const char* to_string(GuestLoss l);
 const char* to_string(SecurityMode m);  // "ephemeral", "keystore", "off"
 const char* to_string(UpdateMode m);
+const char* to_string(ExternalRole r);  // "trajectory_update", "drag_tracking" (the node names)
+// Adds the role named `name` to s.guidance.external (once); throws std::invalid_argument naming
+// the roles there are when there is no such role.
+void add_external_role(Scenario& s, const std::string& name);
 const char* to_string(FixedReference r);
 const char* to_string(ReversalPath r);
 
