@@ -54,6 +54,21 @@ TEST(LaunchIdentity, TheMacBindsTheClaimsToTheKeyAndTheGuid) {
   EXPECT_EQ(read_identity(key, bytes("anything else"), kGuid).text(), "no launch identity");
 }
 
+TEST(LaunchIdentity, AnExternalProcessClaimsItsRolesWithThePublicLaunchId) {
+  const LaunchKey key = LaunchKey::generate();
+  const std::string claim = external_user_data(key.id(), {NodeId::DragTracking});
+  EXPECT_EQ(claim, "gnc-external/1;id=" + key.id() + ";roles=drag_tracking");
+  const PeerIdentity p = read_identity(key, bytes(claim), kGuid);
+  EXPECT_EQ(p.kind, PeerIdentity::Kind::Claimant);  // admitted or not: the bus decides
+  EXPECT_EQ(p.roles, std::set<NodeId>{NodeId::DragTracking});
+  EXPECT_EQ(p.text(), "claims the external role drag_tracking of this launch");
+  // Another launch's id, no role, an unknown role.
+  EXPECT_EQ(read_identity(LaunchKey::generate(), bytes(claim), kGuid).kind, PeerIdentity::Kind::Other);
+  EXPECT_EQ(read_identity(key, bytes("gnc-external/1;id=" + key.id() + ";roles="), kGuid).kind, PeerIdentity::Kind::None);
+  EXPECT_EQ(read_identity(key, bytes("gnc-external/1;id=" + key.id() + ";roles=pilot"), kGuid).kind,
+            PeerIdentity::Kind::None);
+}
+
 TEST(LaunchIdentity, KeysAreRandomHexWithAPublicIdThatDoesNotRevealThem) {
   const LaunchKey a = LaunchKey::generate(), b = LaunchKey::generate();
   EXPECT_NE(a.hex(), b.hex());

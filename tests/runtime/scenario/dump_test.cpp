@@ -64,6 +64,20 @@ TEST(Dump, PredictorCorrectorFallbackRoundTrips) {
   EXPECT_TRUE(back.guidance.trajectory_update.sensitivity.predictor_corrector_fallback);
 }
 
+TEST(Dump, ExternalRolesRoundTrip) {
+  Scenario s = parse_text("guidance: {external: [trajectory_update, drag_tracking]}\n");
+  ASSERT_EQ(s.guidance.external.size(), 2u);
+  EXPECT_EQ(s.guidance.external[1], ExternalRole::DragTracking);
+  EXPECT_EQ(round_trip(s), s) << dump_scenario(s);
+  EXPECT_EQ(parse_text("guidance: {external: drag_tracking}\n").guidance.external,
+            std::vector<ExternalRole>{ExternalRole::DragTracking});
+  Scenario c = parse_text("");
+  add_external_role(c, "drag_tracking");
+  add_external_role(c, "drag_tracking");  // once
+  EXPECT_EQ(c.guidance.external, std::vector<ExternalRole>{ExternalRole::DragTracking});
+  EXPECT_THROW(add_external_role(c, "pilot"), std::invalid_argument);
+}
+
 TEST(Dump, VariantAndConstantWindRoundTrip) {
   Scenario s = parse_text("atmosphere: {variant: cold_clear}\nwind: {model: constant, north_mps: 1e-17}\n"
                           "guidance: {open_loop: {bank_deg: 0.1}}\n");

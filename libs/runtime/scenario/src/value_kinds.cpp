@@ -163,8 +163,11 @@ void RoleList::read(Section& s, const std::string& key, std::vector<ExternalRole
         return;
       }
     }
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : " or ") + n;
     s.context().fail(place_of(e.Mark()), at,
-                     "must be " + doc() + "; got " + describe(e) + (e.IsScalar() ? did_you_mean(e.Scalar(), names) : ""));
+                     "must be " + list + " (or a list of them), got " + describe(e) +
+                         (e.IsScalar() ? did_you_mean(e.Scalar(), names) : ""));
   };
   if (!v->IsSequence()) return one(*v, path);
   for (size_t i = 0; i < v->size(); ++i) one((*v)[i], path + "[" + std::to_string(i) + "]");
