@@ -54,9 +54,9 @@ TEST(BadInputText, PredictorCorrectorFallbackOnTheGuest) {
 
 TEST(BadInputText, ExternalRoles) {
   expect_error("guidance:\n  external: drag_trackin\n", 2, 13, "guidance.external",
-               "must be trajectory_update or drag_tracking (or a list of them), got 'drag_trackin' (did you mean "
+               "must be trajectory_update or drag_tracking (or a list of them), got drag_trackin (did you mean "
                "'drag_tracking'?)");
-  expect_error("guidance:\n  external: [drag_tracking, drag_tracking]\n", 2, 30, "guidance.external[1]",
+  expect_error("guidance:\n  external: [drag_tracking, drag_tracking]\n", 2, 29, "guidance.external[1]",
                "names drag_tracking twice");
   expect_error("guidance:\n  target: leon2-qemu\n  external: drag_tracking\n", 3, 13, "guidance.external",
                "cannot be combined with guidance.target leon2-qemu: the LEON2 guest plays the guidance roles (give one "
