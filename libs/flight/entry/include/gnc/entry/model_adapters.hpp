@@ -17,6 +17,8 @@ struct AtmosphereRef {
   const models::AtmosphereTable* table;
   template <class S>
   models::AtmosphereValue<S> eval(const S& h) const { return table->eval(h); }
+  template <class S>
+  models::DensitySound<S> density_sound(const S& h) const { return table->density_sound(h); }
 };
 
 template <class T>
@@ -27,6 +29,11 @@ struct ScaledAeroRef {
   models::AeroValue<S> eval(const S& mach) const {
     const models::AeroValue<S> a = table->eval(mach);
     return {a.cd * drag_factor, a.cl * lift_factor, a.dcd_dm * drag_factor, a.dcl_dm * lift_factor};
+  }
+  template <class S>
+  models::AeroCoefficients<S> coefficients(const S& mach) const {
+    const models::AeroCoefficients<S> a = table->coefficients(mach);
+    return {a.cd * drag_factor, a.cl * lift_factor};
   }
 };
 

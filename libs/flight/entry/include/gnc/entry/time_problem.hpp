@@ -81,10 +81,17 @@ class TimeProblem {
   void path(const T* x, const T*, const T* p, T* c) const {
     const PerturbedModel<T> m = perturbed_model(model_, p[kDL], p[kDD], p[kDM]);
     const models::GuidanceAero<T> a = models::guidance_aero(m, x[kXH], x[kXV]);  // air speed v: no wind
-    const PathLimits& lim = cfg_.limits;
-    c[kHeatFlux] = models::heat_flux(a.rho, x[kXV], model_.vehicle.nose_radius) / lim.heat_flux - 1.0;  // (6.16e)
-    c[kDynamicPressure] = models::dynamic_pressure(a.rho, x[kXV]) / lim.dynamic_pressure - 1.0;      // (6.16e)
-    c[kLoadFactor] = models::load_factor(a.drag, a.lift) / lim.load_factor - 1.0;                    // (6.16e)
+    path_at(a.rho, a.drag, a.lift, x, c);
+  }
+
+  // dynamics() and path() at one point, sharing the density, D and L (the optional member of
+  // the problem concept that G(z, p) uses): the same values as the two calls.
+  template <class T>
+  void dynamics_path(const T* x, const T* u, const T* p, T* f, T* c) const {
+    T ss, cs;
+    models::sin_cos(x[kXSigma], ss, cs);
+    const models::GuidanceRates<T> r = rates_full(x, u, p, ss, cs, f);
+    path_at(r.rho, r.drag, r.lift, x, c);
   }
 
   template <class T>
@@ -101,13 +108,29 @@ class TimeProblem {
   // wind); returns the density at x for the Lagrange term.
   template <class T>
   T rates(const T* x, const T* u, const T* p, const T& sin_sigma, const T& cos_sigma, T* f) const {
+    return rates_full(x, u, p, sin_sigma, cos_sigma, f).rho;
+  }
+
+  // The same, returning what guidance_rates gives beside the rates (density, D, L).
+  template <class T>
+  models::GuidanceRates<T> rates_full(const T* x, const T* u, const T* p, const T& sin_sigma, const T& cos_sigma,
+                                      T* f) const {
     const PerturbedModel<T> m = perturbed_model(model_, p[kDL], p[kDD], p[kDM]);
     models::StateVector<T> s;
     s << x[kXH], x[kXLon], x[kXLat], x[kXV], x[kXGamma], x[kXChi];
     const models::GuidanceRates<T> r = models::guidance_rates(m, s, sin_sigma, cos_sigma);  // (6.16b)
     for (int j = 0; j < 6; ++j) f[j] = r.dx[j];
     f[kXSigma] = u[0];
-    return r.rho;
+    return r;
+  }
+
+  // c of (6.16e) at x from the nominal density and the perturbed D and L there.
+  template <class T>
+  void path_at(const T& rho, const T& drag, const T& lift, const T* x, T* c) const {
+    const PathLimits& lim = cfg_.limits;
+    c[kHeatFlux] = models::heat_flux(rho, x[kXV], model_.vehicle.nose_radius) / lim.heat_flux - 1.0;  // (6.16e)
+    c[kDynamicPressure] = models::dynamic_pressure(rho, x[kXV]) / lim.dynamic_pressure - 1.0;        // (6.16e)
+    c[kLoadFactor] = models::load_factor(drag, lift) / lim.load_factor - 1.0;                        // (6.16e)
   }
 
   // The integrand of (6.16a) at x with the nominal density rho there and c = cos(sigma).

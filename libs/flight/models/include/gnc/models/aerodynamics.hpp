@@ -21,6 +21,13 @@ struct AeroValue {
   S dcl_dm;  // dCL/dM
 };
 
+// The coefficients alone (the guidance model's right-hand side).
+template <class S>
+struct AeroCoefficients {
+  S cd;  // drag coefficient
+  S cl;  // lift coefficient
+};
+
 class AeroTable {
  public:
   AeroTable() = default;
@@ -41,6 +48,12 @@ class AeroTable {
     const SplineValue<S> d = cd_.eval_at(w, mach);
     const SplineValue<S> l = cl_.eval_at(w, mach);
     return {d.f, l.f, d.df, l.df};
+  }
+  // eval(mach).cd and .cl bit for bit, without the derivatives.
+  template <class S>
+  AeroCoefficients<S> coefficients(const S& mach) const {
+    const CubicSpline::Location w = cd_.locate(value_of(mach));
+    return {cd_.value_at(w, mach), cl_.value_at(w, mach)};
   }
 
  private:

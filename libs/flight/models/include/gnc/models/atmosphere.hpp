@@ -22,6 +22,13 @@ struct AtmosphereValue {
   S d2c_dh2;    // d2c/dh2 [1/(m s)]
 };
 
+// Density and speed of sound alone (the guidance model's right-hand side).
+template <class S>
+struct DensitySound {
+  S rho;  // density [kg/m^3]
+  S c;    // speed of sound [m/s]
+};
+
 class AtmosphereTable {
  public:
   AtmosphereTable() = default;
@@ -50,6 +57,13 @@ class AtmosphereTable {
     const SplineValue<S> a = sound_.eval_at(w, h);
     const S rho = exp(l.f);
     return {rho, rho * l.df, rho * (l.d2f + l.df * l.df), a.f, a.df, a.d2f};
+  }
+  // eval(h).rho and eval(h).c bit for bit, without the derivatives.
+  template <class S>
+  DensitySound<S> density_sound(const S& h) const {
+    using std::exp;
+    const CubicSpline::Location w = ln_rho_.locate(value_of(h));
+    return {S(exp(ln_rho_.value_at(w, h))), sound_.value_at(w, h)};
   }
   template <class S>
   S density(const S& h) const {

@@ -62,43 +62,66 @@ class CubicSpline {
   // At x located by locate(value_of(x)) on this spline or one with the same knots.
   template <class S>
   SplineValue<S> eval_at(const Location& w, const S& x) const;
+  // The value alone at x located by locate(value_of(x)): eval_at(w, x).f bit for bit, without
+  // the derivatives (the guidance model's right-hand side reads only values).
   template <class S>
-  S value(const S& x) const { return eval(x).f; }
+  S value_at(const Location& w, const S& x) const;
+  template <class S>
+  S value(const S& x) const { return value_at(locate(value_of(x)), x); }
   template <class S>
   S derivative(const S& x) const { return eval(x).df; }
   template <class S>
   S second_derivative(const S& x) const { return eval(x).d2f; }
 
  private:
+  // Value and slope at the end point the extrapolation continues (side -1: x_0, +1: x_{n-1}).
+  void end_point(int side, double& y, double& dy) const;
+
   // On interval i, with t = x - x_i: y = a_i + b_i t + c_i t^2 + d_i t^3.
   std::vector<double> x_, a_, b_, c_, d_;
   Extrapolation extrapolation_ = Extrapolation::Linear;
   double inv_step_ = 0.0;  // (n - 1) / (x_{n-1} - x_0) when every knot is within h/4 of uniform, else 0
 };
 
-template <class S>
-SplineValue<S> CubicSpline::eval_at(const Location& w, const S& x) const {
+inline void CubicSpline::end_point(int side, double& y, double& dy) const {
   const std::size_t n = x_.size();
+  if (side < 0) {
+    y = a_[0];
+    dy = b_[0];
+    return;
+  }
+  const double h = x_[n - 1] - x_[n - 2];
+  y = a_[n - 2] + h * (b_[n - 2] + h * (c_[n - 2] + h * d_[n - 2]));
+  dy = b_[n - 2] + h * (2.0 * c_[n - 2] + 3.0 * h * d_[n - 2]);
+}
+
+template <class S>
+S CubicSpline::value_at(const Location& w, const S& x) const {
   if (w.side != 0) {
-    const bool low = w.side < 0;
-    const std::size_t k = w.i;
     double yk, dyk;
-    if (low) {
-      yk = a_[0];
-      dyk = b_[0];
-    } else {
-      const double h = x_[n - 1] - x_[n - 2];
-      yk = a_[n - 2] + h * (b_[n - 2] + h * (c_[n - 2] + h * d_[n - 2]));
-      dyk = b_[n - 2] + h * (2.0 * c_[n - 2] + 3.0 * h * d_[n - 2]);
-    }
+    end_point(w.side, yk, dyk);
     // Constants are formed as x * 0 + c so that AD derivative vectors have the size of x's.
     const S zero = x * 0.0;
-    if (extrapolation_ == Extrapolation::Clamp) return {S(zero + yk), zero, zero};
-    return {S(yk + dyk * (x - x_[k])), S(zero + dyk), zero};
+    if (extrapolation_ == Extrapolation::Clamp) return S(zero + yk);
+    return S(yk + dyk * (x - x_[w.i]));
   }
   const std::size_t i = w.i;
   const S t = x - x_[i];
-  const S f = a_[i] + t * (b_[i] + t * (c_[i] + t * d_[i]));
+  return a_[i] + t * (b_[i] + t * (c_[i] + t * d_[i]));
+}
+
+template <class S>
+SplineValue<S> CubicSpline::eval_at(const Location& w, const S& x) const {
+  const S f = value_at(w, x);
+  if (w.side != 0) {
+    double yk, dyk;
+    end_point(w.side, yk, dyk);
+    const S zero = x * 0.0;
+    if (extrapolation_ == Extrapolation::Clamp) return {f, zero, zero};
+    return {f, S(zero + dyk), zero};
+  }
+  const std::size_t i = w.i;
+  const S t = x - x_[i];
   const S df = b_[i] + t * (2.0 * c_[i] + t * (3.0 * d_[i]));
   const S d2f = 2.0 * c_[i] + t * (6.0 * d_[i]);
   return {f, df, d2f};

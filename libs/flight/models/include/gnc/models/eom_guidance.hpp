@@ -32,17 +32,18 @@ struct GuidanceAero {
 
 template <class S, class Atmo, class Aero>
 GuidanceAero<S> guidance_aero(const EntryModel<Atmo, Aero>& m, const S& h, const S& v) {
-  const auto atm = m.atmosphere.eval(h);
-  const auto co = m.aero.eval(S(v / atm.c));  // (2.6)
+  const auto atm = m.atmosphere.density_sound(h);  // values only: no derivative is needed here
+  const auto co = m.aero.coefficients(S(v / atm.c));  // (2.6)
   const AeroAccelerations<S> da = aero_accelerations(atm.rho, v, co.cd, co.cl, m.vehicle.mass, m.vehicle.area);
   return {atm.rho, da.drag, da.lift};
 }
 
-// The rates and, for path and Lagrange terms at the same point, the density.
+// The rates and, for path and Lagrange terms at the same point, the density, D and L.
 template <class S>
 struct GuidanceRates {
   StateVector<S> dx;
   S rho;
+  S drag, lift;  // D, L [m/s^2] (2.2), as guidance_aero gives them
 };
 
 // With the bank angle given by its sine and cosine (a caller that needs them too computes them once).
@@ -66,6 +67,8 @@ GuidanceRates<S> guidance_rates(const EntryModel<Atmo, Aero>& m, const StateVect
   out.dx[kGamma] = (a.lift * cs - gr * cg + v2r * cg) / v;      // (2.17b)
   out.dx[kChi] = (a.lift * ss + v2r * cg * cg * sc * sp / cp) / (v * cg);  // (2.17c)
   out.rho = a.rho;
+  out.drag = a.drag;
+  out.lift = a.lift;
   return out;
 }
 

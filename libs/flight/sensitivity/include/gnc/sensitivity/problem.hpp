@@ -6,7 +6,8 @@
 //        c(x, u, p) <= 0                                                      (5.1e)
 //
 // A problem is any class with these members (T is the scalar: double or an AD type):
-//   int nx, nu, np, nc, n_initial, n_final;  bool free_duration;
+//   static constexpr int nx, nu, np, nc, n_initial, n_final;  bool free_duration;
+//   (compile-time constants: the RK4 work arrays are sized by them)
 //   template <class T> void dynamics(const T* x, const T* u, const T* p, T* f) const;
 //   template <class T> T lagrange(const T* x, const T* u, const T* p) const;
 //   template <class T> T mayer(const T* xf, const T& td, const T* p) const;
@@ -17,6 +18,9 @@
 // Optional, when the two share work (rk4_step then calls it instead of dynamics + lagrange):
 //   template <class T> T dynamics_lagrange(const T* x, const T* u, const T* p, T* f) const;
 //   // fills f as dynamics() and returns lagrange()
+// Optional, likewise for G(z, p) (rk4_state_step then calls it at a step's first stage):
+//   template <class T> void dynamics_path(const T* x, const T* u, const T* p, T* f, T* c) const;
+//   // fills f as dynamics() and c as path()
 // Math functions must be called unqualified after `using std::sin;` etc. so that AD types
 // are found by argument-dependent lookup.
 #pragma once

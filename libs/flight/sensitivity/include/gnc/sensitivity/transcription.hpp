@@ -26,9 +26,8 @@ class Transcription : public ConstraintFunction {
   }
 
   // Integrates arc k from its state node; calls visit(i, x_tilde_i) for every grid point i of
-  // the arc including its end point, and returns the Lagrange quadrature of the arc (0 without
-  // Quadrature: the states alone, bit for bit the same).
-  template <bool Quadrature = true, class Visit>
+  // the arc including its end point, and returns the Lagrange quadrature of the arc.
+  template <class Visit>
   double integrate_arc(int k, const Eigen::VectorXd& z, const Eigen::VectorXd& p, Visit&& visit) const {
     std::array<double, kMaxDim> x, xn, u0, u1;
     for (int j = 0; j < L_.nx; ++j) x[j] = z[L_.x(k, j)];
@@ -41,35 +40,43 @@ class Transcription : public ConstraintFunction {
         u1[j] = z[L_.u(i + 1, j)];
       }
       const double h = L_.tau[i + 1] - L_.tau[i];
-      if constexpr (Quadrature) {
-        double dq = 0.0;
-        rk4_step(pb_, x.data(), u0.data(), u1.data(), p.data(), td, h, xn.data(), dq);
-        q += dq;
-      } else {
-        rk4_state_step(pb_, x.data(), u0.data(), u1.data(), p.data(), td, h, xn.data());
-      }
+      double dq = 0.0;
+      rk4_step(pb_, x.data(), u0.data(), u1.data(), p.data(), td, h, xn.data(), dq);
+      q += dq;
       x = xn;
     }
     visit(L_.nodes[k + 1], x.data());
     return q;
   }
 
-  // g(z, p) in the ordering (E.7); the Lagrange quadrature is not integrated (g does not hold it).
+  // g(z, p) in the ordering (E.7). The states are integrated without the Lagrange quadrature
+  // (g does not hold it; rk4_state_step: the same states bit for bit), and the path constraints
+  // at grid point i come from the first stage of the step that starts there (same state and
+  // control: the values path() gives, with the problem's work shared, rk4_state_step).
   void evaluate(const Eigen::VectorXd& z, const Eigen::VectorXd& p, Eigen::VectorXd& g) const override {
     g.resize(L_.ng());
-    std::array<double, kMaxDim> u{}, c{}, xb{};
+    std::array<double, kMaxDim> x, xn, u0, u1, c{}, xb{};
+    double* const c_out = L_.nc > 0 ? c.data() : nullptr;
+    const double td = duration(z, p);
     for (int k = 0; k < L_.arcs(); ++k) {
-      const bool last = k + 1 == L_.arcs();
-      integrate_arc<false>(k, z, p, [&](int i, const double* xt) {
-        if (i == L_.nodes[k + 1]) {
-          for (int j = 0; j < L_.nx; ++j) g[L_.defect(k, j)] = xt[j] - z[L_.x(k + 1, j)];  // (E.4)
-          if (!last) return;
+      for (int j = 0; j < L_.nx; ++j) x[j] = z[L_.x(k, j)];
+      for (int i = L_.nodes[k]; i < L_.nodes[k + 1]; ++i) {
+        for (int j = 0; j < L_.nu; ++j) {
+          u0[j] = z[L_.u(i, j)];
+          u1[j] = z[L_.u(i + 1, j)];
         }
-        if (L_.nc == 0) return;
-        for (int j = 0; j < L_.nu; ++j) u[j] = z[L_.u(i, j)];
-        pb_.path(xt, u.data(), p.data(), c.data());  // (E.5)
-        for (int j = 0; j < pb_.nc; ++j) g[L_.path(i, j)] = c[j];  // pb_.nc == L_.nc
-      });
+        rk4_state_step(pb_, x.data(), u0.data(), u1.data(), p.data(), td, L_.tau[i + 1] - L_.tau[i], xn.data(),
+                       c_out);
+        for (int j = 0; j < L_.nc; ++j) g[L_.path(i, j)] = c[j];  // (E.5); pb_.nc == L_.nc
+        x = xn;
+      }
+      for (int j = 0; j < L_.nx; ++j) g[L_.defect(k, j)] = x[j] - z[L_.x(k + 1, j)];  // (E.4)
+    }
+    if (L_.nc > 0) {  // (E.5) at the last grid point: the end of the last arc
+      const int i = L_.nodes[L_.arcs()];
+      for (int j = 0; j < L_.nu; ++j) u0[j] = z[L_.u(i, j)];
+      pb_.path(x.data(), u0.data(), p.data(), c.data());
+      for (int j = 0; j < L_.nc; ++j) g[L_.path(i, j)] = c[j];
     }
     std::array<double, kMaxDim> psi;
     for (int j = 0; j < L_.nx; ++j) xb[j] = z[L_.x(0, j)];
