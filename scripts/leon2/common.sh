@@ -20,10 +20,11 @@ leon2_need() { # tool package
 
 # Compiler flags of everything in a LEON2 image: newlib headers and the shim headers instead of
 # glibc's, Debian's libstdc++ headers (headers only: no libstdc++.a is linked), no exceptions or
-# RTTI, no vectorisation (bit-identical results with the host build).
+# RTTI, no vectorisation (bit-identical results with the host build), NDEBUG as in the host's
+# Release build (Eigen's index checks off; scripts/sanitize.sh keeps them on the host).
 LEON2_CXXINC=/usr/sparc64-linux-gnu/include/c++/12
 LEON2_INCS="-nostdinc -isystem $LEON2_DIR/shim -isystem $LEON2_CXXINC -isystem $LEON2_CXXINC/sparc64-linux-gnu/32 -isystem $LEON2_CXXINC/backward -isystem $LEON2_GCC_INC -isystem $LEON2_NEWLIB/sparc-leon-elf/include"
-LEON2_CFLAGS="$LEON2_ARCH $LEON2_UNDEF $LEON2_INCS -O2 -fno-asynchronous-unwind-tables -DEIGEN_NO_IO -DEIGEN_DONT_VECTORIZE"
+LEON2_CFLAGS="$LEON2_ARCH $LEON2_UNDEF $LEON2_INCS -O2 -fno-asynchronous-unwind-tables -DNDEBUG -DEIGEN_NO_IO -DEIGEN_DONT_VECTORIZE"
 LEON2_CXXFLAGS="$LEON2_CFLAGS -nostdinc++ -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics"
 LEON2_LIBGCC=$($LEON2_CC -m32 -print-libgcc-file-name 2>/dev/null || true)
 
