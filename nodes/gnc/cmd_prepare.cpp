@@ -28,6 +28,13 @@ struct PrepareCli {
   gnc::entry_ocp::PrepareOptions options;
 };
 
+// A file that starts as a catalog does ("GNCS"): one gnc prepare may replace.
+bool is_catalog(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  char magic[4] = {};
+  return f.read(magic, 4) && std::string(magic, 4) == "GNCS";
+}
+
 int run(const PrepareCli& c) {
   namespace fs = std::filesystem;
   using namespace gnc;
@@ -35,6 +42,8 @@ int run(const PrepareCli& c) {
   const scenario::Scenario s = cli::input([&] {
     scenario::Scenario loaded = scenario::load_scenario(c.scenario);
     o.grid.method = entry_ocp::parse_method(c.method);
+    if (fs::exists(fs::symlink_status(c.out)) && !(fs::is_regular_file(c.out) && is_catalog(c.out)))
+      throw std::invalid_argument("--out " + c.out + ": exists and is not a catalog; gnc replaces nothing it did not write");
     return loaded;
   });
   // The problem the trajectory-update node flies (one definition: the catalog always matches).

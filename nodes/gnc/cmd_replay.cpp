@@ -3,8 +3,8 @@
 //   republishes the recording over DDS (timed, or tick by tick with --lockstep). --keystore
 //   joins a secured run: as identity NAME (default replay), or in lockstep with live nodes
 //   each stand-in as the node it plays; it publishes only what the permissions allow.
-//   Exit codes: 0 done, 1 unreadable file, DDS error or live nodes that stopped answering,
-//   2 bad usage.
+//   Exit codes: 0 done, 1 DDS error or live nodes that stopped answering, 2 bad usage or a
+//   recording refused at the door (not a regular file, too large, truncated or corrupt).
 // gnc replay FILE.mcap --drive NODE --compare [--scenario S.yaml] [--set key=value ...]
 //                      [--transport in-process|dds]
 //   feeds a fresh NODE its recorded inputs and compares its outputs with the recorded ones.
@@ -127,8 +127,9 @@ int run_publish(const ReplayArgs& a) {
       gnc::dds::validate(o.dds);
     }
   });
-  // A recording that cannot be read is a failed run here (the publisher starts nothing).
-  const gnc::replay::Recording rec = gnc::replay::load_recording(a.file, a.lockstep ? std::vector<gnc::msg::Topic>{} : o.topics);
+  // A recording refused at the door (not a regular file, too large, truncated or corrupt) is bad input.
+  const gnc::replay::Recording rec = gnc::cli::input(
+      [&] { return gnc::replay::load_recording(a.file, a.lockstep ? std::vector<gnc::msg::Topic>{} : o.topics); });
   if (a.domain < 0) {
     lease.emplace(gnc::dds::DomainLease::acquire());
     o.dds.domain_id = lease->domain_id();

@@ -9,5 +9,5 @@ target_link_libraries(gnc_feedback_law PUBLIC gnc_sensitivity Eigen3::Eigen PRIV
 
 if(NOT GNC_PORTABLE_ONLY)
   add_library(gnc_catalog_file STATIC src/catalog_file.cpp)
-  target_link_libraries(gnc_catalog_file PUBLIC gnc_feedback_law)
+  target_link_libraries(gnc_catalog_file PUBLIC gnc_feedback_law PRIVATE gnc_input_file)
 endif()

@@ -10,5 +10,5 @@ target_link_libraries(gnc_models PUBLIC Eigen3::Eigen)
 
 if(NOT GNC_PORTABLE_ONLY)
   add_library(gnc_models_io STATIC src/csv_loaders.cpp)
-  target_link_libraries(gnc_models_io PUBLIC gnc_models)
+  target_link_libraries(gnc_models_io PUBLIC gnc_models PRIVATE gnc_input_file)
 endif()

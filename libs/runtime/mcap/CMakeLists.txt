@@ -18,5 +18,5 @@ add_library(gnc_mcap STATIC
   src/summary.cpp
   src/writer.cpp)
 target_include_directories(gnc_mcap PUBLIC include PRIVATE src)
-target_link_libraries(gnc_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+target_link_libraries(gnc_mcap PUBLIC gnc_input_file PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_mcap)

@@ -5,6 +5,7 @@ add_library(gnc_scenario STATIC
   src/derived.cpp
   src/dump.cpp
   src/enum_names.cpp
+  src/input_files.cpp
   src/keys.cpp
   src/load.cpp
   src/parse_sections.cpp
@@ -15,5 +16,5 @@ add_library(gnc_scenario STATIC
   src/validate.cpp
   src/value_kinds.cpp)
 target_include_directories(gnc_scenario PUBLIC include PRIVATE src)
-target_link_libraries(gnc_scenario PUBLIC yaml-cpp PRIVATE gnc_models gnc_models_io)
+target_link_libraries(gnc_scenario PUBLIC yaml-cpp PRIVATE gnc_input_file gnc_models gnc_models_io)
 set_property(GLOBAL APPEND PROPERTY GNC_CLI_LIBS gnc_scenario)

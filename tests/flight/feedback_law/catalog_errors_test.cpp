@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "byte_order_for_tests.hpp"
 #include "gnc/feedback_law/catalog.hpp"
@@ -121,6 +122,32 @@ TEST(CatalogErrors, ForgedCountsBeyondTheDataAllocateNothingAndThrowNothing) {
   test::put_u32(b.data() + dense_p_at + 4, 0x40000000u);
   EXPECT_NO_THROW(r = decode_bytes(b, out));
   EXPECT_EQ(r.status, DecodeStatus::Truncated) << r.message;
+}
+
+// The CRC only says the bytes are those written: a catalog written with a NaN or an infinity
+// passes it and is refused by the number check, naming the field and its index.
+TEST(CatalogErrors, NonFiniteNumbersBehindARightCrcNameTheField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  Catalog bad = test::small_catalog();
+  bad.references[1].data.dzdp(2, 1) = nan;
+  Catalog c;
+  DecodeResult r = decode_bytes(encode(bad), c);
+  EXPECT_EQ(r.status, DecodeStatus::BadNumber) << r.message;
+  EXPECT_EQ(r.message, "catalog with a number that is not finite: references[1].dzdp(2, 1): not a finite number");
+  bad = test::small_catalog();
+  bad.references[0].data.z0[1] = inf;
+  EXPECT_EQ(validate(bad), "references[0].z0[1]: not a finite number");
+  bad = test::small_catalog();
+  bad.dense_p(0, 1) = nan;
+  EXPECT_EQ(check_numbers(bad), "dense_p(0, 1): not a finite number");
+  bad = test::small_catalog();
+  bad.references[0].data.z_upper[0] = inf;  // an unbounded variable is fine
+  EXPECT_EQ(check_numbers(bad), "");
+  bad.references[0].data.z_lower[0] = nan;
+  EXPECT_NE(check_numbers(bad).find("references[0].z_lower[0]"), std::string::npos) << check_numbers(bad);
+  bad = test::small_catalog();
+  bad.nominal_duration = inf;
+  EXPECT_EQ(check_numbers(bad), "nominal_duration: not a finite number");
 }
 
 TEST(CatalogErrors, BadBoundActivationsNameTheField) {

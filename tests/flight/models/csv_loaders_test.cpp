@@ -72,7 +72,7 @@ TEST(CsvLoaders, MissingColumnNamesFileLineAndColumn) {
 TEST(CsvLoaders, NonPositiveDensityNamesLine) {
   const std::string p = write("atm_neg.csv", "altitude_m,density_kgm3,sound_speed_mps\n0,1e-2,230\n1,-1e-3,230\n2,1e-3,230\n3,1e-4,230\n");
   const std::string e = error_of(load_atm, p);
-  EXPECT_NE(e.find(p + ":3: column density_kgm3: must be > 0"), std::string::npos) << e;
+  EXPECT_NE(e.find(p + ":3: column density_kgm3: must be > 0 and <= 10, got -1e-3"), std::string::npos) << e;
   std::remove(p.c_str());
 }
 
@@ -81,7 +81,7 @@ TEST(CsvLoaders, ShortRowAndBadTableAndMissingFile) {
   EXPECT_NE(error_of(load_aero, p1).find(p1 + ":3:"), std::string::npos);
   const std::string p2 = write("aero_order.csv", "mach,cd,cl\n1,1.3,0.2\n3,1.4,0.3\n2,1.5,0.3\n4,1.6,0.3\n");
   const std::string e2 = error_of(load_aero, p2);
-  EXPECT_NE(e2.find(p2 + ":4: column mach: not strictly increasing"), std::string::npos) << e2;
+  EXPECT_NE(e2.find(p2 + ":4: column mach: must increase strictly, got 2 after 3"), std::string::npos) << e2;
   EXPECT_NE(error_of(load_aero, "/nonexistent/x.csv").find("/nonexistent/x.csv: cannot open"),
             std::string::npos);
   std::remove(p1.c_str());
@@ -102,4 +102,40 @@ TEST(CsvLoaders, TextInMemoryLoadsAsTheFileAndErrorsNameTheGivenName) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("shown.csv:2: column density_kgm3", 0), 0u) << e.what();
   }
+}
+
+// Text without a file (the entry point of the fuzzers): NaN and infinity, values outside the
+// column's range, a table with a header only.
+TEST(CsvLoaders, EveryValueIsFiniteAndInItsRange) {
+  const std::string header = "altitude_m,density_kgm3,sound_speed_mps\n";
+  const auto error_in = [](const std::string& text) {
+    try {
+      gm::parse_atmosphere_csv(text, "atm.csv");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_in(header + "0,1e-2,230\n1,nan,230\n"), "atm.csv:3: column density_kgm3: must be a finite number, got 'nan'");
+  EXPECT_EQ(error_in(header + "0,1e-2,inf\n"), "atm.csv:2: column sound_speed_mps: must be a finite number, got 'inf'");
+  EXPECT_EQ(error_in(header + "0,1e-2,230\n2e6,1e-3,230\n"),
+            "atm.csv:3: column altitude_m: must be >= -10000 and <= 1e+06, got 2e6");
+  EXPECT_EQ(error_in(header + "# no rows\n"), "atm.csv: no rows after the header");
+  EXPECT_EQ(error_in(""), "atm.csv: empty file (header line required)");
+  try {
+    gm::parse_aero_csv("mach,cd,cl\n1,1.3,0.2\n2,11,0.2\n", "aero.csv");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "aero.csv:3: column cd: must be > 0 and <= 10, got 11");
+  }
+  const gm::TableRows w = gm::parse_table_csv("north_mps,altitude_m,east_mps\n1,0,2\n3,100,4\n", "w.csv", gm::TableKind::Wind);
+  ASSERT_EQ(w.columns.size(), 3u);
+  EXPECT_EQ(w.columns[0], (std::vector<double>{0, 100}));  // in table_columns order
+  EXPECT_EQ(w.columns[1], (std::vector<double>{1, 3}));
+  EXPECT_EQ(w.lines, (std::vector<long>{2, 3}));
+}
+
+TEST(CsvLoaders, ADirectoryIsNoTable) {
+  const std::string e = error_of(load_atm, ::testing::TempDir());
+  EXPECT_NE(e.find("a directory, not a regular file"), std::string::npos) << e;
 }

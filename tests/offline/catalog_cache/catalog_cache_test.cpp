@@ -1,20 +1,32 @@
 // Catalog cache (catalog_cache.hpp): the key depends on what the catalog depends on and on
 // nothing else; the cache folder; a named catalog is used as it is; an `auto` catalog already in
-// the cache is not prepared again, and the resolving loader hands it on.
+// the cache is checked and not prepared again, a cached one that fails its check is moved aside
+// and prepared again, and the resolving loader hands it on.
 #include "gnc/catalog_cache/catalog_cache.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
 #include <string>
 
+#include "gnc/entry_ocp/preparation.hpp"
+#include "gnc/feedback_law/catalog_file.hpp"
+#include "gnc/nodes/shared_catalog.hpp"
 #include "gnc/scenario/load.hpp"
 
 namespace gnc::catalog_cache {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
 
 scenario::Scenario parsed(const std::string& yaml) { return scenario::parse_scenario(yaml, "t.yaml", "."); }
 
@@ -62,23 +74,59 @@ TEST(CatalogCache, NamedCatalogIsUsedAsGiven) {
   EXPECT_EQ(resolve_catalog(s), fs::path("/some/where/c.gnccat"));
 }
 
-TEST(CatalogCache, AutoCatalogInTheCacheIsNotPreparedAgain) {
-  TempCache cache;
-  const scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
-  const fs::path file = cache.dir / ("catalog-" + cache_key(s) + ".gnccat");
-  fs::create_directories(cache.dir);
-  std::ofstream(file) << "not a catalog";
-  EXPECT_EQ(resolve_catalog(s), file);  // returns at once: no preparation (that takes minutes)
-  EXPECT_EQ(resolve_catalog_file(s), file.string());
+// A small preparation (seconds, not minutes): the cache key follows the options.
+entry_ocp::PrepareOptions tiny() {
+  entry_ocp::PrepareOptions o;
+  o.grid.points = 11;
+  o.grid.arcs = 2;
+  o.refine_passes = 0;
+  o.references = 2;
+  o.jobs = 1;
+  return o;
 }
 
-TEST(CatalogCache, ResolvedScenarioNamesTheCacheFile) {
+TEST(CatalogCache, AutoCatalogIsPreparedOnceAndABadOneIsMovedAsideAndPreparedAgain) {
+  TempCache cache;
+  const scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  EXPECT_NE(cache_key(s, tiny()), cache_key(s));
+  const fs::path file = cache.dir / ("catalog-" + cache_key(s, tiny()) + ".gnccat");
+  std::ostringstream log;
+  EXPECT_EQ(resolve_catalog(s, &log, tiny()), file);
+  EXPECT_NE(log.str().find("preparing the sensitivity catalog " + file.string()), std::string::npos) << log.str();
+  ASSERT_GT(fs::file_size(file), 1000u);
+  std::ostringstream again;
+  EXPECT_EQ(resolve_catalog(s, &again, tiny()), file);
+  EXPECT_TRUE(again.str().empty()) << again.str();  // checked and used as it is
+  // A cached file with a right CRC but a NaN, and a file that is no catalog: each is moved aside
+  // (kept, not deleted) and the catalog prepared again.
+  feedback_law::Catalog c = feedback_law::read_catalog_file(file);
+  c.references[1].data.z0[3] = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::uint8_t> bytes = feedback_law::encode(c);
+  const std::string nan_bytes(bytes.begin(), bytes.end());
+  for (const std::string& bad : {nan_bytes, std::string("not a catalog")}) {
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bad;
+    std::ostringstream moved;
+    EXPECT_EQ(resolve_catalog(s, &moved, tiny()), file);
+    EXPECT_NE(moved.str().find("fails its check"), std::string::npos) << moved.str();
+    EXPECT_NE(moved.str().find("preparing the sensitivity catalog"), std::string::npos) << moved.str();
+    EXPECT_EQ(nodes::catalog_mismatch(feedback_law::read_catalog_file(file), s), "");  // prepared again
+  }
+  fs::path first = file, second = file;
+  first += ".rejected-1";
+  second += ".rejected-2";
+  EXPECT_EQ(slurp(first), nan_bytes);
+  EXPECT_EQ(slurp(second), "not a catalog");
+}
+
+TEST(CatalogCache, ResolvedScenarioNamesTheCheckedCacheFile) {
   TempCache cache;
   const fs::path yaml = cache.dir / "s.yaml";
-  fs::create_directories(cache.dir);
+  const scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  // The small catalog fits the problem as the default preparation's does (same layout and
+  // nominal parameters): in the default key's place, it passes the check without a preparation.
+  const fs::path file = cache.dir / ("catalog-" + cache_key(s) + ".gnccat");
+  fs::copy_file(resolve_catalog(s, nullptr, tiny()), file);
   std::ofstream(yaml) << "guidance: {trajectory_update: {mode: sensitivity}}\n";
-  const fs::path file = cache.dir / ("catalog-" + cache_key(parsed("guidance: {trajectory_update: {mode: sensitivity}}\n")) + ".gnccat");
-  std::ofstream(file) << "not a catalog";
   EXPECT_EQ(load_resolved_scenario(yaml.string(), nullptr).guidance.trajectory_update.catalog, file.string());
   // A mode that reads no catalog keeps `auto` (nothing is prepared for it).
   std::ofstream(yaml) << "guidance: {trajectory_update: {mode: fixed}}\n";

@@ -22,33 +22,16 @@
 #include <nlohmann/json.hpp>
 
 #include "gnc/dds/domain_lease.hpp"
+#include "cli_run.hpp"
 
 namespace fs = std::filesystem;
 namespace dds = gnc::dds;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string err;
-};
-
-// Runs a shell command; stdout is discarded, stderr captured.
-Result run(const std::string& cmd) {
-  const fs::path err_file = fs::temp_directory_path() / ("gnc_launch_test_" + std::to_string(::getpid()) + ".err");
-  const int st = std::system((cmd + " >/dev/null 2>" + err_file.string()).c_str());
-  Result r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream f(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-  fs::remove(err_file);
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-}
+using gnc_test::Result;
+using gnc_test::run;
+using gnc_test::slurp;
 
 std::string gnc_bin() { return std::string(GNC_BIN_DIR) + "/gnc"; }
 std::string scenario(const std::string& name) { return std::string(GNC_SOURCE_DIR) + "/scenarios/" + name; }

@@ -289,5 +289,5 @@ TEST(PredictorCorrector, ScenarioKeys) {
   EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {factor_gain: 0}\n"),
             "t.yaml:3:40: guidance.trajectory_update.predictor_corrector.factor_gain: must be > 0 and <= 1, got 0");
   EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {tolerance_km: -1}\n"),
-            "t.yaml:3:41: guidance.trajectory_update.predictor_corrector.tolerance_km: must be > 0, got -1");
+            "t.yaml:3:41: guidance.trajectory_update.predictor_corrector.tolerance_km: must be > 0 and <= 10000, got -1");
 }

@@ -1,6 +1,7 @@
 // The prepared catalog a node reads (shared_catalog.hpp): `auto` is refused (the launcher
-// resolves it), a corrupt catalog file is refused naming the key and file, and the runs of a
-// process share one decoded catalog until the file changes.
+// resolves it), a corrupt catalog file is refused naming the key and file, the runs of a
+// process share one decoded catalog until the file changes, and the launcher's check refuses a
+// catalog of another problem at the scenario's file:line:column: key.
 #include "gnc/nodes/shared_catalog.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "gnc/feedback_analysis/rocket_car_catalog.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/scenario/load.hpp"
+#include "gnc/scenario/scenario_error.hpp"
 
 namespace gnc::nodes {
 namespace {
@@ -74,6 +76,25 @@ TEST(SharedCatalog, RunsShareOneDecodedCatalogUntilTheFileChanges) {
   EXPECT_NE(c.get(), a.get());
   EXPECT_EQ(c->references.size(), 4u);
   EXPECT_EQ(a->references.size(), 6u);  // a run holding the old catalog keeps it intact
+}
+
+TEST(SharedCatalog, ACatalogOfAnotherProblemIsRefusedAtTheKey) {
+  TempDir tmp;
+  const fs::path file = tmp.dir / "rocket_car.gnccat";
+  const feedback_law::Catalog rocket_car = feedback_analysis::rocket_car_catalog({});
+  feedback_law::write_catalog_file(file, rocket_car);
+  scenario::KeyPlaces places;
+  const scenario::Scenario s = scenario::parse_scenario(
+      "guidance:\n  trajectory_update:\n    mode: sensitivity\n    catalog: " + file.string() + "\n", "t.yaml", ".", &places);
+  const std::string unfit = catalog_mismatch(rocket_car, s);
+  EXPECT_NE(unfit.find("does not fit the entry problem"), std::string::npos) << unfit;
+  EXPECT_EQ(catalog_problem(s), file.string() + ": " + unfit);
+  try {
+    check_catalog(s, places);
+    FAIL() << "a catalog of another problem passed the check";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.yaml:4:14: guidance.trajectory_update.catalog: " + file.string() + ": " + unfit);
+  }
 }
 
 }  // namespace

@@ -9,11 +9,12 @@ add_executable(gnc_scenario_tests
   derived_test.cpp
   docs_example_test.cpp
   dump_test.cpp
+  input_files_test.cpp
   mutations_test.cpp
   paths_test.cpp
   scalar_text_test.cpp
   shipped_scenarios_test.cpp)
-target_link_libraries(gnc_scenario_tests PRIVATE gnc_scenario GTest::gtest_main)
+target_link_libraries(gnc_scenario_tests PRIVATE gnc_scenario gnc_models_io gnc_input_file GTest::gtest_main)
 # The internal helpers (scalar text, suggestions) are tested through their headers.
 target_include_directories(gnc_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/runtime/scenario/src)
 target_compile_definitions(gnc_scenario_tests PRIVATE

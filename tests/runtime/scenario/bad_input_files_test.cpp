@@ -44,7 +44,7 @@ TEST(BadInputFile, WrongType) {
 TEST(BadInputFile, NegativeMass) {
   ScenarioError e = file_error("negative_mass.yaml");
   expect_at(e, "negative_mass.yaml", 5, 12, "vehicle.mass_kg");
-  EXPECT_EQ(std::string(e.what()), kData + "/negative_mass.yaml:5:12: vehicle.mass_kg: must be > 0, got -3");
+  EXPECT_EQ(std::string(e.what()), kData + "/negative_mass.yaml:5:12: vehicle.mass_kg: must be > 0 and <= 100000, got -3");
 }
 
 TEST(BadInputFile, EntryAbove200Km) {
@@ -63,14 +63,15 @@ TEST(BadInputFile, NaN) {
 TEST(BadInputFile, RateOfZeroHertz) {
   ScenarioError e = file_error("rate_zero.yaml");
   expect_at(e, "rate_zero.yaml", 4, 12, "simulation.rate_hz");
-  EXPECT_EQ(std::string(e.what()), kData + "/rate_zero.yaml:4:12: simulation.rate_hz: must be > 0, got 0");
+  EXPECT_EQ(std::string(e.what()), kData + "/rate_zero.yaml:4:12: simulation.rate_hz: must be > 0 and <= 1000, got 0");
 }
 
 TEST(BadInputFile, MissingTableFileNamesTheKeyAndResolvedPath) {
   ScenarioError e = file_error("missing_table.yaml");
   expect_at(e, "missing_table.yaml", 3, 10, "atmosphere.table");
-  EXPECT_NE(std::string(e.what()).find("atmosphere.table: table file not found: "), std::string::npos) << e.what();
-  EXPECT_NE(std::string(e.what()).find("/scenario/data/tables/no_such_atmosphere.csv"), std::string::npos)
+  EXPECT_NE(std::string(e.what()).find("/scenario/data/tables/no_such_atmosphere.csv: cannot open the table file: No "
+                                       "such file or directory"),
+            std::string::npos)
       << e.what();
 }
 
@@ -93,8 +94,8 @@ TEST(BadInputFile, MissingCatalogOfTheSensitivityMode) {
   ScenarioError e = file_error("missing_catalog.yaml");
   expect_at(e, "missing_catalog.yaml", 5, 14, "guidance.trajectory_update.catalog");
   const std::string path = (std::filesystem::absolute(kData) / "catalogs/none.gnccat").lexically_normal().string();
-  EXPECT_EQ(std::string(e.what()), kData + "/missing_catalog.yaml:5:14: guidance.trajectory_update.catalog: "
-                                           "catalog file not found: " + path);
+  EXPECT_EQ(std::string(e.what()), kData + "/missing_catalog.yaml:5:14: guidance.trajectory_update.catalog: " + path +
+                                           ": cannot open the catalog file: No such file or directory");
 }
 
 TEST(BadInputFile, MissingCatalogIsFineWhereNoModeReadsIt) {
@@ -111,7 +112,8 @@ TEST(BadInputFile, MissingCatalogIsFineWhereNoModeReadsIt) {
 TEST(BadInputFile, MissingScenarioFile) {
   ScenarioError e = file_error("no_such_scenario.yaml");
   expect_at(e, "no_such_scenario.yaml", 0, 0, "");
-  EXPECT_EQ(std::string(e.what()), kData + "/no_such_scenario.yaml: cannot open the scenario file");
+  EXPECT_EQ(std::string(e.what()),
+            kData + "/no_such_scenario.yaml: cannot open the scenario file: No such file or directory");
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ TEST(BadInputText, TopLevelUnknownKeyWithoutCloseMatchListsAllowedKeys) {
 
 TEST(BadInputText, TrajectoryUpdateKeys) {
   expect_error("guidance:\n  trajectory_update:\n    asynchronous: {position_error_km: -1}\n", 3, 39,
-               "guidance.trajectory_update.asynchronous.position_error_km", "must be > 0, got -1");
+               "guidance.trajectory_update.asynchronous.position_error_km", "must be > 0 and <= 10000, got -1");
   expect_error("guidance:\n  trajectory_update:\n    catalog: \"\"\n", 3, 14, "guidance.trajectory_update.catalog",
                "must be auto or a catalog file path, got an empty text");
   expect_error("guidance:\n  trajectory_update:\n    fixed_reference: catalogue\n", 3, 22,
@@ -71,9 +71,11 @@ TEST(BadInputText, DragFeedbackOffWithAnEngageDrag) {
 
 TEST(BadInputText, ParachuteLimit) {
   expect_error("target:\n  max_dynamic_pressure_pa: 0\n", 2, 28, "target.max_dynamic_pressure_pa",
-               "must be > 0, got 0");
+               "must be > 0 and <= 100000, got 0");
   expect_error("target:\n  max_dynamic_pressure_pa: -550\n", 2, 28, "target.max_dynamic_pressure_pa",
-               "must be > 0, got -550");
+               "must be > 0 and <= 100000, got -550");
+  expect_error("target:\n  max_dynamic_pressure_pa: 1e300\n", 2, 28, "target.max_dynamic_pressure_pa",
+               "must be > 0 and <= 100000, got 1e300");
   expect_error("target:\n  max_dynamic_pressure_pa: 0.55 kPa\n", 2, 28, "target.max_dynamic_pressure_pa",
                "expected a number, got 0.55 kPa");
 }
@@ -162,7 +164,7 @@ TEST(BadInputText, ClosedRanges) {
   expect_error("aerodynamics:\n  cd_scale: 1.6\n", 2, 13, "aerodynamics.cd_scale", "must be in [0.5, 1.5], got 1.6");
   expect_error("atmosphere:\n  density_sine:\n    amplitude_chute: 0.95\n", 3, 22,
                "atmosphere.density_sine.amplitude_chute", "must be in [0, 0.9], got 0.95");
-  expect_error("simulation:\n  rtol: 1\n", 2, 9, "simulation.rtol", "must be > 0 and < 1, got 1");
+  expect_error("simulation:\n  rtol: 1\n", 2, 9, "simulation.rtol", "must be in [1e-15, 0.01], got 1");
 }
 
 TEST(BadInputText, BadName) {
@@ -197,9 +199,9 @@ TEST(BadInputText, WindKeysMustMatchTheModel) {
   expect_error("wind:\n  model: constant\n  sine:\n    phase_deg: 3\n", 4, 5, "wind.sine",
                "is used with wind.model: sine only (model is constant)");
   expect_error("wind:\n  model: sine\n  sine:\n    amplitude_entry_mps: -1\n", 4, 26,
-               "wind.sine.amplitude_entry_mps", "must be >= 0, got -1");
+               "wind.sine.amplitude_entry_mps", "must be in [0, 500], got -1");
   expect_error("wind:\n  model: sine\n  sine: {wavelength_m: 0}\n", 3, 24, "wind.sine.wavelength_m",
-               "must be > 0, got 0");
+               "must be in [100, 1000000], got 0");
 }
 
 TEST(BadInputText, LatencyBelowOneStepNamesTheGivenKey) {
@@ -221,14 +223,12 @@ TEST(BadInputText, PeriodMustBeWholeSteps) {
                "simulation.rate_hz 10), got 10.05 s");
 }
 
-// A period of more steps than a double counts exactly is no whole number of steps (found by
-// fuzzing: 1e61 s was converted to a long, undefined behaviour, and passed where the conversion
-// gave a non-zero count).
+// A period of more steps than a double counts exactly (found by fuzzing: 1e61 s was converted to
+// a long, undefined behaviour, and passed where the conversion gave a non-zero count) is beyond
+// the key's range.
 TEST(BadInputText, PeriodBeyondAnyStepCountIsRefused) {
-  ScenarioError e = text_error("guidance:\n  trajectory_update:\n    period_s: 1e61\n");
-  EXPECT_EQ(e.key(), "guidance.trajectory_update.period_s") << e.what();
-  EXPECT_EQ(e.line(), 3) << e.what();
-  EXPECT_NE(std::string(e.what()).find("must be a whole number of simulation steps"), std::string::npos) << e.what();
+  expect_error("guidance:\n  trajectory_update:\n    period_s: 1e61\n", 3, 15, "guidance.trajectory_update.period_s",
+               "must be > 0 and <= 10000, got 1e61");
 }
 
 TEST(BadInputText, TrackingRateMustDivideTheSimulationRate) {

@@ -1,5 +1,6 @@
 // The key tables of docs/scenario.md give every scenario key with the unit, default and range
-// of the code's one description (gnc::scenario::key_table), and no key the code does not have.
+// of the code's one description (gnc::scenario::key_table), and no key the code does not have;
+// its tables of the table columns and of the file size limits are those of the code too.
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -8,7 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include "gnc/input_file/input_file.hpp"
+#include "gnc/models/csv_loaders.hpp"
 #include "gnc/scenario/keys.hpp"
+#include "scalar_text.hpp"
 
 namespace gnc::scenario::test {
 namespace {
@@ -72,6 +76,60 @@ TEST(DocsKeys, TablesMatchTheKeyDescription) {
     by_key.erase(it);
   }
   for (const auto& [key, r] : by_key) ADD_FAILURE() << "docs/scenario.md lists " << key << ", which is no scenario key";
+}
+
+// The rows "| a | b | ... |" of the table that follows the heading line `heading`.
+std::vector<std::vector<std::string>> table_after(const std::string& markdown, const std::string& heading) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(markdown);
+  std::string line;
+  bool found = false, in_table = false;
+  while (std::getline(in, line)) {
+    if (!found) {
+      found = line == heading;
+      continue;
+    }
+    if (line.rfind("|", 0) != 0) {
+      if (in_table) break;
+      continue;
+    }
+    in_table = true;
+    if (line.rfind("|---", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream cs(line.substr(1));
+    for (std::string c; std::getline(cs, c, '|');) cells.push_back(trim(c));
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::string docs_text() {
+  std::ifstream f(GNC_DOCS_SCENARIO_MD);
+  std::stringstream md;
+  md << f.rdbuf();
+  return md.str();
+}
+
+TEST(DocsKeys, TableColumnRangesMatchTheLoaders) {
+  const std::vector<std::vector<std::string>> rows = table_after(docs_text(), "### Table files");
+  std::vector<std::string> documented, code;
+  for (size_t i = 1; i < rows.size(); ++i) documented.push_back(rows[i][0] + " " + rows[i][1] + " " + rows[i][2] + " " + rows[i][3]);
+  const std::pair<const char*, models::TableKind> kinds[] = {{"atmosphere", models::TableKind::Atmosphere},
+                                                             {"aerodynamics", models::TableKind::Aerodynamics},
+                                                             {"wind", models::TableKind::Wind}};
+  for (const auto& [name, kind] : kinds)
+    for (const models::TableColumn& c : models::table_columns(kind))
+      code.push_back(std::string(name) + " `" + c.name + "` " + c.unit + " " + (c.min_excluded ? "(" : "[") +
+                     detail::format_number(c.min) + ", " + detail::format_number(c.max) + "]");
+  EXPECT_EQ(documented, code);
+}
+
+TEST(DocsKeys, FileLimitsMatchTheDoor) {
+  const std::vector<std::vector<std::string>> rows = table_after(docs_text(), "## Input files: checked at the door");
+  ASSERT_EQ(rows.size(), 5u);
+  const input_file::Kind kinds[] = {input_file::Kind::Scenario, input_file::Kind::Table, input_file::Kind::Catalog,
+                                    input_file::Kind::Recording};
+  for (size_t i = 0; i < 4; ++i) EXPECT_EQ(rows[i + 1][1], input_file::limit_text(kinds[i])) << rows[i + 1][0];
 }
 
 TEST(DocsKeys, DocumentedRowsAreParsedAsExpected) {

@@ -76,7 +76,7 @@ TEST(WindProfile, CsvTextInMemoryAndErrorsNamingTheGivenName) {
     gnc::sim::WindProfile::parse_csv("altitude_m,north_mps,east_mps\n0,0,0\n0,1,1\n", "shown.csv");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "shown.csv:3: column altitude_m: must increase strictly");
+    EXPECT_EQ(std::string(e.what()), "shown.csv:3: column altitude_m: must increase strictly, got 0 after 0");
   }
 }
 

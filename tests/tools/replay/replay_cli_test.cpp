@@ -153,7 +153,7 @@ TEST_F(ReplayCli, TruncatedAndCorruptFilesFailClearly) {
   std::ofstream(flipped, std::ios::binary).write(f.data(), static_cast<std::streamsize>(f.size()));
   for (const std::string& bad : {truncated, flipped}) {
     const auto c = run({gnc_test::gnc_bin(), "replay", bad, "--rate", "0"});
-    EXPECT_EQ(c.code, 1) << bad << c.err;
+    EXPECT_EQ(c.code, 2) << bad << c.err;
     EXPECT_NE(c.err.find(bad + ": offset "), std::string::npos) << c.err;
     EXPECT_EQ(c.err.find("published"), std::string::npos);
     const auto d = run({gnc_test::gnc_bin(), "replay", bad, "--drive", "navigation", "--compare"});
@@ -161,7 +161,7 @@ TEST_F(ReplayCli, TruncatedAndCorruptFilesFailClearly) {
     EXPECT_NE(d.err.find(bad + ": offset "), std::string::npos) << d.err;
   }
   const auto missing = run({gnc_test::gnc_bin(), "replay", dir_->file("none.mcap")});
-  EXPECT_EQ(missing.code, 1);
+  EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("none.mcap"), std::string::npos) << missing.err;
 }
 

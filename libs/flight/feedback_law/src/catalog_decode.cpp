@@ -16,6 +16,7 @@ const char* to_string(DecodeStatus s) {
     case DecodeStatus::BadChecksum: return "corrupted (CRC-32 mismatch)";
     case DecodeStatus::InconsistentSizes: return "inconsistent sizes";
     case DecodeStatus::TrailingBytes: return "trailing bytes";
+    case DecodeStatus::BadNumber: return "with a number that is not finite";
   }
   return "unknown";
 }
@@ -313,8 +314,10 @@ DecodeResult decode_stream(ReadFn read, void* context, Catalog& out) {
   if (unread > 0) return fail(out, DecodeStatus::InconsistentSizes, number(unread) + " payload bytes left unread");
   std::uint8_t extra;
   if (r.raw(&extra, 1) > 0) return fail(out, DecodeStatus::TrailingBytes, "data continues after the " + number(payload) + " payload bytes");
-  const std::string problem = validate(out);
+  const std::string problem = check_structure(out);
   if (!problem.empty()) return fail(out, DecodeStatus::InconsistentSizes, problem);
+  const std::string number = check_numbers(out);
+  if (!number.empty()) return fail(out, DecodeStatus::BadNumber, number);
   out.version = version;
   return {};
 }

@@ -2,7 +2,8 @@
 
 #include <cstdio>
 #include <fstream>
-#include <iterator>
+
+#include "gnc/input_file/input_file.hpp"
 
 namespace gnc::feedback_law {
 
@@ -24,11 +25,14 @@ void write_catalog_file(const std::filesystem::path& path, const Catalog& catalo
 }
 
 Catalog read_catalog_file(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw CatalogError(path.string() + ": cannot open catalog");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  try {
+    bytes = input_file::read(path.string(), input_file::Kind::Catalog);
+  } catch (const input_file::Error& e) {
+    throw CatalogError(e.what());
+  }
   Catalog c;
-  const DecodeResult r = decode(bytes.data(), bytes.size(), c);
+  const DecodeResult r = decode(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), c);
   if (!r.ok()) throw CatalogError(path.string() + ": " + r.message);
   return c;
 }

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "gnc/feedback_law/catalog.hpp"
 
@@ -11,6 +12,43 @@ std::string fmt(const char* f, long a, long b = 0, long c = 0) {
   char buf[160];
   std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
+}
+
+// "" if every entry is finite, else "NAME(i, j): not finite" (or NAME[i] for a vector) at the first one.
+std::string non_finite(const std::string& name, const Eigen::MatrixXd& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!std::isfinite(m(i, j))) return name + fmt("(%ld, %ld): not a finite number", static_cast<long>(i), static_cast<long>(j));
+  return {};
+}
+std::string non_finite(const std::string& name, const Eigen::VectorXd& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return name + fmt("[%ld]: not a finite number", static_cast<long>(i));
+  return {};
+}
+
+// Every number of a reference finite; bounds may be infinite (unbounded) but not NaN, lower <= upper.
+std::string check_numbers(const std::string& at, const Reference& r) {
+  const sensitivity::SensitivityData& d = r.data;
+  if (!std::isfinite(r.time)) return at + ".time: not a finite number";
+  for (const auto& [name, v] : {std::pair<const char*, const Eigen::VectorXd*>{".z0", &d.z0}, {".p0", &d.p0},
+                                {".z_offset", &d.z_offset}, {".mu0", &d.mu0}})
+    if (const std::string e = non_finite(at + name, *v); !e.empty()) return e;
+  for (const auto& [name, m] : {std::pair<const char*, const Eigen::MatrixXd*>{".dzdp", &d.dzdp}, {".dzdq", &d.dzdq},
+                                {".dmudp", &d.dmudp}, {".dmudq", &d.dmudq}})
+    if (const std::string e = non_finite(at + name, *m); !e.empty()) return e;
+  for (Eigen::Index k = 0; k < d.z_lower.size() && k < d.z_upper.size(); ++k)
+    if (std::isnan(d.z_lower[k]) || std::isnan(d.z_upper[k]) || !(d.z_lower[k] <= d.z_upper[k]))
+      return at + fmt(".z_lower[%ld], z_upper[%ld]: must be numbers (or infinite) with lower <= upper", static_cast<long>(k),
+                      static_cast<long>(k));
+  for (std::size_t a = 0; a < d.active_bounds.size(); ++a)
+    if (!std::isfinite(d.active_bounds[a].bound)) return at + fmt(".active_bounds[%ld].bound: not a finite number", static_cast<long>(a));
+  for (std::size_t a = 0; a < d.activations.size(); ++a) {
+    const std::string name = at + fmt(".activations[%ld]", static_cast<long>(a));
+    if (!std::isfinite(d.activations[a].bound.bound)) return name + ".bound: not a finite number";
+    if (const std::string e = non_finite(name + ".direction", d.activations[a].direction); !e.empty()) return e;
+  }
+  return {};
 }
 
 std::string check_reference(const Catalog& c, int i, bool multipliers) {
@@ -60,7 +98,21 @@ std::string check_reference(const Catalog& c, int i, bool multipliers) {
 
 }  // namespace
 
+std::string check_numbers(const Catalog& c) {
+  if (!std::isfinite(c.nominal_duration)) return "nominal_duration: not a finite number";
+  if (const std::string e = non_finite("dense_p", c.dense_p); !e.empty()) return e;
+  for (int i = 0; i < c.lp(); ++i)
+    if (const std::string e = check_numbers(fmt("references[%ld]", i), c.references[i]); !e.empty()) return e;
+  if (const std::string e = non_finite("nominal_u", c.nominal_u); !e.empty()) return e;
+  return non_finite("nominal_x", c.nominal_x);
+}
+
 std::string validate(const Catalog& c) {
+  const std::string structure = check_structure(c);
+  return structure.empty() ? check_numbers(c) : structure;
+}
+
+std::string check_structure(const Catalog& c) {
   const std::string layout = c.layout.validate();
   if (!layout.empty()) return "layout: " + layout;
   if (c.np <= 0) return fmt("np = %ld: must be positive", c.np);

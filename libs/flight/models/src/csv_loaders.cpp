@@ -1,12 +1,13 @@
-// CSV loaders for user atmosphere and aerodynamic tables (host only).
+// CSV tables for user atmosphere, aerodynamics and wind (host only).
 #include "gnc/models/csv_loaders.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <vector>
+
+#include "gnc/input_file/input_file.hpp"
 
 namespace gnc::models {
 namespace {
@@ -27,33 +28,49 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-[[noreturn]] void fail(const std::string& path, long line, const std::string& what) {
-  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+[[noreturn]] void fail(const std::string& name, long line, const std::string& what) {
+  throw std::runtime_error(name + ":" + std::to_string(line) + ": " + what);
 }
 
-struct Columns {
-  std::vector<std::vector<double>> values;  // one vector per requested column
-  std::vector<long> lines;                  // file line of each row
-};
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": cannot read file");
-  return text.str();
+std::string number_text(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
 
-// Reads the named columns of a CSV text with a header line.
-Columns read_columns(const std::string& text, const std::string& path, const std::vector<std::string>& names) {
-  std::istringstream in(text);
-  Columns out;
-  std::vector<std::vector<double>>& cols = out.values;
-  cols.resize(names.size());
-  std::vector<std::size_t> index(names.size());
+std::string range_text(const TableColumn& c) {
+  return std::string("must be ") + (c.min_excluded ? "> " : ">= ") + number_text(c.min) + " and <= " + number_text(c.max);
+}
+
+}  // namespace
+
+const std::vector<TableColumn>& table_columns(TableKind kind) {
+  // Mars from below the deepest basin to far above any entry interface; densities from the
+  // surface (about 0.02 kg/m3) down; winds below 500 m/s.
+  static const std::vector<TableColumn> atmosphere = {{"altitude_m", "m", -10000.0, 1.0e6, false},
+                                                      {"density_kgm3", "kg/m3", 0.0, 10.0, true},
+                                                      {"sound_speed_mps", "m/s", 0.0, 2000.0, true}};
+  static const std::vector<TableColumn> aerodynamics = {
+      {"mach", "", 0.0, 100.0, false}, {"cd", "", 0.0, 10.0, true}, {"cl", "", -10.0, 10.0, false}};
+  static const std::vector<TableColumn> wind = {{"altitude_m", "m", -10000.0, 1.0e6, false},
+                                                {"north_mps", "m/s", -500.0, 500.0, false},
+                                                {"east_mps", "m/s", -500.0, 500.0, false}};
+  switch (kind) {
+    case TableKind::Atmosphere: return atmosphere;
+    case TableKind::Aerodynamics: return aerodynamics;
+    case TableKind::Wind: return wind;
+  }
+  return wind;
+}
+
+TableRows parse_table_csv(const std::string& text, const std::string& name, TableKind kind) {
+  const std::vector<TableColumn>& spec = table_columns(kind);
+  TableRows out;
+  out.columns.resize(spec.size());
+  std::vector<std::size_t> index(spec.size());
   bool header = false;
   std::size_t width = 0;
+  std::istringstream in(text);
   std::string line;
   long number = 0;
   while (std::getline(in, line)) {
@@ -62,10 +79,10 @@ Columns read_columns(const std::string& text, const std::string& path, const std
     if (t.empty() || t[0] == '#') continue;
     const std::vector<std::string> cells = split(t);
     if (!header) {
-      for (std::size_t k = 0; k < names.size(); ++k) {
+      for (std::size_t k = 0; k < spec.size(); ++k) {
         std::size_t j = 0;
-        while (j < cells.size() && cells[j] != names[k]) ++j;
-        if (j == cells.size()) fail(path, number, "header: missing column " + names[k]);
+        while (j < cells.size() && cells[j] != spec[k].name) ++j;
+        if (j == cells.size()) fail(name, number, std::string("header: missing column ") + spec[k].name);
         index[k] = j;
       }
       width = cells.size();
@@ -73,60 +90,54 @@ Columns read_columns(const std::string& text, const std::string& path, const std
       continue;
     }
     if (cells.size() != width)
-      fail(path, number, "expected " + std::to_string(width) + " columns, got " +
-                             std::to_string(cells.size()));
-    for (std::size_t k = 0; k < names.size(); ++k) {
+      fail(name, number, "expected " + std::to_string(width) + " columns, got " + std::to_string(cells.size()));
+    for (std::size_t k = 0; k < spec.size(); ++k) {
+      const TableColumn& col = spec[k];
       const std::string& c = cells[index[k]];
+      const std::string at = std::string("column ") + col.name + ": ";
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(c.c_str(), &end);
-      if (c.empty() || end != c.c_str() + c.size() || errno == ERANGE)
-        fail(path, number, "column " + names[k] + ": not a number: '" + c + "'");
-      cols[k].push_back(v);
+      if (c.empty() || end != c.c_str() + c.size() || errno == ERANGE) fail(name, number, at + "not a number: '" + c + "'");
+      if (!std::isfinite(v)) fail(name, number, at + "must be a finite number, got '" + c + "'");
+      if (!((col.min_excluded ? v > col.min : v >= col.min) && v <= col.max))
+        fail(name, number, at + range_text(col) + ", got " + c);
+      std::vector<double>& x = out.columns[k];
+      if (k == 0 && !x.empty() && !(v > x.back()))
+        fail(name, number, at + "must increase strictly, got " + c + " after " + number_text(x.back()));
+      x.push_back(v);
     }
     out.lines.push_back(number);
   }
-  if (!header) throw std::runtime_error(path + ": empty file (header line required)");
+  if (!header) throw std::runtime_error(name + ": empty file (header line required)");
+  if (out.lines.empty()) throw std::runtime_error(name + ": no rows after the header");
   return out;
 }
 
-// Row checks with file lines: first column strictly increasing, the listed columns > 0.
-void check_rows(const std::string& path, const Columns& c, const std::vector<std::string>& names,
-                const std::vector<std::size_t>& positive) {
-  const std::vector<double>& x = c.values[0];
-  for (std::size_t i = 1; i < x.size(); ++i)
-    if (!(x[i] > x[i - 1])) fail(path, c.lines[i], "column " + names[0] + ": not strictly increasing");
-  for (std::size_t k : positive)
-    for (std::size_t i = 0; i < c.values[k].size(); ++i)
-      if (!(c.values[k][i] > 0.0)) fail(path, c.lines[i], "column " + names[k] + ": must be > 0");
-}
-
-}  // namespace
-
-AtmosphereTable load_atmosphere_csv(const std::string& path) { return parse_atmosphere_csv(read_file(path), path); }
-
-AeroTable load_aero_csv(const std::string& path) { return parse_aero_csv(read_file(path), path); }
-
-AtmosphereTable parse_atmosphere_csv(const std::string& text, const std::string& path) {
-  const std::vector<std::string> names = {"altitude_m", "density_kgm3", "sound_speed_mps"};
-  const Columns cols = read_columns(text, path, names);
-  check_rows(path, cols, names, {1, 2});
-  const auto& c = cols.values;
+AtmosphereTable parse_atmosphere_csv(const std::string& text, const std::string& name) {
+  const TableRows r = parse_table_csv(text, name, TableKind::Atmosphere);
   AtmosphereTable t;
   std::string error;
-  if (!t.fit(c[0], c[1], c[2], &error)) throw std::runtime_error(path + ": " + error);
+  if (!t.fit(r.columns[0], r.columns[1], r.columns[2], &error)) throw std::runtime_error(name + ": " + error);
   return t;
 }
 
-AeroTable parse_aero_csv(const std::string& text, const std::string& path) {
-  const std::vector<std::string> names = {"mach", "cd", "cl"};
-  const Columns cols = read_columns(text, path, names);
-  check_rows(path, cols, names, {1});
-  const auto& c = cols.values;
+AeroTable parse_aero_csv(const std::string& text, const std::string& name) {
+  const TableRows r = parse_table_csv(text, name, TableKind::Aerodynamics);
   AeroTable t;
   std::string error;
-  if (!t.fit(c[0], c[1], c[2], &error)) throw std::runtime_error(path + ": " + error);
+  if (!t.fit(r.columns[0], r.columns[1], r.columns[2], &error)) throw std::runtime_error(name + ": " + error);
   return t;
+}
+
+AtmosphereTable load_atmosphere_csv(const std::string& path) {
+  return parse_atmosphere_csv(input_file::read(path, input_file::Kind::Table), path);
+}
+
+AeroTable load_aero_csv(const std::string& path) { return parse_aero_csv(input_file::read(path, input_file::Kind::Table), path); }
+
+TableRows load_wind_csv(const std::string& path) {
+  return parse_table_csv(input_file::read(path, input_file::Kind::Table), path, TableKind::Wind);
 }
 
 }  // namespace gnc::models

@@ -17,15 +17,15 @@
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "gnc/nodes/shared_catalog.hpp"
 #include "gnc/scenario/derived.hpp"
+#include "gnc/scenario/load.hpp"
 
 namespace gnc::catalog_cache {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kKey = "guidance.trajectory_update.catalog";
 
 struct Fnv1a {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -74,7 +74,9 @@ fs::path cache_dir() {
   return fs::temp_directory_path() / "gnc-cache";
 }
 
-std::string cache_key(const scenario::Scenario& s) {
+std::string cache_key(const scenario::Scenario& s) { return cache_key(s, entry_ocp::PrepareOptions{}); }
+
+std::string cache_key(const scenario::Scenario& s, const entry_ocp::PrepareOptions& o) {
   Fnv1a h;
   h.text("gnc sensitivity catalog, entry time problem, catalog format " + std::to_string(feedback_law::kCatalogVersion));
   const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
@@ -85,7 +87,6 @@ std::string cache_key(const scenario::Scenario& s) {
   h.number(s.vehicle.nose_radius_m);
   h.table(s.atmosphere.table);
   h.table(s.aerodynamics.table);
-  const entry_ocp::PrepareOptions o;
   h.number(o.grid.points);
   h.number(o.grid.arcs);
   h.text(entry_ocp::method_name(o.grid.method));
@@ -98,28 +99,63 @@ std::string cache_key(const scenario::Scenario& s) {
   return hex;
 }
 
+namespace {
+
+// Empty if the file is a catalog of the scenario's problem (read through the shared decode).
+std::string file_problem(const fs::path& file, const scenario::Scenario& s) {
+  scenario::Scenario named = s;
+  named.guidance.trajectory_update.catalog = file.string();
+  return nodes::catalog_problem(named);
+}
+
+// The first free <file>.rejected-<n>.
+fs::path aside_name(const fs::path& file) {
+  for (int n = 1;; ++n) {
+    fs::path p = file;
+    p += ".rejected-" + std::to_string(n);
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(p, ec))) return p;
+  }
+}
+
+}  // namespace
+
 fs::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress) {
+  return resolve_catalog(s, progress, entry_ocp::PrepareOptions{});
+}
+
+fs::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress, const entry_ocp::PrepareOptions& options) {
   const std::string& named = s.guidance.trajectory_update.catalog;
   if (named != "auto") return fs::path(named);
   const fs::path dir = cache_dir();
-  const std::string key = cache_key(s);
+  const std::string key = cache_key(s, options);
   const fs::path file = dir / ("catalog-" + key + ".gnccat");
   std::error_code ec;
-  if (fs::is_regular_file(file, ec)) return file;
+  if (fs::exists(fs::symlink_status(file, ec)) && file_problem(file, s).empty()) return file;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(std::string(kKey) + ": auto: cannot create the cache folder " + dir.string() + ": " + ec.message());
+  if (ec) throw std::runtime_error(std::string(nodes::kCatalogKey) + ": auto: cannot create the cache folder " + dir.string() + ": " + ec.message());
   FileLock lock(dir / ("catalog-" + key + ".lock"));
-  if (fs::is_regular_file(file, ec)) return file;  // prepared meanwhile by another process
+  if (fs::exists(fs::symlink_status(file, ec))) {  // bad, or prepared meanwhile by another process
+    const std::string problem = file_problem(file, s);
+    if (problem.empty()) return file;
+    const fs::path aside = aside_name(file);
+    fs::rename(file, aside, ec);
+    if (ec)
+      throw std::runtime_error(std::string(nodes::kCatalogKey) + ": auto: the cached catalog " + file.string() + " fails its check (" +
+                               problem + ") and cannot be moved aside: " + ec.message());
+    if (progress)
+      *progress << "the cached catalog " << file.string() << " fails its check (" << problem << "): moved aside to "
+                << aside.string() << "\n";
+  }
   if (progress) *progress << "preparing the sensitivity catalog " << file.string() << " (first use of this scenario's problem)\n";
   try {
     const entry::TimeProblem problem = nodes::make_entry_problem(s);
     const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(s);
-    const entry_ocp::PrepareOptions options;
     entry_ocp::Preparation prep = entry_ocp::prepare(problem, p0, options, progress);
     prep.catalog.metadata = entry_ocp::metadata_json(problem, p0, prep, options);
     feedback_law::write_catalog_file(file, prep.catalog);
   } catch (const std::exception& e) {
-    throw std::runtime_error(std::string(kKey) + ": auto: preparing " + file.string() + " failed: " + e.what());
+    throw std::runtime_error(std::string(nodes::kCatalogKey) + ": auto: preparing " + file.string() + " failed: " + e.what());
   }
   return file;
 }
@@ -127,13 +163,15 @@ fs::path resolve_catalog(const scenario::Scenario& s, std::ostream* progress) {
 std::string resolve_catalog_file(const scenario::Scenario& s) { return resolve_catalog(s, &std::cerr).string(); }
 
 scenario::Scenario load_resolved_scenario(const std::string& path, std::ostream* progress) {
-  scenario::Scenario s = nodes::load_run_scenario(path);
+  scenario::KeyPlaces places;
+  scenario::Scenario s = nodes::load_run_scenario(path, &places);
   if (scenario::uses_catalog(s.guidance.trajectory_update)) {
     try {
       s.guidance.trajectory_update.catalog = resolve_catalog(s, progress).string();
     } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(path + ": " + e.what());
+      throw nodes::catalog_error(places, e.what());
     }
+    nodes::check_catalog(s, places);
   }
   return s;
 }

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,10 +23,12 @@
 #include "gnc/dds/shm_clean.hpp"
 #include "gnc/launch/in_process.hpp"
 #include "gnc/launch/launch_security.hpp"
+#include "gnc/launch/output_dir.hpp"
 #include "gnc/launch/supervisor.hpp"
 #include "gnc/nodes/node_factory.hpp"
 #include "gnc/launch/result_table.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "gnc/nodes/shared_catalog.hpp"
 #include "gnc/recorder/recorder.hpp"
 #include "gnc/recorder/topic_selection.hpp"
 #include "gnc/scenario/derived.hpp"
@@ -69,7 +72,9 @@ std::string read_text(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
 }
 
+// $GNC_BIN_DIR, else the folder of this executable.
 std::string default_bin_dir() {
+  if (const char* d = std::getenv("GNC_BIN_DIR"); d && *d) return d;
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::string(".") : self.parent_path().string();
@@ -218,7 +223,7 @@ int launch_distributed(const LaunchOptions& o, const scenario::Scenario& s, cons
     err << "left " << left.unknown << " shared-memory ports or segments without lock files in place: the memory maps of "
         << "some processes cannot be read, so whether they are held is unknown\n";
   const std::vector<msg::NodeId> ids = started_processes(s);  // the bridge may play two roles; no external one
-  // Stale outputs must not pass for this run's.
+  // Stale outputs must not pass for this run's (the folder is gnc's: claim_output_dir).
   std::filesystem::remove(dir / "summary.json");
   std::filesystem::remove(dir / "trajectory.csv");
   std::filesystem::remove(dir / bridge::kLinkStatsFile);
@@ -313,17 +318,16 @@ void check_external(const LaunchOptions& o, const scenario::Scenario& s) {
 }
 
 // The scenario's catalog file: as named, or `auto` resolved by o.resolve_catalog.
-std::string catalog_file(const LaunchOptions& o, const scenario::Scenario& s) {
+std::string catalog_file(const LaunchOptions& o, const scenario::Scenario& s, const scenario::KeyPlaces& places) {
   const std::string& named = s.guidance.trajectory_update.catalog;
   if (named != "auto") return named;
   if (!o.resolve_catalog)
-    throw std::invalid_argument(o.scenario_path + ": guidance.trajectory_update.catalog: auto needs the catalog prepared "
-                                "before the nodes start (gnc launch does; or gnc prepare SCENARIO --out FILE and name "
-                                "the file)");
+    throw nodes::catalog_error(places, "auto needs the catalog prepared before the nodes start (gnc launch does; or gnc "
+                                       "prepare SCENARIO --out FILE and name the file)");
   try {
     return o.resolve_catalog(s);
   } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(o.scenario_path + ": " + e.what());
+    throw nodes::catalog_error(places, e.what());
   }
 }
 
@@ -331,8 +335,9 @@ std::string catalog_file(const LaunchOptions& o, const scenario::Scenario& s) {
 
 int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
   scenario::Scenario s;
+  scenario::KeyPlaces places;
   try {
-    s = nodes::load_run_scenario(o.scenario_path);
+    s = nodes::load_run_scenario(o.scenario_path, &places);
     for (const std::string& role : o.external) {
       try {
         scenario::add_external_role(s, role);
@@ -341,7 +346,10 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
       }
     }
     check_external(o, s);
-    if (scenario::uses_catalog(s.guidance.trajectory_update)) s.guidance.trajectory_update.catalog = catalog_file(o, s);
+    if (scenario::uses_catalog(s.guidance.trajectory_update)) {
+      s.guidance.trajectory_update.catalog = catalog_file(o, s, places);
+      nodes::check_catalog(s, places);  // once, here: the node processes read the checked file
+    }
   } catch (const scenario::ScenarioError& e) {
     err << e.what() << "\n";
     return 2;
@@ -371,11 +379,23 @@ int launch(const LaunchOptions& o, std::ostream& out, std::ostream& err) {
     }
   }
   const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path(s.output.dir) : std::filesystem::path(o.out_dir);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    err << dir.string() << ": cannot create output folder: " << ec.message() << "\n";
+  try {
+    claim_output_dir(dir);  // new, empty, or written by gnc before: nothing else is replaced
+  } catch (const OutputRefused& e) {
+    const std::string what = dir.string() + ": " + e.what();
+    if (!o.out_dir.empty()) err << "--out " << what << "\n";
+    else err << places.error("output.dir", what).what() << "\n";
     return 2;
+  }
+  if (const std::string record = record_file(o, s, dir); !record.empty()) {
+    try {
+      check_output_file(record);
+    } catch (const OutputRefused& e) {
+      const std::string what = record + ": " + e.what();
+      if (!o.record_path.empty()) err << "--record " << what << "\n";
+      else err << places.error("output.record", what).what() << "\n";
+      return 2;
+    }
   }
   try {
     if (o.in_process) {

@@ -1,7 +1,5 @@
 #include "input_file.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,27 +11,17 @@
 namespace gnc::mcap {
 
 InputFile::InputFile(const std::string& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd_ < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd_, &st) != 0) {
-    const int err = errno;
-    ::close(fd_);
-    throw Error(path + ": cannot stat: " + std::strerror(err));
+  try {
+    file_ = std::make_unique<input_file::File>(path, input_file::Kind::Recording);
+  } catch (const input_file::Error& e) {
+    throw Error(e.what());
   }
-  if (!S_ISREG(st.st_mode)) {
-    ::close(fd_);
-    throw Error(path + ": not a regular file");
-  }
-  size_ = static_cast<uint64_t>(st.st_size);
+  fd_ = file_->fd();
+  size_ = file_->size();
 }
 
 InputFile::InputFile(std::string name, std::vector<uint8_t> bytes)
     : memory_(std::move(bytes)), size_(memory_.size()), path_(std::move(name)) {}
-
-InputFile::~InputFile() {
-  if (fd_ >= 0) ::close(fd_);
-}
 
 std::vector<uint8_t> InputFile::read(uint64_t offset, uint64_t length, const char* what) const {
   if (offset > size_ || length > size_ - offset)

@@ -7,9 +7,10 @@
 
 namespace gnc::nodes {
 
-scenario::Scenario load_run_scenario(const std::string& path) {
+scenario::Scenario load_run_scenario(const std::string& path, scenario::KeyPlaces* given) {
   scenario::KeyPlaces places;
   scenario::Scenario s = scenario::load_scenario(path, &places);
+  if (given) *given = places;
   try {
     make_tracker_config(s);
   } catch (const std::invalid_argument& e) {

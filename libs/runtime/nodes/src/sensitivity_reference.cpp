@@ -1,11 +1,10 @@
 #include "gnc/nodes/sensitivity_reference.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "gnc/entry/parameters.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
+#include "gnc/nodes/shared_catalog.hpp"
 
 namespace gnc::nodes {
 
@@ -15,19 +14,10 @@ namespace {
 std::shared_ptr<const feedback_law::Catalog> checked(std::shared_ptr<const feedback_law::Catalog> shared,
                                                      const scenario::Scenario& s) {
   if (!shared) throw std::invalid_argument("no sensitivity catalog");
-  const feedback_law::Catalog& c = *shared;
-  const std::string bad = feedback_law::validate(c);
+  const std::string bad = feedback_law::validate(*shared);
   if (!bad.empty()) throw std::invalid_argument("inconsistent sensitivity catalog: " + bad);
-  const std::string unfit = trajectory_update::OnlineUpdate::compatible(c, make_entry_problem(s));
-  if (!unfit.empty()) throw std::invalid_argument("sensitivity catalog (problem '" + c.problem + "'): " + unfit);
-  const Eigen::VectorXd p0 = nominal_entry_parameters(s);
-  const Eigen::VectorXd& q = c.references.front().data.p0;
-  for (int j = 0; j < entry::kNumParams; ++j) {
-    if (!(std::fabs(q[j] - p0[j]) <= 1e-9 * (1.0 + std::fabs(p0[j]))))
-      throw std::invalid_argument(std::string("the sensitivity catalog was prepared for another scenario: its nominal ") +
-                                  entry::parameter_name(j) + " is " + std::to_string(q[j]) + ", the scenario's " +
-                                  std::to_string(p0[j]) + " (entry and target keys)");
-  }
+  const std::string unfit = catalog_mismatch(*shared, s);
+  if (!unfit.empty()) throw std::invalid_argument(unfit);
   return shared;
 }
 

@@ -21,34 +21,41 @@ struct Key {
   bool shown = true;  // false: dump leaves the key out (it does not apply to this scenario)
 };
 
+// Every range is physically meaningful (docs/scenario.md): a value outside cannot describe a
+// Mars entry the models were built for, and would end in a misleading run.
 inline const Range kLongitude = within(-360.0, 360.0);
 inline const Range kLatitude = within(-90.0, 90.0);
 inline const Range kBank = within(-180.0, 180.0);
+inline const Range kPhase = within(-360.0, 360.0);
+inline const Range kVelocity = above_up_to(0.0, 20000.0);  // m/s: beyond any Mars arrival
+inline const Range kAltitude = above_up_to(0.0, 200000.0);  // m: up to the top of the atmosphere
+inline const Range kAltitudeWave = within(100.0, 1.0e6);  // m: wavelength of a perturbation in altitude
+inline const Range kWindSpeed = within(-500.0, 500.0);     // m/s
 
 template <class V>
 void visit(V& v, Entry& e) {
-  v(Key{"altitude_m", "m"}, e.altitude_m, Number{above_up_to(0.0, 200000.0)});
+  v(Key{"altitude_m", "m"}, e.altitude_m, Number{kAltitude});
   v(Key{"longitude_deg", "deg"}, e.longitude_deg, Number{kLongitude});
   v(Key{"latitude_deg", "deg"}, e.latitude_deg, Number{kLatitude});
-  v(Key{"velocity_mps", "m/s"}, e.velocity_mps, Number{above_up_to(0.0, 20000.0)});
+  v(Key{"velocity_mps", "m/s"}, e.velocity_mps, Number{kVelocity});
   v(Key{"flight_path_deg", "deg"}, e.flight_path_deg, Number{kLatitude});
   v(Key{"heading_deg", "deg"}, e.heading_deg, Number{kLongitude});
 }
 
 template <class V>
 void visit(V& v, Target& t) {
-  v(Key{"altitude_m", "m"}, t.altitude_m, Number{above_up_to(0.0, 200000.0)});
+  v(Key{"altitude_m", "m"}, t.altitude_m, Number{kAltitude});
   v(Key{"longitude_deg", "deg"}, t.longitude_deg, Number{kLongitude});
   v(Key{"latitude_deg", "deg"}, t.latitude_deg, Number{kLatitude});
-  v(Key{"velocity_mps", "m/s"}, t.velocity_mps, Number{greater_than(0.0)});
-  v(Key{"max_dynamic_pressure_pa", "Pa"}, t.max_dynamic_pressure_pa, OptionalNumber{greater_than(0.0)});
+  v(Key{"velocity_mps", "m/s"}, t.velocity_mps, Number{kVelocity});
+  v(Key{"max_dynamic_pressure_pa", "Pa"}, t.max_dynamic_pressure_pa, OptionalNumber{above_up_to(0.0, 1.0e5)});
 }
 
 template <class V>
 void visit(V& v, Stop& s) {
-  v(Key{"energy_jkg", "J/kg"}, s.energy_jkg, OptionalNumber{any_value()});
-  v(Key{"altitude_floor_m", "m"}, s.altitude_floor_m, Number{at_least(0.0)});
-  v(Key{"max_time_s", "s"}, s.max_time_s, Number{greater_than(0.0)});
+  v(Key{"energy_jkg", "J/kg"}, s.energy_jkg, OptionalNumber{above_up_to(0.0, 1.0e9)});
+  v(Key{"altitude_floor_m", "m"}, s.altitude_floor_m, Number{within(0.0, 200000.0)});
+  v(Key{"max_time_s", "s"}, s.max_time_s, Number{above_up_to(0.0, 100000.0)});
 }
 
 template <class V>
@@ -59,17 +66,17 @@ void visit(V& v, Planet& p) {
 
 template <class V>
 void visit(V& v, Vehicle& m) {
-  v(Key{"mass_kg", "kg"}, m.mass_kg, Number{greater_than(0.0)});
-  v(Key{"reference_area_m2", "m2"}, m.reference_area_m2, Number{greater_than(0.0)});
-  v(Key{"nose_radius_m", "m"}, m.nose_radius_m, Number{greater_than(0.0)});
+  v(Key{"mass_kg", "kg"}, m.mass_kg, Number{above_up_to(0.0, 100000.0)});
+  v(Key{"reference_area_m2", "m2"}, m.reference_area_m2, Number{above_up_to(0.0, 1000.0)});
+  v(Key{"nose_radius_m", "m"}, m.nose_radius_m, Number{above_up_to(0.0, 100.0)});
 }
 
 template <class V>
 void visit(V& v, DensitySine& d) {
   v(Key{"amplitude_entry"}, d.amplitude_entry, Number{within(0.0, 0.9)});
   v(Key{"amplitude_chute"}, d.amplitude_chute, Number{within(0.0, 0.9)});
-  v(Key{"wavelength_m", "m"}, d.wavelength_m, Number{greater_than(0.0)});
-  v(Key{"phase_deg", "deg"}, d.phase_deg, Number{any_value()});
+  v(Key{"wavelength_m", "m"}, d.wavelength_m, Number{kAltitudeWave});
+  v(Key{"phase_deg", "deg"}, d.phase_deg, Number{kPhase});
 }
 
 template <class V>
@@ -82,18 +89,18 @@ void visit(V& v, Atmosphere& a) {
 
 template <class V>
 void visit(V& v, WindSine& w) {
-  v(Key{"amplitude_entry_mps", "m/s"}, w.amplitude_entry_mps, Number{at_least(0.0)});
-  v(Key{"amplitude_chute_mps", "m/s"}, w.amplitude_chute_mps, Number{at_least(0.0)});
-  v(Key{"wavelength_m", "m"}, w.wavelength_m, Number{greater_than(0.0)});
-  v(Key{"phase_deg", "deg"}, w.phase_deg, Number{any_value()});
-  v(Key{"direction_deg", "deg"}, w.direction_deg, Number{any_value()});
+  v(Key{"amplitude_entry_mps", "m/s"}, w.amplitude_entry_mps, Number{within(0.0, 500.0)});
+  v(Key{"amplitude_chute_mps", "m/s"}, w.amplitude_chute_mps, Number{within(0.0, 500.0)});
+  v(Key{"wavelength_m", "m"}, w.wavelength_m, Number{kAltitudeWave});
+  v(Key{"phase_deg", "deg"}, w.phase_deg, Number{kPhase});
+  v(Key{"direction_deg", "deg"}, w.direction_deg, Number{kPhase});
 }
 
 template <class V>
 void visit(V& v, Wind& w) {
   v(Key{"model"}, w.model, Choice<WindModel>{});
-  v(Key{"north_mps", "m/s", w.model == WindModel::Constant}, w.north_mps, Number{any_value()});
-  v(Key{"east_mps", "m/s", w.model == WindModel::Constant}, w.east_mps, Number{any_value()});
+  v(Key{"north_mps", "m/s", w.model == WindModel::Constant}, w.north_mps, Number{kWindSpeed});
+  v(Key{"east_mps", "m/s", w.model == WindModel::Constant}, w.east_mps, Number{kWindSpeed});
   v(Key{"table", "", w.model == WindModel::Table}, w.table, Path{});
   v.section(Key{"sine", "", w.model == WindModel::Sine}, w.sine);
 }
@@ -101,8 +108,8 @@ void visit(V& v, Wind& w) {
 template <class V>
 void visit(V& v, MachSine& m) {
   v(Key{"amplitude"}, m.amplitude, Number{within(0.0, 0.5)});
-  v(Key{"wavelength_mach", "Mach"}, m.wavelength_mach, Number{greater_than(0.0)});
-  v(Key{"phase_deg", "deg"}, m.phase_deg, Number{any_value()});
+  v(Key{"wavelength_mach", "Mach"}, m.wavelength_mach, Number{within(0.1, 1000.0)});
+  v(Key{"phase_deg", "deg"}, m.phase_deg, Number{kPhase});
 }
 
 template <class V>
@@ -116,45 +123,46 @@ void visit(V& v, Aerodynamics& a) {
 
 template <class V>
 void visit(V& v, Perturbations& p) {
-  v(Key{"altitude_m", "m"}, p.altitude_m, Number{any_value()});
-  v(Key{"longitude_deg", "deg"}, p.longitude_deg, Number{any_value()});
-  v(Key{"latitude_deg", "deg"}, p.latitude_deg, Number{any_value()});
-  v(Key{"velocity_mps", "m/s"}, p.velocity_mps, Number{any_value()});
-  v(Key{"flight_path_deg", "deg"}, p.flight_path_deg, Number{any_value()});
-  v(Key{"heading_deg", "deg"}, p.heading_deg, Number{any_value()});
-  v(Key{"mass_kg", "kg"}, p.mass_kg, Number{any_value()});
+  // Offsets: the sums are checked too (validate.cpp).
+  v(Key{"altitude_m", "m"}, p.altitude_m, Number{within(-200000.0, 200000.0)});
+  v(Key{"longitude_deg", "deg"}, p.longitude_deg, Number{kLongitude});
+  v(Key{"latitude_deg", "deg"}, p.latitude_deg, Number{within(-180.0, 180.0)});
+  v(Key{"velocity_mps", "m/s"}, p.velocity_mps, Number{within(-20000.0, 20000.0)});
+  v(Key{"flight_path_deg", "deg"}, p.flight_path_deg, Number{within(-180.0, 180.0)});
+  v(Key{"heading_deg", "deg"}, p.heading_deg, Number{kLongitude});
+  v(Key{"mass_kg", "kg"}, p.mass_kg, Number{within(-100000.0, 100000.0)});
 }
 
 template <class V>
 void visit(V& v, Imu& i) {
-  v(Key{"drag_noise_mps2", "m/s2"}, i.drag_noise_mps2, Number{at_least(0.0)});
-  v(Key{"lift_noise_mps2", "m/s2"}, i.lift_noise_mps2, Number{at_least(0.0)});
+  v(Key{"drag_noise_mps2", "m/s2"}, i.drag_noise_mps2, Number{within(0.0, 100.0)});
+  v(Key{"lift_noise_mps2", "m/s2"}, i.lift_noise_mps2, Number{within(0.0, 100.0)});
 }
 
 template <class V>
 void visit(V& v, Ekf& e) {
   v(Key{"enabled"}, e.enabled, Boolean{});
-  v(Key{"process_noise", "1/s"}, e.process_noise, Number{at_least(0.0)});
-  v(Key{"measurement_noise_mps2", "m/s2"}, e.measurement_noise_mps2, Number{greater_than(0.0)});
-  v(Key{"initial_variance"}, e.initial_variance, Number{at_least(0.0)});
+  v(Key{"process_noise", "1/s"}, e.process_noise, Number{within(0.0, 1.0)});
+  v(Key{"measurement_noise_mps2", "m/s2"}, e.measurement_noise_mps2, Number{above_up_to(0.0, 100.0)});
+  v(Key{"initial_variance"}, e.initial_variance, Number{within(0.0, 1.0)});
 }
 
 template <class V>
 void visit(V& v, Navigation& n) {
-  v(Key{"altitude_noise_m", "m"}, n.altitude_noise_m, Number{at_least(0.0)});
-  v(Key{"position_noise_deg", "deg"}, n.position_noise_deg, Number{at_least(0.0)});
-  v(Key{"velocity_noise_mps", "m/s"}, n.velocity_noise_mps, Number{at_least(0.0)});
-  v(Key{"angle_noise_deg", "deg"}, n.angle_noise_deg, Number{at_least(0.0)});
+  v(Key{"altitude_noise_m", "m"}, n.altitude_noise_m, Number{within(0.0, 100000.0)});
+  v(Key{"position_noise_deg", "deg"}, n.position_noise_deg, Number{within(0.0, 90.0)});
+  v(Key{"velocity_noise_mps", "m/s"}, n.velocity_noise_mps, Number{within(0.0, 10000.0)});
+  v(Key{"angle_noise_deg", "deg"}, n.angle_noise_deg, Number{within(0.0, 90.0)});
   v.section(Key{"ekf"}, n.ekf);
 }
 
 template <class V>
 void visit(V& v, Attitude& a) {
-  v(Key{"kp", "1/s"}, a.kp, Number{at_least(0.0)});
-  v(Key{"ki", "1/s2"}, a.ki, Number{at_least(0.0)});
-  v(Key{"kd", "1/s"}, a.kd, Number{at_least(0.0)});
-  v(Key{"max_rate_deg_s", "deg/s"}, a.max_rate_deg_s, Number{greater_than(0.0)});
-  v(Key{"max_accel_deg_s2", "deg/s2"}, a.max_accel_deg_s2, Number{greater_than(0.0)});
+  v(Key{"kp", "1/s"}, a.kp, Number{within(0.0, 100.0)});
+  v(Key{"ki", "1/s2"}, a.ki, Number{within(0.0, 100.0)});
+  v(Key{"kd", "1/s"}, a.kd, Number{within(0.0, 100.0)});
+  v(Key{"max_rate_deg_s", "deg/s"}, a.max_rate_deg_s, Number{above_up_to(0.0, 360.0)});
+  v(Key{"max_accel_deg_s2", "deg/s2"}, a.max_accel_deg_s2, Number{above_up_to(0.0, 360.0)});
   v(Key{"initial_bank_deg", "deg"}, a.initial_bank_deg, Number{kBank});
   v(Key{"reversal"}, a.reversal, Choice<ReversalPath>{});
 }
@@ -167,8 +175,8 @@ void visit(V& v, Leon2& l) {
 template <class V>
 void visit(V& v, Asynchronous& a) {
   v(Key{"enabled"}, a.enabled, Boolean{});
-  v(Key{"position_error_km", "km"}, a.position_error_km, Number{greater_than(0.0)});
-  v(Key{"drag_error_fraction"}, a.drag_error_fraction, Number{greater_than(0.0)});
+  v(Key{"position_error_km", "km"}, a.position_error_km, Number{above_up_to(0.0, 10000.0)});
+  v(Key{"drag_error_fraction"}, a.drag_error_fraction, Number{above_up_to(0.0, 100.0)});
 }
 
 template <class V>
@@ -183,15 +191,15 @@ template <class V>
 void visit(V& v, PredictorCorrector& p) {
   v(Key{"step_s", "s"}, p.step_s, Number{above_up_to(0.0, 10.0)});
   v(Key{"max_iterations"}, p.max_iterations, Integer{1, 100});
-  v(Key{"tolerance_km", "km"}, p.tolerance_km, Number{greater_than(0.0)});
+  v(Key{"tolerance_km", "km"}, p.tolerance_km, Number{above_up_to(0.0, 10000.0)});
   v(Key{"factor_gain"}, p.factor_gain, Number{above_up_to(0.0, 1.0)});
 }
 
 template <class V>
 void visit(V& v, TrajectoryUpdate& t) {
   v(Key{"mode"}, t.mode, Choice<UpdateMode>{});
-  v(Key{"period_s", "s"}, t.period_s, Number{greater_than(0.0)});
-  v(Key{"latency_s", "s"}, t.latency_s, Number{greater_than(0.0)});
+  v(Key{"period_s", "s"}, t.period_s, Number{above_up_to(0.0, 10000.0)});
+  v(Key{"latency_s", "s"}, t.latency_s, Number{above_up_to(0.0, 10000.0)});
   v(Key{"catalog"}, t.catalog, Path{"auto", "catalog"});
   v(Key{"fixed_reference"}, t.fixed_reference, Choice<FixedReference>{});
   v.section(Key{"asynchronous"}, t.asynchronous);
@@ -201,31 +209,32 @@ void visit(V& v, TrajectoryUpdate& t) {
 
 template <class V>
 void visit(V& v, OpenLoop& o) {
-  v(Key{"bank_deg", "deg"}, o, BankSchedule{at_least(0.0), kBank});
+  v(Key{"bank_deg", "deg"}, o, BankSchedule{within(0.0, 100000.0), kBank});
 }
 
 template <class V>
 void visit(V& v, TrackingParameters& p) {
-  v(Key{"omega_per_jkg", "1/(J/kg)"}, p.omega_per_jkg, OptionalNumber{any_value()});
-  v(Key{"damping"}, p.damping, OptionalNumber{any_value()});
-  v(Key{"integral_pole_ratio"}, p.integral_pole_ratio, OptionalNumber{any_value()});
+  // Rules between them (bank_min_deg < bank_max_deg, ...): guidance::check_config.
+  v(Key{"omega_per_jkg", "1/(J/kg)"}, p.omega_per_jkg, OptionalNumber{above_up_to(0.0, 1.0e-3)});
+  v(Key{"damping"}, p.damping, OptionalNumber{above_up_to(0.0, 10.0)});
+  v(Key{"integral_pole_ratio"}, p.integral_pole_ratio, OptionalNumber{within(0.0, 10.0)});
   v(Key{"relative_error"}, p.relative_error, OptionalBoolean{});
-  v(Key{"feedback_limit"}, p.feedback_limit, OptionalNumber{any_value()});
-  v(Key{"max_time_frequency_rad_s", "rad/s"}, p.max_time_frequency_rad_s, OptionalNumber{any_value()});
-  v(Key{"bank_min_deg", "deg"}, p.bank_min_deg, OptionalNumber{any_value()});
-  v(Key{"bank_max_deg", "deg"}, p.bank_max_deg, OptionalNumber{any_value()});
-  v(Key{"engage_drag_mps2", "m/s2"}, p.engage_drag_mps2, OptionalNumber{any_value()});
-  v(Key{"blend_full_fraction"}, p.blend_full_fraction, OptionalNumber{any_value()});
-  v(Key{"blend_start_fraction"}, p.blend_start_fraction, OptionalNumber{any_value()});
-  v(Key{"deadband_high_deg", "deg"}, p.deadband_high_deg, OptionalNumber{any_value()});
-  v(Key{"deadband_low_deg", "deg"}, p.deadband_low_deg, OptionalNumber{any_value()});
-  v(Key{"deadband_velocity_high_mps", "m/s"}, p.deadband_velocity_high_mps, OptionalNumber{any_value()});
-  v(Key{"deadband_velocity_low_mps", "m/s"}, p.deadband_velocity_low_mps, OptionalNumber{any_value()});
+  v(Key{"feedback_limit"}, p.feedback_limit, OptionalNumber{above_up_to(0.0, 100.0)});
+  v(Key{"max_time_frequency_rad_s", "rad/s"}, p.max_time_frequency_rad_s, OptionalNumber{above_up_to(0.0, 1000.0)});
+  v(Key{"bank_min_deg", "deg"}, p.bank_min_deg, OptionalNumber{within(0.0, 180.0)});
+  v(Key{"bank_max_deg", "deg"}, p.bank_max_deg, OptionalNumber{within(0.0, 180.0)});
+  v(Key{"engage_drag_mps2", "m/s2"}, p.engage_drag_mps2, OptionalNumber{above_up_to(0.0, 1.0e9)});
+  v(Key{"blend_full_fraction"}, p.blend_full_fraction, OptionalNumber{above_up_to(0.0, 1.0)});
+  v(Key{"blend_start_fraction"}, p.blend_start_fraction, OptionalNumber{Range{0.0, 1.0, false, true}});
+  v(Key{"deadband_high_deg", "deg"}, p.deadband_high_deg, OptionalNumber{within(0.0, 90.0)});
+  v(Key{"deadband_low_deg", "deg"}, p.deadband_low_deg, OptionalNumber{within(0.0, 90.0)});
+  v(Key{"deadband_velocity_high_mps", "m/s"}, p.deadband_velocity_high_mps, OptionalNumber{within(0.0, 20000.0)});
+  v(Key{"deadband_velocity_low_mps", "m/s"}, p.deadband_velocity_low_mps, OptionalNumber{within(0.0, 20000.0)});
 }
 
 template <class V>
 void visit(V& v, Tracking& t) {
-  v(Key{"rate_hz", "Hz"}, t.rate_hz, Number{greater_than(0.0)});
+  v(Key{"rate_hz", "Hz"}, t.rate_hz, Number{above_up_to(0.0, 1000.0)});
   v(Key{"drag_feedback"}, t.drag_feedback, Boolean{});
   v.section(Key{"parameters"}, t.parameters);
 }
@@ -242,10 +251,10 @@ void visit(V& v, Guidance& g) {
 
 template <class V>
 void visit(V& v, Simulation& m) {
-  v(Key{"rate_hz", "Hz"}, m.rate_hz, Number{greater_than(0.0)});
-  v(Key{"rtol"}, m.rtol, Number{Range{0.0, 1.0, true, true}});
-  v(Key{"atol"}, m.atol, Number{greater_than(0.0)});
-  v(Key{"realtime_factor"}, m.realtime_factor, Number{at_least(0.0)});
+  v(Key{"rate_hz", "Hz"}, m.rate_hz, Number{above_up_to(0.0, 1000.0)});
+  v(Key{"rtol"}, m.rtol, Number{within(1e-15, 1e-2)});
+  v(Key{"atol"}, m.atol, Number{within(1e-15, 1.0)});
+  v(Key{"realtime_factor"}, m.realtime_factor, Number{within(0.0, 1000.0)});
 }
 
 template <class V>
@@ -253,7 +262,7 @@ void visit(V& v, Transport& t) {
   v(Key{"domain_id"}, t.domain_id, DomainId{});
   v(Key{"interfaces"}, t.interfaces, Ipv4List{});
   v(Key{"peers"}, t.peers, Ipv4List{});
-  v(Key{"timeout_s", "s"}, t.timeout_s, Number{greater_than(0.0)});
+  v(Key{"timeout_s", "s"}, t.timeout_s, Number{above_up_to(0.0, 86400.0)});
   v(Key{"security"}, t.security, SecurityChoice{});
 }
 

@@ -2,7 +2,6 @@
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -10,6 +9,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include "gnc/input_file/input_file.hpp"
 #include "parse_sections.hpp"
 #include "validate.hpp"
 
@@ -117,13 +117,14 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
 }
 
 Scenario load_scenario(const std::string& path, KeyPlaces* places) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "", "cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read the scenario file");
+  std::string text;
+  try {
+    text = input_file::read(path, input_file::Kind::Scenario);  // a regular file within the size limit
+  } catch (const input_file::Error& e) {
+    throw ScenarioError(path, 0, 0, "", e.reason());
+  }
   std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scenario(text.str(), path, dir, places);
+  return parse_scenario(text, path, dir, places);
 }
 
 }  // namespace gnc::scenario

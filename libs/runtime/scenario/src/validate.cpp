@@ -1,10 +1,9 @@
 #include "validate.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 #include "gnc/scenario/derived.hpp"
+#include "input_files.hpp"
 #include "scalar_text.hpp"
 
 namespace gnc::scenario::detail {
@@ -132,13 +131,6 @@ void check_states(const Checker& c, const Scenario& s) {
                " J/kg");
 }
 
-void check_file(const Checker& c, const std::string& key, const std::string& path, const char* what = "table") {
-  if (path.empty() || path == "builtin" || path == "auto") return;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) c.fail(key, std::string(what) + " file not found: " + path);
-  if (!std::ifstream(path)) c.fail(key, std::string(what) + " file cannot be read: " + path);
-}
-
 }  // namespace
 
 void validate(const Context& ctx, const Scenario& s) {
@@ -146,11 +138,7 @@ void validate(const Context& ctx, const Scenario& s) {
   check_sections(c, s);
   check_timing(c, s);
   check_states(c, s);
-  check_file(c, "atmosphere.table", s.atmosphere.table);
-  check_file(c, "aerodynamics.table", s.aerodynamics.table);
-  check_file(c, "wind.table", s.wind.table);
-  if (uses_catalog(s.guidance.trajectory_update))  // a named catalog must exist where a mode reads it
-    check_file(c, "guidance.trajectory_update.catalog", s.guidance.trajectory_update.catalog, "catalog");
+  check_input_files(ctx, s);
 }
 
 }  // namespace gnc::scenario::detail

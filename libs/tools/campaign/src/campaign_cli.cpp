@@ -22,6 +22,7 @@
 #include "gnc/campaign/campaign_summary.hpp"
 #include "gnc/campaign/row_journal.hpp"
 #include "gnc/catalog_cache/catalog_cache.hpp"
+#include "gnc/launch/output_dir.hpp"
 #include "gnc/scenario/dump.hpp"
 #include "gnc/scenario/scenario_error.hpp"
 
@@ -167,6 +168,15 @@ std::vector<History> read_histories(const fs::path& dir) {
   return parse_histories_csv(read_text(p), p.string());
 }
 
+// The output folder: new, empty or written by gnc before (launch::claim_output_dir).
+void claim(const std::string& dir, const char* option) {
+  try {
+    launch::claim_output_dir(dir);
+  } catch (const launch::OutputRefused& e) {
+    throw std::invalid_argument(std::string(option) + " " + dir + ": " + e.what());
+  }
+}
+
 // Modes in order of first appearance.
 std::vector<std::string> modes_of(const std::vector<CaseRow>& rows) {
   std::vector<std::string> modes;
@@ -234,6 +244,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
     modes = make_modes(split(o.modes, ','), base, &err);
     for (const GuidanceMode& m : modes) names.push_back(m.name);
     manifest.identity = make_identity(scenario::dump_scenario(base), c.seed, names);
+    claim(o.out_dir, "--out");
     lock.emplace(o.out_dir);
     resume = resume_folder(o.out_dir, manifest, o.histories);
   } catch (const scenario::ScenarioError& e) {
@@ -403,6 +414,7 @@ int merge_mc(const std::vector<std::string>& dirs, const std::string& out_dir, s
       const std::string diff = first_difference(there.identity, merged.identity);
       if (!diff.empty()) throw std::invalid_argument(out_dir + ": holds another campaign (" + diff + "): choose another --out");
     }
+    claim(out_dir, "--out");
     write_campaign(out_dir, rows, modes, wall_s, histories, preparations, preparation_wall_s);
     if (cases) write_text(fs::path(out_dir) / kManifestFile, manifest_json(merged));
     if (!missing.empty()) {  // --allow-missing: the summary says what it lacks
@@ -470,6 +482,7 @@ int plot_mc(const std::string& dir, const std::string& out_dir, std::ostream& ou
     const fs::path csv = fs::path(dir) / "cases.csv";
     rows = parse_cases_csv(read_text(csv), csv.string());
     histories = read_histories(dir);
+    claim(out_dir, "--out");
   } catch (const std::exception& e) {
     err << e.what() << "\n";
     return 2;

@@ -54,9 +54,14 @@ struct Catalog {
   bool with_multipliers() const { return !references.empty() && references.front().data.mu0.size() > 0; }
 };
 
-// Empty if the catalog is consistent (sizes, orderings, T_nom in T_dense), else a message
-// naming the offending field (and reference index).
+// Empty if the catalog is consistent (check_structure, then check_numbers), else a message naming
+// the offending field (and reference index, row and column).
 std::string validate(const Catalog& catalog);
+// Sizes, orderings (tau increasing), T_nom in T_dense.
+std::string check_structure(const Catalog& catalog);
+// Every number finite; variable bounds may be infinite (unbounded) but not NaN, lower <= upper.
+// Needs a consistent structure.
+std::string check_numbers(const Catalog& catalog);
 
 // Big-endian bytes: header (magic, version, flags, payload size, CRC-32 of the payload,
 // gnc::wire::crc32) and payload. The catalog should be valid (validate); decode refuses an inconsistent one.
@@ -68,8 +73,9 @@ enum class DecodeStatus {
   BadMagic,           // not a catalog
   BadVersion,         // a format version this build does not read
   BadChecksum,        // CRC-32 of the payload differs: corrupted
-  InconsistentSizes,  // a size or index in the payload contradicts another (validate)
-  TrailingBytes       // more bytes than the header announces
+  InconsistentSizes,  // a size, index or order in the payload contradicts another (check_structure)
+  TrailingBytes,      // more bytes than the header announces
+  BadNumber           // a number that is not finite, though the CRC is right (check_numbers)
 };
 
 const char* to_string(DecodeStatus status);

@@ -16,6 +16,8 @@ class CatalogError : public std::runtime_error {
 
 // Validates and writes atomically (temporary file, then rename).
 void write_catalog_file(const std::filesystem::path& path, const Catalog& catalog);
+// Reads a regular file within the catalog size limit (gnc::input_file) and decodes it (CRC,
+// sizes and every number checked: decode, validate).
 Catalog read_catalog_file(const std::filesystem::path& path);
 
 }  // namespace gnc::feedback_law

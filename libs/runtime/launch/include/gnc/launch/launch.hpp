@@ -1,7 +1,7 @@
 // `gnc launch SCENARIO.yaml [--out DIR] [--in-process] [--record FILE.mcap]`: validate the scenario before anything
 // starts, run it (four processes over Fast DDS, or in process), write DIR/summary.json and
 // DIR/trajectory.csv, print the result table. Exit codes: 0 completed run, 1 failed run,
-// 2 bad input.
+// 2 bad input (docs/scenario.md, "Input files"; an output folder gnc did not write: "Output folder").
 #pragma once
 
 #include <functional>
@@ -24,7 +24,7 @@ struct LaunchOptions {
   std::string scenario_path;
   std::string out_dir;  // empty: the scenario's output.dir
   bool in_process = false;
-  std::string bin_dir;  // where the node executables are (default: beside gnc)
+  std::string bin_dir;  // where the node executables are (default: $GNC_BIN_DIR, else beside gnc)
   // Record every message of the run to this MCAP file; empty: the scenario's output.record
   // (relative to the output folder), and no recording when that is empty too.
   std::string record_path;
