@@ -63,13 +63,15 @@ nlohmann::json stable_summary(const fs::path& p) {
 // The campaign of these tests: 12 cases, open_loop, histories of the first 4.
 const std::string kCampaign = " --cases 12 --modes open_loop --histories 4 --no-plots";
 
-// A run that never ends by itself: an entry steep upwards and fast enough to leave Mars, a stop
-// energy never reached, a maximum time of centuries.
+// A run that does not end within any test's limit: an entry steep upwards and fast enough to
+// leave Mars (its energy never falls to the stop energy of 1 J/kg, the altitude never to the
+// floor), paced at real time up to the largest maximum time (1e5 s of wall clock).
 void make_hang(gnc::scenario::Scenario& s) {
   s.entry.velocity_mps = 9000.0;
   s.entry.flight_path_deg = 30.0;
-  s.stop.energy_jkg = -1.0e12;
-  s.stop.max_time_s = 1.0e10;
+  s.stop.energy_jkg = 1.0;
+  s.stop.max_time_s = 1.0e5;
+  s.simulation.realtime_factor = 1.0;
 }
 
 gc::McOptions options(const fs::path& out, uint64_t cases, int jobs, const std::string& modes, double run_timeout_s) {

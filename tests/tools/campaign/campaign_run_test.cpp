@@ -20,6 +20,7 @@
 #include "gnc/campaign/case_row.hpp"
 #include "gnc/campaign/history.hpp"
 #include "gnc/launch/in_process.hpp"
+#include "gnc/launch/output_dir.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -140,14 +141,28 @@ TEST_F(Campaign, PlotCommandRedrawsFromTheFolder) {
   ASSERT_EQ(rc_, 0);
   const fs::path d = dir("plots");
   fs::remove_all(d);
-  ASSERT_EQ(run("mc plot " + full_.string() + " --out " + d.string()), 0);
-  size_t n = 0;
-  for (const auto& e : fs::directory_iterator(d)) {
-    ++n;
-    EXPECT_EQ(slurp(e.path()).substr(0, 4), "\x89PNG") << e.path();
+  // The new folder is gnc's (its .gnc-output marker): figures only besides, and it may be redrawn.
+  for (int pass = 0; pass < 2; ++pass) {
+    ASSERT_EQ(run("mc plot " + full_.string() + " --out " + d.string()), 0) << "pass " << pass;
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(d)) {
+      if (e.path().filename() == gnc::launch::kOutputMarker) continue;
+      ++n;
+      EXPECT_EQ(slurp(e.path()).substr(0, 4), "\x89PNG") << e.path();
+    }
+    EXPECT_EQ(n, 4 + 2 * kModes);  // 4 campaign figures + 2 history figures per mode
+    EXPECT_TRUE(fs::exists(d / gnc::launch::kOutputMarker));
   }
-  EXPECT_EQ(n, 4 + 2 * kModes);  // 4 campaign figures + 2 history figures per mode
   EXPECT_EQ(run("mc plot " + dir("nonexistent").string()), 2);
+  // A folder gnc did not write is refused, and what it holds is left as it was.
+  const fs::path foreign = dir("plots_foreign");
+  fs::remove_all(foreign);
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "footprint.png") << "not gnc's";
+  EXPECT_EQ(run("mc plot " + full_.string() + " --out " + foreign.string()), 2);
+  EXPECT_EQ(slurp(foreign / "footprint.png"), "not gnc's");
+  EXPECT_FALSE(fs::exists(foreign / gnc::launch::kOutputMarker));
+  fs::remove_all(foreign);
   fs::remove_all(d);
 }
 
