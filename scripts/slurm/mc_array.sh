@@ -89,7 +89,16 @@ GNC=$(realpath "${GNC:-build/bin/gnc}")
 export GNC
 export CPUS_PER_TASK=${CPUS_PER_TASK:-8} RETRIES=${RETRIES:-2} ALLOW_MISSING=${ALLOW_MISSING:-0}
 export GNC_CACHE_DIR=${GNC_CACHE_DIR:-$out/cache}
+# OUTDIR is gnc's output folder (docs/scenario.md, "Output folder"): new, empty, or holding the
+# .gnc-output marker of an earlier campaign; its marker lets the merge step write into it.
+if [[ -d $out && ! -e $out/.gnc-output && -n $(ls -A "$out") ]]; then
+  echo "$out: holds files gnc did not write (no .gnc-output marker): give a new or empty folder," \
+    "gnc replaces nothing it did not write" >&2
+  exit 2
+fi
 mkdir -p "$out/logs" "$GNC_CACHE_DIR"
+[[ -e $out/.gnc-output ]] ||
+  echo "This folder was written by gnc; a later run may replace the outputs it wrote here." >"$out/.gnc-output"
 prepare_id=$(submit --job-name=gnc-mc-prepare --cpus-per-task="$CPUS_PER_TASK" --output="$out/logs/prepare.log" \
   --wrap="$(quoted "$GNC" mc "$scenario" --case 0 --no-plots --out "$out/prepare" "${opts[@]}")")
 # A failed prepare job (e.g. a scenario error) cancels the array instead of leaving it pending.

@@ -86,12 +86,12 @@ TEST_F(GncVerbs, BadInputExitsTwo) {
   EXPECT_EQ(gnc("analyze correction-space " + file("not_a_catalog.gnccat")), 2);
   EXPECT_EQ(gnc("analyze example-catalog " + file("rc.gnccat") + " --references 1000 --stride 1000"), 2);
   EXPECT_EQ(gnc("replay " + file("missing.mcap") + " --drive navigation --compare"), 2);
+  EXPECT_EQ(gnc("replay " + file("missing.mcap")), 2);  // the publisher: a recording refused at the door
   EXPECT_FALSE(std::filesystem::exists(file("c.gnccat")));
 }
 
 TEST_F(GncVerbs, AFailedRunExitsOne) {
   EXPECT_EQ(gnc("bag info " + file("not_a_catalog.gnccat")), 1);  // not an MCAP file: nothing to read
-  EXPECT_EQ(gnc("replay " + file("missing.mcap")), 1);           // the publisher: a failed run
 }
 
 }  // namespace
