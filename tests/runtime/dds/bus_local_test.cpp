@@ -24,7 +24,7 @@ TEST(DdsBusLocal, OwnMessagesAreDeliveredOnceInOrderOnTheCallersThread) {
   const auto caller = std::this_thread::get_id();
   bus.subscribe(msg::Topic::Tick, [&](const msg::Message& m) {
     EXPECT_EQ(std::this_thread::get_id(), caller);
-    ticks.push_back(std::get<msg::Tick>(m).tick);
+    ticks.push_back(std::get<msg::Tick>(m).tick_number);
     // Publishing from a handler queues, never re-enters.
     if (ticks.size() == 1) bus.publish(msg::Tick{99, 0.0, 0, false});
   });

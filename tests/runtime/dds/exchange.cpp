@@ -95,7 +95,7 @@ std::string exchange_all_topics(DdsBus& bus, std::uint32_t mine, std::uint32_t o
 std::string mesh(DdsBus& bus, int n, std::uint32_t id, double timeout_s) {
   int others = 0;
   bus.subscribe(msg::Topic::Tick,
-                [&](const msg::Message& m) { others += std::get<msg::Tick>(m).tick != id; });
+                [&](const msg::Message& m) { others += std::get<msg::Tick>(m).tick_number != id; });
   bus.advertise(msg::Topic::Tick);
   if (!bus.wait_matched({msg::Topic::Tick}, n - 1, timeout_s)) {
     return "mesh: matched " + std::to_string(bus.matched_readers(msg::Topic::Tick)) +

@@ -20,8 +20,8 @@ std::string count_ticks(gnc::dds::DdsBus& bus, int n) {
   std::string error;
   bus.subscribe(msg::Topic::Tick, [&](const msg::Message& m) {
     const auto& t = std::get<msg::Tick>(m);
-    if (error.empty() && t.tick != static_cast<uint32_t>(received)) {
-      error = "tick " + std::to_string(t.tick) + " arrived as number " + std::to_string(received);
+    if (error.empty() && t.tick_number != static_cast<uint32_t>(received)) {
+      error = "tick " + std::to_string(t.tick_number) + " arrived as number " + std::to_string(received);
     }
     ++received;
   });

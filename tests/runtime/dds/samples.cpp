@@ -94,7 +94,7 @@ bool equal(const msg::Message& a, const msg::Message& b) {
   switch (msg::topic_of(a)) {
     case msg::Topic::Tick: {
       const auto &x = as<msg::Tick>(a), &y = as<msg::Tick>(b);
-      return GNC_EQ(tick) && GNC_EQ(time_s) && GNC_EQ(refs_published) && GNC_EQ(final);
+      return GNC_EQ(tick_number) && GNC_EQ(time_s) && GNC_EQ(refs_published) && GNC_EQ(final);
     }
     case msg::Topic::TruthState: {
       const auto &x = as<msg::TruthState>(a), &y = as<msg::TruthState>(b);

@@ -150,14 +150,14 @@ int main(int argc, char** argv) {
     follower.ticks.pop_front();
     lk.unlock();
     if (forged == Topic::BankCommand) {
-      gnc::idl::BankCommand c = gnc::dds::to_idl(gnc::msg::BankCommand{t.tick, t.time_s, 3.14159, -1.0, 0.0, 0.0, 1, 0});
+      gnc::idl::BankCommand c = gnc::dds::to_idl(gnc::msg::BankCommand{t.tick_number, t.time_s, 3.14159, -1.0, 0.0, 0.0, 1, 0});
       written += w->write(&c) ? 1 : 0;
     } else if (forged == Topic::NodeStatus) {
       gnc::idl::NodeStatus s = gnc::dds::to_idl(gnc::msg::NodeStatus{gnc::msg::NodeId::Navigation,
-                                                                     gnc::msg::NodeState::Failed, t.tick, 0, "forged"});
+                                                                     gnc::msg::NodeState::Failed, t.tick_number, 0, "forged"});
       written += w->write(&s) ? 1 : 0;
     } else {
-      gnc::idl::Tick f = gnc::dds::to_idl(gnc::msg::Tick{t.tick + 1, t.time_s, t.refs_published + 1000, true});
+      gnc::idl::Tick f = gnc::dds::to_idl(gnc::msg::Tick{t.tick_number + 1, t.time_s, t.refs_published + 1000, true});
       written += w->write(&f) ? 1 : 0;
     }
   }

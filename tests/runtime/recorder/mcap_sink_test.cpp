@@ -79,7 +79,7 @@ TEST(McapSink, TapWritesEveryDeliveredMessageOfTheSelectedTopics) {
     EXPECT_EQ(m.publish_time, m.log_time);
     const msg::Message back = dds::deserialize(by_name.at(topic), m.data);
     if (topic == "gnc/tick") {
-      EXPECT_EQ(std::get<msg::Tick>(back).tick, m.sequence - 1);
+      EXPECT_EQ(std::get<msg::Tick>(back).tick_number, m.sequence - 1);
       EXPECT_EQ(std::get<msg::Tick>(back).final, m.sequence == 5);
     } else {
       EXPECT_EQ(std::get<msg::ImuSample>(back).drag_mps2, 1.0 + (m.sequence - 1));

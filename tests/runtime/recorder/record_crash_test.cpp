@@ -138,7 +138,7 @@ TEST(RecordCrash, SigkillOfGncRecordKeepsWhatItAcknowledgedBeforeTheLastChunkAge
   const auto& ticks = rec.payloads.at("gnc/tick");
   ASSERT_GE(ticks.size(), acknowledged) << report(r);
   for (uint32_t i = 0; i < ticks.size(); ++i)  // every tick, in order, none missing
-    ASSERT_EQ(std::get<msg::Tick>(dds::deserialize(msg::Topic::Tick, ticks[i])).tick, i);
+    ASSERT_EQ(std::get<msg::Tick>(dds::deserialize(msg::Topic::Tick, ticks[i])).tick_number, i);
   fs::remove_all(dir);
 }
 

@@ -79,7 +79,7 @@ TEST(Recorder, RecordsEverySampleOfTheSelectedTopics) {
     }
     ASSERT_EQ(topic, "gnc/tick");
     EXPECT_EQ(m.sequence, ticks + 1);
-    EXPECT_EQ(std::get<msg::Tick>(dds::deserialize(msg::Topic::Tick, m.data)).tick, ticks);  // writing order
+    EXPECT_EQ(std::get<msg::Tick>(dds::deserialize(msg::Topic::Tick, m.data)).tick_number, ticks);  // writing order
     ++ticks;
   }
   EXPECT_EQ(ticks, kN);

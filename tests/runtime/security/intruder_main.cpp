@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     if (bank)
       try_endpoint(msg::Topic::Tick, [&] {
         bus.subscribe(msg::Topic::Tick, [&](const msg::Message& m) {
-          seen_tick = std::get<msg::Tick>(m).tick;
+          seen_tick = std::get<msg::Tick>(m).tick_number;
           tick_seen = true;
         });
       });

@@ -1,5 +1,9 @@
 #include "gnc/wire/guest_messages.hpp"
 
+#include <cstring>
+#include <type_traits>
+
+#include "gnc/msg/fields.hpp"
 #include "gnc/wire/bytes.hpp"
 #include "gnc/wire/frame.hpp"
 
@@ -37,21 +41,65 @@ struct Get {
   }
 };
 
-template <class IO, class N>
-void nav_fields(IO& io, N& n) {
-  io.u32(n.tick);
-  for (auto* d : {&n.time_s, &n.altitude_m, &n.longitude_rad, &n.latitude_rad, &n.velocity_mps, &n.flight_path_rad,
-                  &n.heading_rad, &n.bank_rad, &n.energy_jkg, &n.drag_mps2, &n.lift_mps2, &n.lift_factor,
-                  &n.drag_factor, &n.mass_factor, &n.lift_factor_var, &n.drag_factor_var, &n.mass_factor_var})
-    io.f64(*d);
+// A message member by its type: u32, i32, f64, bool as u8, an enum as u8, f64s, text.
+template <class IO>
+struct ByType {
+  IO& io;
+  template <class T>
+  void operator()(const char*, T& v) {
+    using V = std::remove_const_t<T>;
+    if constexpr (std::is_enum_v<V>) {
+      std::uint8_t n = static_cast<std::uint8_t>(v);
+      io.u8(n);
+      if constexpr (!std::is_const_v<T>) v = static_cast<V>(n);
+    } else if constexpr (std::is_same_v<V, std::uint32_t>) {
+      io.u32(v);
+    } else if constexpr (std::is_same_v<V, std::int32_t>) {
+      io.i32(v);
+    } else if constexpr (std::is_same_v<V, double>) {
+      io.f64(v);
+    } else if constexpr (std::is_same_v<V, bool>) {
+      io.b(v);
+    } else if constexpr (std::is_same_v<V, std::vector<double>>) {
+      io.f64s(v);
+    } else {
+      static_assert(std::is_same_v<V, std::string>, "a member type the wire has no encoding for");
+      io.text(v);
+    }
+  }
+};
+
+// Every member of a message, in the order of its field list (gnc/msg/fields.hpp).
+template <class IO, class M>
+void all_fields(IO& io, M& m) {
+  msg::visit_fields(m, ByType<IO>{io});
 }
 
-template <class IO, class C>
-void command_fields(IO& io, C& c) {
-  io.u32(c.tick);
-  for (auto* d : {&c.time_s, &c.bank_cmd_rad, &c.lod_cmd, &c.drag_ref_mps2, &c.drag_error_mps2}) io.f64(*d);
-  io.u32(c.ref_seq);
-  io.i32(c.reversals);
+// The members of a ReferenceTrajectory the guest's tracker reads (what the host sends it).
+bool tracker_reads(const char* name) {
+  for (const char* f : {"seq", "computed_tick", "valid_from_tick", "valid", "iterations", "energy_jkg", "drag_mps2",
+                        "lod_vertical", "altitude_m", "velocity_mps", "flight_path_rad"})
+    if (std::strcmp(name, f) == 0) return true;
+  return false;
+}
+
+template <class IO, class R>
+void reference_fields(IO& io, R& r) {
+  ByType<IO> put{io};
+  msg::visit_fields(r, [&](const char* name, auto& v) {
+    if (tracker_reads(name)) put(name, v);
+  });
+}
+
+// Every member of a ReferenceTrajectory (the UpdateReply: the host publishes it as the
+// trajectory-update node would): those the tracker reads, then the others.
+template <class IO, class R>
+void full_reference_fields(IO& io, R& r) {
+  reference_fields(io, r);
+  ByType<IO> put{io};
+  msg::visit_fields(r, [&](const char* name, auto& v) {
+    if (!tracker_reads(name)) put(name, v);
+  });
 }
 
 template <class IO, class S>
@@ -73,29 +121,6 @@ void setup_fields(IO& io, S& s) {
   for (auto* d : {&v.mass, &v.diameter, &v.nose_radius, &v.area}) io.f64(*d);
   for (auto* a : {&s.altitude_m, &s.density_kgm3, &s.sound_speed_mps, &s.mach, &s.cd, &s.cl}) io.f64s(*a);
   io.u32(s.every_ticks);
-}
-
-template <class IO, class R>
-void reference_fields(IO& io, R& r) {
-  io.u32(r.seq);
-  io.u32(r.computed_tick);
-  io.u32(r.valid_from_tick);
-  io.b(r.valid);
-  io.i32(r.iterations);
-  for (auto* a : {&r.energy_jkg, &r.drag_mps2, &r.lod_vertical, &r.altitude_m, &r.velocity_mps, &r.flight_path_rad})
-    io.f64s(*a);
-}
-
-// Every field of a ReferenceTrajectory (the UpdateReply: the host publishes it as the
-// trajectory-update node would). The reason is written as u16 length + bytes.
-template <class IO, class R>
-void full_reference_fields(IO& io, R& r) {
-  reference_fields(io, r);
-  std::uint8_t source = static_cast<std::uint8_t>(r.source);
-  io.u8(source);
-  r.source = static_cast<msg::ReferenceSource>(source);
-  for (auto* a : {&r.time_s, &r.longitude_rad, &r.latitude_rad, &r.heading_rad, &r.bank_rad}) io.f64s(*a);
-  io.text(r.reason);
 }
 
 template <class IO, class S>
@@ -178,12 +203,12 @@ std::vector<std::uint8_t> encode(const StepRequest& m) {
     io.u32(m.tick);
     io.f64(m.time_s);
     io.u32(m.refs_published);
-    nav_fields(io, m.nav);
+    all_fields(io, m.nav);
   });
 }
 std::vector<std::uint8_t> encode(const StepReply& m) {
   return put([&](Put& io) {
-    command_fields(io, m.command);
+    all_fields(io, m.command);
     counts_fields(io, m.counts);
   });
 }
@@ -218,12 +243,12 @@ bool decode(const std::vector<std::uint8_t>& p, StepRequest& m) {
     io.u32(m.tick);
     io.f64(m.time_s);
     io.u32(m.refs_published);
-    nav_fields(io, m.nav);
+    all_fields(io, m.nav);
   });
 }
 bool decode(const std::vector<std::uint8_t>& p, StepReply& m) {
   return get(p, [&](Get& io) {
-    command_fields(io, m.command);
+    all_fields(io, m.command);
     counts_fields(io, m.counts);
   });
 }
@@ -251,7 +276,7 @@ std::vector<std::uint8_t> encode(const UpdateAck& m) {
 std::vector<std::uint8_t> encode(const UpdateRequest& m) {
   return put([&](Put& io) {
     io.u32(m.tick);
-    nav_fields(io, m.nav);
+    all_fields(io, m.nav);
   });
 }
 std::vector<std::uint8_t> encode(const UpdateReply& m) {
@@ -283,7 +308,7 @@ bool decode(const std::vector<std::uint8_t>& p, UpdateAck& m) {
 bool decode(const std::vector<std::uint8_t>& p, UpdateRequest& m) {
   return get(p, [&](Get& io) {
     io.u32(m.tick);
-    nav_fields(io, m.nav);
+    all_fields(io, m.nav);
   });
 }
 bool decode(const std::vector<std::uint8_t>& p, UpdateReply& m) {

@@ -72,7 +72,7 @@ BridgeNode::BridgeNode(const scenario::Scenario& s, bus::Bus& bus, std::unique_p
   bus_.subscribe(msg::Topic::Tick, [this](const msg::Message& m) {
     const auto& t = std::get<msg::Tick>(m);
     if (t.final) finished_ = true;
-    if (t.tick == next_tick_ && !t.final) tick_ = t;
+    if (t.tick_number == next_tick_ && !t.final) tick_ = t;
     try_step();
   });
   bus_.subscribe(msg::Topic::NavEstimate, [this](const msg::Message& m) {
@@ -174,7 +174,7 @@ void BridgeNode::try_step() {
   if (!tick_ || !nav_) return;
   const std::uint32_t announced = tick_->refs_published;
   if (!update_role_ && announced > 0 && (max_ref_seq_ < announced || references_ < announced)) return;
-  const std::uint32_t k = tick_->tick;
+  const std::uint32_t k = tick_->tick_number;
   if (options_.stop_guest_at_tick && k == options_.stop_guest_at_tick && !fallback_) session_.link().signal(SIGSTOP);
   const double time_s = tick_->time_s;
   const msg::NavEstimate nav = *nav_;

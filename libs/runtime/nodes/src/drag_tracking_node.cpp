@@ -16,7 +16,7 @@ DragTrackingNode::DragTrackingNode(const scenario::Scenario& s, bus::Bus& bus)
   bus_.subscribe(msg::Topic::Tick, [this](const msg::Message& m) {
     const auto& t = std::get<msg::Tick>(m);
     if (t.final) finished_ = true;
-    if (t.tick == next_tick_ && !t.final) tick_ = t;
+    if (t.tick_number == next_tick_ && !t.final) tick_ = t;
     try_command();
   });
   bus_.subscribe(msg::Topic::NavEstimate, [this](const msg::Message& m) {
@@ -50,7 +50,7 @@ void DragTrackingNode::try_command() {
       (references_.empty() || references_.rbegin()->first < tick_->refs_published ||
        references_.size() < tick_->refs_published))
     return;
-  const uint32_t k = tick_->tick;
+  const uint32_t k = tick_->tick_number;
   msg::BankCommand c;
   if (k % every_ticks_ != 0) {
     c = held_;

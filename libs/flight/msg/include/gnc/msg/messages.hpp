@@ -1,5 +1,6 @@
 // The project's topics as plain C++ values (std only, so that they compile for SPARC).
-// idl/ mirrors each struct field by field for Fast DDS; libs/runtime/dds converts between the two.
+// idl/ mirrors each struct field by field for DDS; fields.hpp lists each struct's members once
+// for everything that goes through them field by field (DDS conversion, replay, the guest wire).
 // Units are in the field names; angles are radians unless a name says otherwise.
 #pragma once
 
@@ -12,8 +13,8 @@ namespace gnc::msg {
 
 // Lockstep clock, owned by the environment simulation (docs/architecture.md).
 struct Tick {
-  uint32_t tick = 0;            // 10 Hz step counter, 0 at the entry interface
-  double time_s = 0.0;          // tick * step
+  uint32_t tick_number = 0;     // 10 Hz step counter, 0 at the entry interface (IDL: a member may not be named like its struct)
+  double time_s = 0.0;          // tick_number * step [s]
   uint32_t refs_published = 0;  // reference trajectories the trajectory-update node has published so far
   bool final = false;           // the run ends after this tick
 };
