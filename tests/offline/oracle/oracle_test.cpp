@@ -26,9 +26,11 @@ const scenario::Scenario& base() {
   return s;
 }
 
-// The campaign's modes oracle and open_loop on the base scenario (the nominal oracle solved once).
+// The campaign's modes oracle, open_loop and predictor_corrector on the base scenario (the
+// nominal oracle solved once).
 const std::vector<campaign::GuidanceMode>& modes() {
-  static const std::vector<campaign::GuidanceMode> m = campaign::make_modes({"oracle", "open_loop"}, base());
+  static const std::vector<campaign::GuidanceMode> m =
+      campaign::make_modes({"oracle", "open_loop", "predictor_corrector"}, base());
   return m;
 }
 
@@ -150,6 +152,21 @@ TEST(Oracle, NeverWorseThanTheOpenLoopNominalBank) {
     ASSERT_EQ(o.result.status, msg::RunStatus::Completed) << k;
     EXPECT_LE(o.miss.horizontal_km, n.miss.horizontal_km) << k;
     EXPECT_LT(o.miss.horizontal_km, 0.1) << k << ": open loop " << n.miss.horizontal_km << " km";
+    EXPECT_LE(o.result.dynamic_pressure_pa, scenario::max_dynamic_pressure_pa(base())) << k;
+  }
+}
+
+// Cases whose solve from the nominal alone ended 19-22 km off (a local minimum: the bank reversals
+// of the other lateral sense), where the predictor-corrector's run ends 3.0, 4.7 and 4.5 km off:
+// the oracle, flown by the campaign's run, ends at most 0.1 km farther than the
+// predictor-corrector's (here within 0.1 km of the target), inside the parachute limit.
+TEST(Oracle, NeverWorseThanThePredictorCorrector) {
+  for (uint64_t k : {38u, 170u, 26u}) {
+    const nodes::RunSummary o = launch::run_in_process(case_of(k, 0)).summary;
+    const nodes::RunSummary pc = launch::run_in_process(case_of(k, 2)).summary;
+    ASSERT_EQ(o.result.status, msg::RunStatus::Completed) << k;
+    EXPECT_LE(o.miss.horizontal_km, pc.miss.horizontal_km + 0.1)
+        << k << ": oracle " << o.miss.horizontal_km << " km, predictor-corrector " << pc.miss.horizontal_km;
     EXPECT_LE(o.result.dynamic_pressure_pa, scenario::max_dynamic_pressure_pa(base())) << k;
   }
 }

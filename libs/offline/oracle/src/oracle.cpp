@@ -151,6 +151,16 @@ bool better(const Flight& a, const Flight& b, const World& w) {
   return a.miss.horizontal_km < b.miss.horizontal_km;
 }
 
+// The start's bank profile mirrored about the initial bank (every bank acceleration negated): the
+// same energy management with the other lateral sense (solve reads only a start's controls and
+// duration).
+Solution mirrored(const Solution& s, const OracleOptions& o) {
+  const sensitivity::Layout L = make_layout(s.tau, o.arcs);
+  Solution m = s;
+  for (int i = 0; i < L.lu(); ++i) m.z[L.u(i, 0)] = -m.z[L.u(i, 0)];
+  return m;
+}
+
 }  // namespace
 
 ocp::SolverOptions OracleOptions::default_solver() {
@@ -218,38 +228,51 @@ std::vector<scenario::BankPoint> schedule_of(const World& w, const Solution& s, 
 std::string Plan::note() const {
   char buf[200];
   std::snprintf(buf, sizeof buf, "oracle: %s, %d solves, %d Ipopt iterations, flown %.3f km%s", status.c_str(),
-                solves, iterations, flight.miss.horizontal_km, fallback ? " (the fallback schedule)" : "");
+                solves, iterations, flight.miss.horizontal_km,
+                fallback ? " (the fallback schedule)" : mirrored ? " (from the mirrored start)" : "");
   return buf;
 }
 
 Plan plan(const World& w, const Solution& nominal, const OracleOptions& o,
           const std::vector<scenario::BankPoint>* fallback) {
   Plan best;
-  bool have = false;
-  double aim_lon = w.target_longitude_rad, aim_lat = w.target_latitude_rad;
-  Solution s = solve(w, nominal, aim_lon, aim_lat, o);
-  for (int k = 1;; ++k) {
+  // Flies a solution, keeps it when its flight is the best so far; returns the flight.
+  auto fly_and_keep = [&](const Solution& s, bool from_mirror) {
     std::vector<scenario::BankPoint> sched = schedule_of(w, s, o);
     const Flight f = fly(w, sched);
-    best.solves = k;
+    ++best.solves;
     best.iterations += s.iterations;
-    best.status = s.status;
-    if (!have || better(f, best.flight, w)) {
+    if (best.solves == 1 || better(f, best.flight, w)) {
       best.schedule = std::move(sched);
       best.flight = f;
-      have = true;
+      best.status = s.status;
+      best.mirrored = from_mirror;
     }
-    if (f.miss.horizontal_km < o.aim_tolerance_km || k >= o.max_aims) break;
-    // Aim off by the flown end point's error against the plan's.
+    return f;
+  };
+  auto done = [&](const Flight& f) { return f.acceptable(w) && f.miss.horizontal_km < o.aim_tolerance_km; };
+  // 1. The two starts: the nominal, and its mirror image when the first does not already end at the target.
+  Solution s = solve(w, nominal, w.target_longitude_rad, w.target_latitude_rad, o);
+  Flight f = fly_and_keep(s, false);
+  bool from_mirror = false;
+  if (!done(f)) {
+    const Solution m = solve(w, mirrored(nominal, o), w.target_longitude_rad, w.target_latitude_rad, o);
+    const Flight fm = fly_and_keep(m, true);
+    if (better(fm, f, w)) s = m, f = fm, from_mirror = true;
+  }
+  // 2. Aiming from the better one: the aim point moved by the flown end point's error against the plan's.
+  double aim_lon = w.target_longitude_rad, aim_lat = w.target_latitude_rad;
+  for (int k = 1; k < o.max_aims && !done(f); ++k) {
     aim_lon -= f.longitude_rad - s.planned_longitude_rad;
     aim_lat -= f.latitude_rad - s.planned_latitude_rad;
     s = solve(w, s, aim_lon, aim_lat, o);
+    f = fly_and_keep(s, from_mirror);
   }
   if (fallback) {
-    const Flight f = fly(w, *fallback);
-    if (better(f, best.flight, w)) {
+    const Flight fb = fly(w, *fallback);
+    if (better(fb, best.flight, w)) {
       best.schedule = *fallback;
-      best.flight = f;
+      best.flight = fb;
       best.fallback = true;
     }
   }

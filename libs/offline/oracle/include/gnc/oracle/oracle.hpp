@@ -5,11 +5,15 @@
 //     warm-started from the nominal: the oracle solution of the undispersed world (solve_nominal),
 //     whose controls and duration are flown in the case's world from its entry state.
 //  2. Its bank profile is turned into the attitude loop's commands (command.hpp) and flown in the
-//     simulation's truth (flight.hpp). The transcription's integration error and the loop's
-//     residual lag move the flown end point a little from the planned one; the problem is then
-//     solved again (warm) with the aim point moved by that error, at most `max_aims` solves in
-//     all, and the best flown schedule is kept.
-//  3. A fallback schedule (the campaign's open-loop nominal bank profile) is flown too and kept
+//     simulation's truth (flight.hpp). When that flight does not end within `aim_tolerance_km`
+//     inside the limits, the problem is solved again from the nominal's mirror image (the bank
+//     accelerations negated: the other lateral sense), since the problem's local minima differ in
+//     the sense of the bank reversals; the better of the two flights is kept.
+//  3. The transcription's integration error and the loop's residual lag move the flown end point
+//     a little from the planned one; from the better start the problem is solved again (warm)
+//     with the aim point moved by that error, at most `max_aims` solves from it, and the best
+//     flown schedule of all is kept.
+//  4. A fallback schedule (the campaign's open-loop nominal bank profile) is flown too and kept
 //     when it ends closer while keeping the limits, so the oracle is never worse than it.
 #pragma once
 
@@ -25,8 +29,8 @@ namespace gnc::oracle {
 
 struct OracleOptions {
   int grid_points = 81;
-  int arcs = 20;
-  int max_aims = 3;               // solves per case, the first one included
+  int arcs = 40;  // of 2 RK4 steps (docs/montecarlo.md, "Oracle": fewer local minima than 20)
+  int max_aims = 3;               // solves from the better start, its first one included
   double aim_tolerance_km = 0.05;  // a flown miss below this ends the aiming
   OracleWeights weights;
   ocp::SolverOptions solver = default_solver();
@@ -61,10 +65,11 @@ struct Plan {
   Flight flight;                              // the oracle's own flight of it
   int solves = 0;
   int iterations = 0;  // Ipopt iterations of all solves
-  std::string status;  // of the last solve
+  std::string status;  // of the solve whose flight was kept
+  bool mirrored = false;  // that solve came from the mirrored start
   bool fallback = false;  // the fallback schedule was better
-  // "oracle: Solve_Succeeded, 2 solves, 41 Ipopt iterations, flown 0.012 km" (the campaign row's
-  // message starts with it).
+  // "oracle: Solve_Succeeded, 2 solves, 41 Ipopt iterations, flown 0.012 km", with " (from the
+  // mirrored start)" or " (the fallback schedule)" (the campaign row's message starts with it).
   std::string note() const;
 };
 
