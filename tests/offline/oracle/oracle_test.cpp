@@ -127,6 +127,20 @@ TEST(Oracle, FixedSizeDualsEqualTheRunTimeSizedOnes) {
   EXPECT_LE((ha - hb).cwiseAbs().maxCoeff(), 1e-13 * hb.cwiseAbs().maxCoeff());
 }
 
+// A start solved on another number of arcs is refused before its variables are read.
+TEST(Oracle, AStartOfAnotherLayoutIsRefused) {
+  const oracle::World w = oracle::make_world(base());
+  oracle::Solution start;
+  start.tau = sensitivity::equidistant_grid(81);
+  start.z = Eigen::VectorXd::Constant(250, 1.0);  // 81 controls, 21 nodes of 8 states, the duration: 20 arcs
+  try {
+    oracle::solve(w, start, w.target_longitude_rad, w.target_latitude_rad);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("250 variables, the layout of 40 arcs 410"), std::string::npos) << e.what();
+  }
+}
+
 // The undispersed entry (the base scenario as it is): the campaign's run of the oracle's schedule,
 // navigation noise and all, ends within 0.1 km of the target, inside every limit.
 TEST(Oracle, UndispersedCaseEndsWithin100Metres) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "gnc/ocp/models_scalar.hpp"
 #include "gnc/ocp/ocp_nlp.hpp"
@@ -204,6 +205,9 @@ Solution solve_nominal(const World& w, const OracleOptions& o) {
 Solution solve(const World& w, const Solution& start, double aim_lon, double aim_lat, const OracleOptions& o) {
   const OracleProblem pb(w, o.weights);
   const sensitivity::Layout L = make_layout(start.tau, o.arcs);
+  if (start.z.size() != L.nz())
+    throw std::invalid_argument("oracle: the start has " + std::to_string(start.z.size()) + " variables, the layout of " +
+                                std::to_string(o.arcs) + " arcs " + std::to_string(L.nz()));
   const Eigen::VectorXd p = aim(aim_lon, aim_lat);
   Nlp nlp = make_nlp(pb, L, p);
   // The start's bank profile flown in this world from its entry, until the stop energy.

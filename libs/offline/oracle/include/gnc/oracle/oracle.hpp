@@ -53,7 +53,8 @@ struct Solution {
 // The oracle of the undispersed world (a cold solve from a constant-bank start).
 Solution solve_nominal(const World& w, const OracleOptions& o = {});
 
-// The OCP warm-started from `start` (its controls and duration), aimed at (lon, lat).
+// The OCP warm-started from `start` (its controls and duration), aimed at (lon, lat). Throws
+// std::invalid_argument when `start` was solved on another number of arcs than `o.arcs`.
 Solution solve(const World& w, const Solution& start, double aim_longitude_rad, double aim_latitude_rad,
                const OracleOptions& o = {});
 
