@@ -24,6 +24,9 @@ using namespace gnc;
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+constexpr double kDefaultAltitudeWeight = 1.0;  // docs/scenario.md
+constexpr std::size_t kWeightCaseTime_s = 100;     // AltitudeWeightTradesAltitudeForRange
+constexpr double kWeightCaseLongitude_deg = -1.0;
 
 // The estimate at sample i of a plan: its time, state and bank (factors 1).
 msg::NavEstimate estimate_at(const msg::ReferenceTrajectory& r, std::size_t i) {
@@ -218,6 +221,75 @@ TEST(PredictorCorrector, UnreachableTargetIsTheLeastSquaresCompromise) {
   EXPECT_NE(plan.reference.reason.find("least squares, residual"), std::string::npos);
 }
 
+namespace {
+// The smallest weighted residual |(downrange, w x altitude)| over a 4 deg grid of (sigma_0,
+// sigma_f) within the tracker's bank limits: the corrector's independent reference.
+double scanned_minimum(const nodes::Predictor& p, const nodes::PredictorStart& x0, double w) {
+  const double lo = p.lateral().bank_min_rad, hi = p.lateral().bank_max_rad;
+  double best = 1e300;
+  for (double s0 = lo; s0 <= hi + 1e-12; s0 += 4 * kDeg)
+    for (double sf = lo; sf <= hi + 1e-12; sf += 4 * kDeg)
+      best = std::fmin(best, nodes::corrector_residual(p.fly(x0, s0, sf, false).miss, w).norm());
+  return best;
+}
+
+// A plan from the nominal plan's state at time_s with dv [m/s] and dlon [deg] added.
+struct CorrectorCase {
+  scenario::Scenario s = pc_scenario();
+  nodes::PredictorCorrector pc{s, nodes::make_tracker_config(s)};
+  nodes::PredictorStart x0;
+  nodes::PredictorPlan first;
+  CorrectorCase(std::size_t time_s, double dv, double dlon) {
+    first = pc.initial();
+    msg::NavEstimate n = estimate_at(first.reference, time_s);
+    n.velocity_mps += dv;
+    n.longitude_rad += dlon * kDeg;
+    x0 = nodes::predictor_start(n);
+  }
+  nodes::PredictorPlan plan(double w) const {
+    return nodes::correct_plan(pc.predictor(), x0, first.bank_start_rad, first.bank_end_rad, {30, 0.05, w});
+  }
+};
+}  // namespace
+
+// The target 0.25 deg of longitude (about 15 km) further from the nominal plan's state at 100 s:
+// the best plan holds sigma_0 at the lower bank limit (full lift-up) and moves sigma_f. The
+// corrector holds the bound and steps in sigma_f alone (active set); its plan is the scan's
+// minimum (within 0.1 km) and meets the range. The clamped two-parameter step crept along the
+// bound instead: 1.61 km residual (downrange -1.59 km) after 30 iterations, the scan 0.51 km.
+TEST(PredictorCorrector, CorrectorHoldsABankAtItsLimitAndMovesTheOther) {
+  const CorrectorCase c(100, 0.0, -0.25);
+  const nodes::PredictorPlan plan = c.plan(1.0);
+  const double scan = scanned_minimum(c.pc.predictor(), c.x0, 1.0);
+  std::printf("downrange %.3f km, altitude %.3f km, sigma_0 %.2f deg, sigma_f %.2f deg, %d iterations; scan %.3f km\n",
+              plan.miss.downrange_km, plan.miss.altitude_km, plan.bank_start_rad / kDeg, plan.bank_end_rad / kDeg,
+              plan.iterations, scan);
+  ASSERT_TRUE(plan.reference.valid) << plan.reference.reason;
+  EXPECT_EQ(plan.bank_start_rad, c.pc.predictor().lateral().bank_min_rad);
+  EXPECT_LT(std::hypot(plan.miss.downrange_km, plan.miss.altitude_km), scan + 0.1);
+  EXPECT_LT(std::fabs(plan.miss.downrange_km), 0.1);
+}
+
+// The weight of the altitude residual (predictor_corrector.altitude_weight w) on a target out of
+// reach in range and altitude together (the nominal plan's state at 120 s, 100 m/s slower): with
+// equal weights the compromise gives up range for altitude (measured -0.094 km downrange, 0.509
+// km altitude); with w = 0.1 it gives up altitude instead (-0.001, 0.526). Each plan is the
+// scan's minimum of its own weighted residual.
+TEST(PredictorCorrector, AltitudeWeightTradesAltitudeForRange) {
+  const CorrectorCase c(120, -100.0, 0.0);
+  const nodes::PredictorPlan equal = c.plan(1.0), weighted = c.plan(0.1);
+  std::printf("w 1: downrange %.3f km, altitude %.3f km; w 0.1: downrange %.3f km, altitude %.3f km; %s\n",
+              equal.miss.downrange_km, equal.miss.altitude_km, weighted.miss.downrange_km, weighted.miss.altitude_km,
+              weighted.reference.reason.c_str());
+  ASSERT_TRUE(equal.reference.valid && weighted.reference.valid);
+  EXPECT_GT(std::fabs(equal.miss.downrange_km), 0.05);  // equal weights give up range
+  EXPECT_LT(std::fabs(weighted.miss.downrange_km), std::fabs(equal.miss.downrange_km) / 10.0);
+  EXPECT_GT(weighted.miss.altitude_km, equal.miss.altitude_km);
+  EXPECT_LT(nodes::corrector_residual(equal.miss, 1.0).norm(), scanned_minimum(c.pc.predictor(), c.x0, 1.0) + 0.02);
+  EXPECT_LT(nodes::corrector_residual(weighted.miss, 0.1).norm(), scanned_minimum(c.pc.predictor(), c.x0, 0.1) + 0.02);
+  EXPECT_NE(weighted.reference.reason.find("least squares, residual"), std::string::npos);
+}
+
 // The node: the start plan (seq 1, ticks 0/0), then one plan per update slot k (every 100 ticks)
 // with computed_tick k and valid_from_tick k + 1 (latency 0.1 s), each acknowledged with the
 // count including it; no plan between slots.
@@ -268,11 +340,16 @@ TEST(PredictorCorrector, ScenarioKeys) {
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.max_iterations, 6u);
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.tolerance_km, 0.05);
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.factor_gain, 0.1);
+  EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.altitude_weight, kDefaultAltitudeWeight);
   EXPECT_FALSE(scenario::uses_catalog(s.guidance.trajectory_update));
   const scenario::Scenario d = scenario::parse_scenario("name: t\n", "t.yaml", ".");
   EXPECT_EQ(d.guidance.trajectory_update.predictor_corrector.step_s, 1.0);
+  EXPECT_EQ(d.guidance.trajectory_update.predictor_corrector.altitude_weight, kDefaultAltitudeWeight);
+  const scenario::Scenario o = scenario::parse_scenario(
+      "guidance:\n  trajectory_update:\n    predictor_corrector: {altitude_weight: 2.5}\n", "t.yaml", ".");
+  EXPECT_EQ(o.guidance.trajectory_update.predictor_corrector.altitude_weight, 2.5);
   scenario::Scenario m = s;
-  m.guidance.trajectory_update.predictor_corrector = {0.5, 9, 0.02, 0.3};
+  m.guidance.trajectory_update.predictor_corrector = {0.5, 9, 0.02, 0.3, 0.7};
   EXPECT_EQ(scenario::parse_scenario(scenario::dump_scenario(m), "dump.yaml", "."), m);
   auto error_of = [](const std::string& text) -> std::string {
     try {
@@ -290,4 +367,8 @@ TEST(PredictorCorrector, ScenarioKeys) {
             "t.yaml:3:40: guidance.trajectory_update.predictor_corrector.factor_gain: must be > 0 and <= 1, got 0");
   EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {tolerance_km: -1}\n"),
             "t.yaml:3:41: guidance.trajectory_update.predictor_corrector.tolerance_km: must be > 0 and <= 10000, got -1");
+  EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {altitude_weight: 0}\n"),
+            "t.yaml:3:44: guidance.trajectory_update.predictor_corrector.altitude_weight: must be > 0 and <= 10, got 0");
+  EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector:\n      altitude_weight: 11\n"),
+            "t.yaml:4:24: guidance.trajectory_update.predictor_corrector.altitude_weight: must be > 0 and <= 10, got 11");
 }

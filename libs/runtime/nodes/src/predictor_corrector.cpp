@@ -26,9 +26,9 @@ using State = models::StateVector<double>;
 
 double clamp(double x, double lo, double hi) { return std::fmin(hi, std::fmax(lo, x)); }
 
-std::string format(const char* fmt, double a, double b, int n) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, fmt, a, b, n);
+std::string format(const char* fmt, double a, double b, double c, int n) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, n);
   return buf;
 }
 }  // namespace
@@ -143,8 +143,12 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
   return out;
 }
 
+Eigen::Vector2d corrector_residual(const guidance::Miss& m, double altitude_weight) {
+  return Eigen::Vector2d(m.downrange_km, altitude_weight * m.altitude_km);
+}
+
 PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double guess_start, double guess_end,
-                           int max_iterations, double tolerance_km) {
+                           const CorrectorOptions& o) {
   PredictorPlan plan;
   const double lo = p.lateral().bank_min_rad, hi = p.lateral().bank_max_rad;
   auto residual = [&](const Eigen::Vector2d& q) {
@@ -153,9 +157,11 @@ PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double 
     return Eigen::Vector2d(f.miss.downrange_km, f.miss.altitude_km);
   };
   // (3.49)-(3.52): forward-difference Jacobian and (damped) Newton step, with (sigma_0, sigma_f)
-  // in the place of (L_cur, E_nxt) and (downrange, altitude) in that of (downrange, crossrange).
+  // in the place of (L_cur, E_nxt) and (downrange, w x altitude) in that of (downrange, crossrange);
+  // converged when the unweighted miss (downrange, altitude) is below the tolerance.
   const Eigen::Vector2d guess(clamp(guess_start, lo, hi), clamp(guess_end, lo, hi));
-  const BankProfileFit fit = fit_bank_profile(residual, guess, lo, hi, max_iterations, tolerance_km);
+  const BankProfileFit fit =
+      fit_bank_profile(residual, guess, lo, hi, o.max_iterations, o.tolerance_km, {1.0, o.altitude_weight});
   const DesignFlight f = p.fly(x0, fit.p[0], fit.p[1], true);
   plan.start_energy_jkg = p.energy_jkg(x0);
   plan.bank_start_rad = fit.p[0];
@@ -173,15 +179,21 @@ PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double 
   else if (!r.valid)
     r.reason = "predictor-corrector (source Fixed): too close to the stop energy";
   else
-    r.reason = format(residual_km <= tolerance_km
-                          ? "predictor-corrector (source Fixed): converged, residual %.3f km (downrange %.3f km), %d iterations"
-                          : "predictor-corrector (source Fixed): least squares, residual %.3f km (downrange %.3f km), %d iterations",
-                      residual_km, f.miss.downrange_km, fit.iterations);
+    r.reason = format(residual_km <= o.tolerance_km
+                          ? "predictor-corrector (source Fixed): converged, residual %.3f km (downrange %.3f km, altitude "
+                            "%.3f km), %d iterations"
+                          : "predictor-corrector (source Fixed): least squares, residual %.3f km (downrange %.3f km, "
+                            "altitude %.3f km), %d iterations",
+                      residual_km, f.miss.downrange_km, f.miss.altitude_km, fit.iterations);
   return plan;
 }
 
 PredictorCorrector::PredictorCorrector(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral)
     : predictor_(s, lateral), options_(s.guidance.trajectory_update.predictor_corrector), nominal_(nominal_start(s)) {}
+
+CorrectorOptions PredictorCorrector::corrector(int max_iterations) const {
+  return {max_iterations, options_.tolerance_km, options_.altitude_weight};
+}
 
 const PredictorPlan& PredictorCorrector::initial() {
   double best = 1e300, bank = 60 * kDeg;
@@ -189,10 +201,10 @@ const PredictorPlan& PredictorCorrector::initial() {
   for (double b = 20; b <= 160; b += 20) {  // the constant bank with the smallest miss
     const DesignFlight f = predictor_.fly(nominal_, b * kDeg, b * kDeg, false);
     ++flights;
-    const double r = std::hypot(f.miss.downrange_km, f.miss.altitude_km);
+    const double r = corrector_residual(f.miss, options_.altitude_weight).norm();
     if (r < best) best = r, bank = b * kDeg;
   }
-  plan_ = correct_plan(predictor_, nominal_, bank, bank, kInitialIterations, options_.tolerance_km);
+  plan_ = correct_plan(predictor_, nominal_, bank, bank, corrector(kInitialIterations));
   plan_.flights += flights;
   return plan_;
 }
@@ -212,8 +224,8 @@ PredictorPlan PredictorCorrector::update(const msg::NavEstimate& n) {
   const double span = plan_.start_energy_jkg - ef;
   const double f = span > 0.0 ? clamp((plan_.start_energy_jkg - e_now) / span, 0.0, 1.0) : 1.0;
   const double guess_start = plan_.bank_start_rad + (plan_.bank_end_rad - plan_.bank_start_rad) * f;
-  PredictorPlan next = correct_plan(predictor_, x0, guess_start, plan_.bank_end_rad,
-                                    static_cast<int>(options_.max_iterations), options_.tolerance_km);
+  PredictorPlan next =
+      correct_plan(predictor_, x0, guess_start, plan_.bank_end_rad, corrector(static_cast<int>(options_.max_iterations)));
   if (next.reference.valid) plan_ = next;  // an invalid plan is published (rejected) but not kept
   return next;
 }

@@ -14,11 +14,13 @@
 // step and realised by the simulation's attitude loop (sim::attitude_rates, started at rest at the
 // estimated bank), integrated on its own in 0.1 s sub-steps since it depends on the command only.
 //
-// Corrector: (sigma_0, sigma_f) solve downrange miss = 0 and altitude = target altitude at E_f
+// Corrector: (sigma_0, sigma_f) solve downrange miss = 0 and altitude = target altitude at E_f,
+// the altitude residual weighted by predictor_corrector.altitude_weight w
 // (fit_bank_profile: Levenberg-Marquardt, forward-difference 2x2 Jacobian), i.e. the Taylor
 // step (3.49)-(3.51) with (sigma_0, sigma_f) in the place of (L_cur, E_nxt), warm-started from the
 // previous plan's profile evaluated at E_now, clamped to the tracker's bank limits. An
-// unreachable target gives the least-squares compromise, published with its residual.
+// unreachable target gives the least-squares compromise of (downrange, w x altitude), published
+// with its residual: w < 1 gives up altitude (inside the parachute corridor) before range.
 #pragma once
 
 #include <string>
@@ -89,9 +91,18 @@ struct PredictorPlan {
   int flights = 0;
 };
 
+// The corrector's residual at E_f [km]: (downrange miss, altitude_weight x altitude miss).
+Eigen::Vector2d corrector_residual(const guidance::Miss& m, double altitude_weight);
+
+struct CorrectorOptions {
+  int max_iterations = 6;
+  double tolerance_km = 0.05;    // converged when |(downrange, altitude)| is below
+  double altitude_weight = 1.0;  // w of the altitude residual
+};
+
 // The plan from x0 by the corrector, started at (guess_start, guess_end) [rad].
 PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double guess_start_rad, double guess_end_rad,
-                           int max_iterations, double tolerance_km);
+                           const CorrectorOptions& o);
 
 // The node's planner: the first plan from the nominal entry, then one per update, each warm-
 // started from the previous plan.
@@ -110,6 +121,8 @@ class PredictorCorrector {
   static constexpr int kInitialIterations = 30;
 
  private:
+  CorrectorOptions corrector(int max_iterations) const;  // the scenario's tolerance and weight
+
   Predictor predictor_;
   scenario::PredictorCorrector options_;
   PredictorStart nominal_;

@@ -55,19 +55,23 @@ DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceMod
                         const guidance::DragTrackerConfig& lateral, double bank_start_rad,
                         double bank_end_rad, bool record);
 
-// Levenberg-Marquardt on the two bank parameters p = (sigma_0, sigma_f) with a forward-difference
+// Levenberg-Marquardt on the two bank parameters p = (sigma_0, sigma_f), minimising |W r(p)| with
+// W = diag(weight) (r unweighted, |r| the stop test), with a forward-difference
 // Jacobian (step 0.2 deg, backwards at the upper bound), Marquardt's diagonal scaling and p
-// clamped to [lo, hi]: from p, at most max_iterations iterations, until |r| <= tolerance or no
-// trial step (up to 8 per iteration) lowers |r|. The result is the least-squares compromise
+// clamped to [lo, hi], a parameter at a bound that the descent direction pushes outward held
+// there (active set: the step in the other parameter alone): from p, at most max_iterations
+// iterations, until |r| <= tolerance, no trial step (up to 8 per iteration) lowers |W r|, or both
+// parameters are held. The result is the least-squares compromise
 // when r = 0 is not reachable.
 struct BankProfileFit {
   Eigen::Vector2d p;
-  Eigen::Vector2d r;
+  Eigen::Vector2d r;  // unweighted
   int iterations = 0;
 };
 using BankResidual = std::function<Eigen::Vector2d(const Eigen::Vector2d&)>;
 BankProfileFit fit_bank_profile(const BankResidual& residual, Eigen::Vector2d p, double lo, double hi,
-                                int max_iterations, double tolerance);
+                                int max_iterations, double tolerance,
+                                const Eigen::Vector2d& weight = Eigen::Vector2d::Ones());
 
 ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral);
 

@@ -190,6 +190,7 @@ struct PredictorCorrector {
   uint64_t max_iterations = 6;  // Levenberg-Marquardt iterations per update
   double tolerance_km = 0.05;   // stop when the residual (downrange, altitude) is below
   double factor_gain = 0.1;     // fading-memory gain per update on the EKF ratios kD/km, kL/km (1: no memory)
+  double altitude_weight = 1.0; // weight of the altitude residual against the downrange one (both km)
 };
 
 struct TrajectoryUpdate {
