@@ -25,6 +25,7 @@ using namespace gnc;
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kDefaultAltitudeWeight = 1.0;  // docs/scenario.md
+constexpr double kDefaultRatioHeight_m = 5000.0;
 constexpr std::size_t kWeightCaseTime_s = 100;     // AltitudeWeightTradesAltitudeForRange
 constexpr double kWeightCaseLongitude_deg = -1.0;
 
@@ -112,6 +113,39 @@ TEST(PredictorCorrector, PredictorAgreesWithTruthSimulation) {
   EXPECT_NEAR(f1.miss.altitude_km, truth.miss.altitude_km, 0.05);
   EXPECT_LE(std::fabs(f01.miss.downrange_km - truth.miss.downrange_km),
             std::fabs(f1.miss.downrange_km - truth.miss.downrange_km) + 0.005);
+}
+
+// The EKF's drag ratio below the start altitude (ratio_height_m H): the truth with C_D x 1.2
+// (aerodynamics.cd_scale) at a constant 30 deg bank, no reversals, and the predictor started
+// from its state at 100 s with drag factor 1.2. With H = 1e7 m (the ratio held for the rest of
+// the flight) the prediction is the C_D x 1.2 truth's (within 0.1 km); with H = 1 m the ratio is
+// gone within metres below h0 and the prediction is nearly that of drag factor 1 (34.92 against
+// 35.04 km: above h0, in the loft after 100 s, the ratio stays whole); the default H lies between
+// (measured: truth 8.455, H 1e7 m 8.461, H 5 km 17.24 km).
+TEST(PredictorCorrector, EkfRatioDecaysBelowTheStartAltitude) {
+  scenario::Scenario s = pc_scenario();
+  guidance::DragTrackerConfig c = nodes::make_tracker_config(s);
+  c.deadband.width_high_rad = c.deadband.width_low_rad = 3.0;
+  scenario::Scenario dense = s;
+  dense.aerodynamics.cd_scale = 1.2;
+  const TruthEnd truth_dense = fly_truth(dense, c, 30 * kDeg, 100.0);
+  nodes::PredictorStart x0 = nodes::kinematic_start(truth_dense.mid);
+  x0.drag_factor = 1.2;
+  auto predicted = [&](double h) {
+    scenario::Scenario p = s;
+    p.guidance.trajectory_update.predictor_corrector.ratio_height_m = h;
+    return nodes::Predictor(p, c).fly(x0, 30 * kDeg, 30 * kDeg, false).miss.downrange_km;
+  };
+  const double held = predicted(1e7), gone = predicted(1.0), decayed = predicted(kDefaultRatioHeight_m);
+  x0.drag_factor = 1.0;
+  const double factor_one = nodes::Predictor(s, c).fly(x0, 30 * kDeg, 30 * kDeg, false).miss.downrange_km;
+  std::printf("downrange: truth C_D x 1.2 %.3f km, predicted H 1e7 m %.3f, H 1 m %.3f (factor 1: %.3f), H %.0f m %.3f\n",
+              truth_dense.miss.downrange_km, held, gone, factor_one, kDefaultRatioHeight_m, decayed);
+  EXPECT_GT(std::fabs(truth_dense.miss.downrange_km - factor_one), 1.0);  // the ratio matters
+  EXPECT_NEAR(held, truth_dense.miss.downrange_km, 0.1);
+  EXPECT_NEAR(gone, factor_one, 0.2);  // the ratio stays whole above h0 (the loft after 100 s): 0.13 km
+  EXPECT_GT(decayed, std::fmin(held, gone));
+  EXPECT_LT(decayed, std::fmax(held, gone));
 }
 
 // The same with the tracker's reversal logic (the scenario's deadband) on a 60 deg bank, started
@@ -341,15 +375,19 @@ TEST(PredictorCorrector, ScenarioKeys) {
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.tolerance_km, 0.05);
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.factor_gain, 0.1);
   EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.altitude_weight, kDefaultAltitudeWeight);
+  EXPECT_EQ(s.guidance.trajectory_update.predictor_corrector.ratio_height_m, kDefaultRatioHeight_m);
   EXPECT_FALSE(scenario::uses_catalog(s.guidance.trajectory_update));
   const scenario::Scenario d = scenario::parse_scenario("name: t\n", "t.yaml", ".");
   EXPECT_EQ(d.guidance.trajectory_update.predictor_corrector.step_s, 1.0);
   EXPECT_EQ(d.guidance.trajectory_update.predictor_corrector.altitude_weight, kDefaultAltitudeWeight);
   const scenario::Scenario o = scenario::parse_scenario(
-      "guidance:\n  trajectory_update:\n    predictor_corrector: {altitude_weight: 2.5}\n", "t.yaml", ".");
+      "guidance:\n  trajectory_update:\n    predictor_corrector: {altitude_weight: 2.5, ratio_height_m: 3000}\n", "t.yaml",
+      ".");
   EXPECT_EQ(o.guidance.trajectory_update.predictor_corrector.altitude_weight, 2.5);
+  EXPECT_EQ(o.guidance.trajectory_update.predictor_corrector.ratio_height_m, 3000.0);
+  EXPECT_EQ(d.guidance.trajectory_update.predictor_corrector.ratio_height_m, kDefaultRatioHeight_m);
   scenario::Scenario m = s;
-  m.guidance.trajectory_update.predictor_corrector = {0.5, 9, 0.02, 0.3, 0.7};
+  m.guidance.trajectory_update.predictor_corrector = {0.5, 9, 0.02, 0.3, 0.7, 25000.0};
   EXPECT_EQ(scenario::parse_scenario(scenario::dump_scenario(m), "dump.yaml", "."), m);
   auto error_of = [](const std::string& text) -> std::string {
     try {
@@ -371,4 +409,6 @@ TEST(PredictorCorrector, ScenarioKeys) {
             "t.yaml:3:44: guidance.trajectory_update.predictor_corrector.altitude_weight: must be > 0 and <= 10, got 0");
   EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector:\n      altitude_weight: 11\n"),
             "t.yaml:4:24: guidance.trajectory_update.predictor_corrector.altitude_weight: must be > 0 and <= 10, got 11");
+  EXPECT_EQ(error_of("guidance:\n  trajectory_update:\n    predictor_corrector: {ratio_height_m: -5}\n"),
+            "t.yaml:3:43: guidance.trajectory_update.predictor_corrector.ratio_height_m: must be > 0 and <= 10000000, got -5");
 }

@@ -62,6 +62,7 @@ Predictor::Predictor(const scenario::Scenario& s, const guidance::DragTrackerCon
       model_(make_guidance_model(s)),
       stop_energy_(scenario::stop_energy_jkg(s)),
       step_s_(s.guidance.trajectory_update.predictor_corrector.step_s),
+      ratio_height_m_(s.guidance.trajectory_update.predictor_corrector.ratio_height_m),
       attitude_(sim::make_attitude_config(s.attitude)),
       attitude_substeps_(2 * std::max(1L, std::lround(0.5 * step_s_ / kAttitudeStep_s))) {
   model_.planet = models::Planet::simulation();  // as fly_design: the scenario's rotation and J2
@@ -74,8 +75,13 @@ double Predictor::energy_jkg(const PredictorStart& x0) const {
 }
 
 DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double bank_end, bool record) const {
-  const double m0 = model_.vehicle.mass;
-  const auto m = entry::perturbed_model(model_, x0.lift_factor - 1.0, x0.drag_factor - 1.0, (x0.mass_factor - 1.0) * m0);
+  // The EKF's ratios kD/km and kL/km are those of the start altitude h0; below it their
+  // deviation from the model decays as exp(-(h0 - h) / H), H = ratio_height_m: far below, the model.
+  const double drag_ratio = x0.drag_factor / x0.mass_factor, lift_ratio = x0.lift_factor / x0.mass_factor;
+  auto model_at = [&](double h) {
+    const double d = std::exp(-std::fmax(0.0, x0.altitude_m - h) / ratio_height_m_);
+    return entry::perturbed_model(model_, (lift_ratio - 1.0) * d, (drag_ratio - 1.0) * d, 0.0);
+  };
   const models::Planet energy_planet = models::Planet::guidance();  // as the navigation computes E
   const models::Vector3<double> calm = models::Vector3<double>::Zero();
   State x;
@@ -122,7 +128,7 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
     const int sign = sign_logic.update(err, guidance::deadband_half_width(lateral_.deadband, x[3]));
     const double bank = att[0];
     if (record && k % sample_every == 0 && e < last_sample_e) {
-      const models::AeroState<double> a = models::aero_state(m, x, calm);
+      const models::AeroState<double> a = models::aero_state(model_at(x[0]), x, calm);
       append_sample(ref, t, e, a.drag, a.lift, x, bank);
       last_sample_e = e;
     }
@@ -136,8 +142,9 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
     }
     stage_bank[3] = att[0];
     int stage = 0;
-    x = models::rk4_step([&](double, const State& y) { return models::time_rates(m, y, stage_bank[stage++], calm); }, t,
-                         x, dt);
+    x = models::rk4_step(
+        [&](double, const State& y) { return models::time_rates(model_at(y[0]), y, stage_bank[stage++], calm); }, t, x,
+        dt);
     att[0] = guidance::wrap_angle(att[0]);
   }
   return out;

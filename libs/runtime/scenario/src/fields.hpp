@@ -194,6 +194,7 @@ void visit(V& v, PredictorCorrector& p) {
   v(Key{"tolerance_km", "km"}, p.tolerance_km, Number{above_up_to(0.0, 10000.0)});
   v(Key{"factor_gain"}, p.factor_gain, Number{above_up_to(0.0, 1.0)});
   v(Key{"altitude_weight"}, p.altitude_weight, Number{above_up_to(0.0, 10.0)});
+  v(Key{"ratio_height_m", "m"}, p.ratio_height_m, Number{above_up_to(0.0, 1e7)});
 }
 
 template <class V>

@@ -4,7 +4,8 @@
 // Predictor: the on-board model (make_guidance_model: nominal tables) with the navigation's EKF
 // factors applied as the entry problem applies them (C_D x drag_factor / mass_factor, C_L x
 // lift_factor / mass_factor, entry/model_adapters.hpp; the node passes fading-memory averages
-// of the two ratios, predictor_corrector.factor_gain per update), over the scenario's planet (rotation,
+// of the two ratios, predictor_corrector.factor_gain per update), each ratio's deviation from 1
+// decaying below the start altitude h0 as exp(-(h0 - h) / ratio_height_m), over the scenario's planet (rotation,
 // J2) as the fixed design flies, no wind, integrated by RK4 with step_s from the estimated
 // state down to the stop energy E_f (energy (2.20) as the navigation computes it). The bank
 // magnitude is linear in energy from the start energy E_now,
@@ -77,6 +78,7 @@ class Predictor {
   guidance::GuidanceModel model_;  // planet: the scenario's (rotation, J2)
   double stop_energy_;
   double step_s_;
+  double ratio_height_m_;  // H of the EKF ratios' decay below the start altitude
   sim::AttitudeLoopConfig attitude_;
   long attitude_substeps_;  // per step, even (the RK4 midpoint is a sub-step boundary)
 };

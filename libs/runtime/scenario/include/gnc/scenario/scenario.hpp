@@ -191,6 +191,7 @@ struct PredictorCorrector {
   double tolerance_km = 0.05;   // stop when the residual (downrange, altitude) is below
   double factor_gain = 0.1;     // fading-memory gain per update on the EKF ratios kD/km, kL/km (1: no memory)
   double altitude_weight = 1.0; // weight of the altitude residual against the downrange one (both km)
+  double ratio_height_m = 5000.0;   // the ratios' deviation from 1 decays as exp(-(h0 - h) / this) below h0
 };
 
 struct TrajectoryUpdate {
