@@ -171,7 +171,7 @@ TEST(Oracle, NeverWorseThanTheOpenLoopNominalBank) {
 }
 
 // Cases whose solve from the nominal alone ended 19-22 km off (a local minimum: the bank reversals
-// of the other lateral sense), where the predictor-corrector's run ends 3.0, 4.7 and 4.5 km off:
+// of the other lateral sense), where the predictor-corrector's run ends 3.0, 3.7 and 3.8 km off:
 // the oracle, flown by the campaign's run, ends at most 0.1 km farther than the
 // predictor-corrector's (here within 0.1 km of the target), inside the parachute limit.
 TEST(Oracle, NeverWorseThanThePredictorCorrector) {
