@@ -23,5 +23,9 @@ add_custom_command(
   VERBATIM)
 set_source_files_properties(${gen_sources} PROPERTIES COMPILE_OPTIONS "-w")
 add_executable(gnc-example-drag-tracker-fastdds main.cpp ${gen_sources})
+# The generated headers exist before main.cpp compiles (the Makefile generator orders a source
+# only after the outputs it is known to include, unknown on a first build).
+add_custom_target(gnc_example_fastdds_idl DEPENDS ${gen_outputs})
+add_dependencies(gnc-example-drag-tracker-fastdds gnc_example_fastdds_idl)
 target_include_directories(gnc-example-drag-tracker-fastdds PRIVATE ${gen})
 target_link_libraries(gnc-example-drag-tracker-fastdds PRIVATE fastrtps fastcdr)
