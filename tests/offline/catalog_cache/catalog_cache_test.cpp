@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -15,6 +16,7 @@
 
 #include "gnc/entry_ocp/preparation.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
+#include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/nodes/shared_catalog.hpp"
 #include "gnc/scenario/load.hpp"
 
@@ -61,6 +63,13 @@ TEST(CatalogCache, KeyFollowsTheProblemOnly) {
   EXPECT_NE(cache_key(parsed("target: {longitude_deg: 11.2}\n")), base);
   EXPECT_NE(cache_key(parsed("target: {velocity_mps: 440}\n")), base);
   EXPECT_NE(cache_key(parsed("vehicle: {mass_kg: 1000}\n")), base);
+  // The planet model does; its default, written or not, is the key of the catalogs before the option.
+  EXPECT_EQ(cache_key(parsed("guidance: {trajectory_update: {catalog_planet: non_rotating}}\n")), base);
+  const std::string rotating = cache_key(parsed("guidance: {trajectory_update: {catalog_planet: rotating}}\n"));
+  const std::string j2 = cache_key(parsed("guidance: {trajectory_update: {catalog_planet: rotating_j2}}\n"));
+  EXPECT_NE(rotating, base);
+  EXPECT_NE(j2, base);
+  EXPECT_NE(j2, rotating);
 }
 
 TEST(CatalogCache, FolderComesFromTheEnvironment) {
@@ -116,6 +125,44 @@ TEST(CatalogCache, AutoCatalogIsPreparedOnceAndABadOneIsMovedAsideAndPreparedAga
   second += ".rejected-2";
   EXPECT_EQ(slurp(first), nan_bytes);
   EXPECT_EQ(slurp(second), "not a catalog");
+}
+
+// The catalog of the rotating planet (catalog_planet rotating_j2): prepared on that model (its
+// problem identifier says so, and its nominal differs from the thesis form's), in its own cache
+// file; a catalog of one model is refused for a scenario of the other, with the key named. The
+// default, written or not, prepares the same bytes as before the option (problem identifier
+// without suffix; the metadata's wall times aside).
+TEST(CatalogCache, EachPlanetModelHasItsOwnCatalogAndTheOtherIsRefused) {
+  TempCache cache;
+  const scenario::Scenario flat = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
+  const scenario::Scenario named_flat =
+      parsed("guidance: {trajectory_update: {mode: sensitivity, catalog_planet: non_rotating}}\n");
+  const scenario::Scenario rot = parsed("guidance: {trajectory_update: {mode: sensitivity, catalog_planet: rotating_j2}}\n");
+  const fs::path flat_file = resolve_catalog(flat, nullptr, tiny());
+  const fs::path rot_file = resolve_catalog(rot, nullptr, tiny());
+  EXPECT_NE(flat_file, rot_file);
+  feedback_law::Catalog a = feedback_law::read_catalog_file(flat_file);
+  feedback_law::Catalog b = feedback_law::read_catalog_file(rot_file);
+  EXPECT_EQ(a.problem, "mars_entry/time/ms/11x2");
+  EXPECT_EQ(b.problem, "mars_entry/time/ms/11x2/rotating_j2");
+  EXPECT_EQ(nodes::catalog_mismatch(a, flat), "");
+  EXPECT_EQ(nodes::catalog_mismatch(b, rot), "");
+  const std::string refused = nodes::catalog_mismatch(a, rot);
+  EXPECT_NE(refused.find("prepared on the non_rotating planet, the scenario plans on the rotating_j2 one "
+                         "(guidance.trajectory_update.catalog_planet)"),
+            std::string::npos)
+      << refused;
+  EXPECT_NE(nodes::catalog_mismatch(b, flat).find("prepared on the rotating_j2 planet"), std::string::npos);
+  // Another model, another optimum: the nominal durations differ.
+  EXPECT_GT(std::fabs(a.nominal_duration - b.nominal_duration), 0.1);
+  // The default written out prepares the same bytes (metadata with its wall times aside).
+  entry_ocp::PrepareOptions o = tiny();
+  feedback_law::Catalog c = entry_ocp::prepare(nodes::make_entry_problem(named_flat),
+                                               nodes::nominal_entry_parameters(named_flat), o, nullptr)
+                                .catalog;
+  a.metadata.clear();
+  c.metadata.clear();
+  EXPECT_EQ(feedback_law::encode(a), feedback_law::encode(c));
 }
 
 TEST(CatalogCache, ResolvedScenarioNamesTheCheckedCacheFile) {

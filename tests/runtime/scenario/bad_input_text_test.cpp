@@ -36,6 +36,9 @@ TEST(BadInputText, TrajectoryUpdateKeys) {
   expect_error("guidance:\n  trajectory_update:\n    fixed_reference: catalogue\n", 3, 22,
                "guidance.trajectory_update.fixed_reference",
                "must be one of design, catalog; got 'catalogue' (did you mean 'catalog'?)");
+  expect_error("guidance:\n  trajectory_update:\n    catalog_planet: rotating_J2\n", 3, 21,
+               "guidance.trajectory_update.catalog_planet",
+               "must be one of non_rotating, rotating, rotating_j2; got 'rotating_J2' (did you mean 'rotating_j2'?)");
   expect_error("guidance:\n  trajectory_update:\n    asynchronous: {enabld: true}\n", 3, 20,
                "guidance.trajectory_update.asynchronous.enabld", "unknown key (did you mean 'enabled'?)");
   expect_error("guidance:\n  trajectory_update:\n    sensitivity: {partial_step: false}\n", 3, 19,

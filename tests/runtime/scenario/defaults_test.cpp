@@ -66,6 +66,7 @@ TEST(Defaults, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.guidance.trajectory_update.latency_s, 0.1);
   EXPECT_EQ(s.guidance.trajectory_update.catalog, "auto");
   EXPECT_EQ(s.guidance.trajectory_update.fixed_reference, FixedReference::Design);
+  EXPECT_EQ(s.guidance.trajectory_update.catalog_planet, CatalogPlanet::NonRotating);  // Problem 6.15
   EXPECT_FALSE(s.guidance.trajectory_update.asynchronous.enabled);
   EXPECT_EQ(s.guidance.trajectory_update.asynchronous.position_error_km, 2.0);
   EXPECT_EQ(s.guidance.trajectory_update.asynchronous.drag_error_fraction, 0.02);

@@ -1,7 +1,9 @@
 #include "gnc/trajectory_update/online_update.hpp"
 
 #include <cstdio>
+#include <cstring>
 
+#include "gnc/entry/planet_model.hpp"
 #include "gnc/entry/reference_output.hpp"
 #include "gnc/trajectory_update/energy_anchor.hpp"
 #include "gnc/trajectory_update/online_update_target.hpp"
@@ -41,6 +43,8 @@ const char* OnlineUpdate::compatible(const feedback_law::Catalog& c, const entry
   if (c.layout.nx != pb.nx || c.layout.nu != pb.nu || c.layout.nc != pb.nc || c.layout.n_initial != pb.n_initial ||
       c.layout.n_final != pb.n_final || c.layout.free_duration != pb.free_duration)
     return "the catalog's layout is not the entry problem's";
+  if (std::strcmp(entry::problem_planet_model(c.problem), entry::planet_model_name(pb.model().planet)) != 0)
+    return "the catalog was prepared on another planet model than the entry problem's (entry/planet_model.hpp)";
   return "";
 }
 

@@ -136,7 +136,8 @@ void update_setup_fields(IO& io, S& s) {
   io.u32(s.catalog_address);
   io.u32(s.catalog_bytes);
   io.f64s(s.p0);
-  for (auto* b : {&s.keep_reference_crossrange, &s.activate_bounds, &s.partial_steps}) io.b(*b);
+  for (auto* b : {&s.keep_reference_crossrange, &s.activate_bounds, &s.partial_steps, &s.planet_rotation, &s.planet_j2})
+    io.b(*b);
 }
 
 template <class IO, class G>

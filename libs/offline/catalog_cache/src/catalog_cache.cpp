@@ -12,6 +12,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "gnc/entry/planet_model.hpp"
 #include "gnc/entry_ocp/preparation.hpp"
 #include "gnc/entry_ocp/preparation_report.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
@@ -94,6 +95,10 @@ std::string cache_key(const scenario::Scenario& s, const entry_ocp::PrepareOptio
   h.number(o.references);
   h.number(o.tnom_end);
   h.number(entry_ocp::kBankStateBound);  // a problem bound in code (entry_nlp.hpp)
+  // The planet model (entry/planet_model.hpp); the thesis's non-rotating one adds nothing, so
+  // the keys of the catalogs prepared before the option stay what they were.
+  const std::string planet = entry::problem_suffix(nodes::catalog_planet(s));
+  if (!planet.empty()) h.text(planet);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h.h));
   return hex;

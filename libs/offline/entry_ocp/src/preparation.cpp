@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "gnc/entry/planet_model.hpp"
 #include "gnc/entry_ocp/bound_activation.hpp"
 #include "gnc/feedback_law/norm_weights.hpp"
 #include "gnc/ocp/kkt_point.hpp"
@@ -192,7 +193,7 @@ Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, con
   // The catalog.
   feedback_law::Catalog& c = prep.catalog;
   c.problem = std::string("mars_entry/time/") + method_name(o.grid.method) + "/" + std::to_string(L.lu()) + "x" +
-              std::to_string(L.arcs());
+              std::to_string(L.arcs()) + entry::problem_suffix(pb.model().planet);
   c.layout = L;
   c.np = entry::kNumParams;
   c.nominal_duration = zn[L.td()];

@@ -32,6 +32,9 @@ wire::UpdateSetup make_update_setup(const scenario::Scenario& s, const std::stri
   u.keep_reference_crossrange = o.keep_reference_crossrange;
   u.activate_bounds = o.activate_bounds;
   u.partial_steps = o.partial_steps;
+  const models::Planet planet = nodes::catalog_planet(s);
+  u.planet_rotation = planet.rotation;
+  u.planet_j2 = planet.j2_on;
   return u;
 }
 

@@ -5,10 +5,19 @@
 
 namespace gnc::nodes {
 
+models::Planet catalog_planet(const scenario::Scenario& s) {
+  models::Planet p = models::Planet::guidance();  // Table 2.2 constants, J2 of the simulation
+  p.rotation = s.guidance.trajectory_update.catalog_planet != scenario::CatalogPlanet::NonRotating;
+  p.j2_on = s.guidance.trajectory_update.catalog_planet == scenario::CatalogPlanet::RotatingJ2;
+  return p;
+}
+
 entry::TimeProblem make_entry_problem(const scenario::Scenario& s) {
   entry::ProblemConfig c;
   c.target_velocity = s.target.velocity_mps;  // v_target of (6.16a)
-  return entry::TimeProblem(make_guidance_model(s), c);
+  guidance::GuidanceModel m = make_guidance_model(s);
+  m.planet = catalog_planet(s);
+  return entry::TimeProblem(m, c);
 }
 
 entry::TerminalTarget entry_target(const scenario::Scenario& s) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gnc/entry/parameters.hpp"
+#include "gnc/entry/planet_model.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/trajectory_update/online_update.hpp"
@@ -75,7 +76,14 @@ std::shared_ptr<const feedback_law::Catalog> load_catalog(const scenario::Scenar
 
 std::string catalog_mismatch(const feedback_law::Catalog& c, const scenario::Scenario& s) {
   const std::string unfit = trajectory_update::OnlineUpdate::compatible(c, make_entry_problem(s));
-  if (!unfit.empty()) return "the catalog does not fit the entry problem (problem '" + c.problem + "'): " + unfit;
+  if (!unfit.empty()) {
+    const std::string planet = entry::problem_planet_model(c.problem);
+    const std::string wanted = entry::planet_model_name(catalog_planet(s));
+    return "the catalog does not fit the entry problem (problem '" + c.problem + "'): " + unfit +
+           (planet == wanted ? ""
+                             : "; it was prepared on the " + planet + " planet, the scenario plans on the " + wanted +
+                                   " one (guidance.trajectory_update.catalog_planet)");
+  }
   const Eigen::VectorXd p0 = nominal_entry_parameters(s);
   const Eigen::VectorXd& q = c.references.front().data.p0;
   for (int j = 0; j < entry::kNumParams; ++j)

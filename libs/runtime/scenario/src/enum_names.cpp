@@ -48,6 +48,13 @@ const std::vector<std::pair<std::string, FixedReference>>& fixed_reference_names
   return n;
 }
 
+const std::vector<std::pair<std::string, CatalogPlanet>>& catalog_planet_names() {
+  static const std::vector<std::pair<std::string, CatalogPlanet>> n{{"non_rotating", CatalogPlanet::NonRotating},
+                                                                    {"rotating", CatalogPlanet::Rotating},
+                                                                    {"rotating_j2", CatalogPlanet::RotatingJ2}};
+  return n;
+}
+
 const std::vector<std::pair<std::string, ReversalPath>>& reversal_path_names() {
   static const std::vector<std::pair<std::string, ReversalPath>> n{
       {"lift_up", ReversalPath::LiftUp}, {"shortest", ReversalPath::Shortest}};
@@ -78,6 +85,7 @@ const char* to_string(SecurityMode m) {
 }
 const char* to_string(UpdateMode m) { return name_of(update_mode_names(), m); }
 const char* to_string(FixedReference r) { return name_of(fixed_reference_names(), r); }
+const char* to_string(CatalogPlanet p) { return name_of(catalog_planet_names(), p); }
 const char* to_string(ReversalPath r) { return name_of(reversal_path_names(), r); }
 const char* to_string(ExternalRole r) { return name_of(external_role_names(), r); }
 

@@ -203,6 +203,7 @@ void visit(V& v, TrajectoryUpdate& t) {
   v(Key{"period_s", "s"}, t.period_s, Number{above_up_to(0.0, 10000.0)});
   v(Key{"latency_s", "s"}, t.latency_s, Number{above_up_to(0.0, 10000.0)});
   v(Key{"catalog"}, t.catalog, Path{"auto", "catalog"});
+  v(Key{"catalog_planet"}, t.catalog_planet, Choice<CatalogPlanet>{});
   v(Key{"fixed_reference"}, t.fixed_reference, Choice<FixedReference>{});
   v.section(Key{"asynchronous"}, t.asynchronous);
   v.section(Key{"sensitivity"}, t.sensitivity);

@@ -10,6 +10,7 @@
 #include "gnc/feedback_analysis/problem_registry.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/feedback_law/host_clock.hpp"
+#include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 
 namespace gnc::bench::detail {
@@ -87,7 +88,9 @@ ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalo
   in.samples = theta_samples(c, samples);
   if (c.problem.rfind("mars_entry/time/", 0) == 0) {
     const scenario::Scenario s = nodes::load_run_scenario(scenario_path);
-    in.setup = wire::encode(bridge::make_tracker_setup(s));
+    wire::TrackerSetup setup = bridge::make_tracker_setup(s);
+    setup.planet = nodes::catalog_planet(s);  // the entry problem's planet (nodes::make_entry_problem)
+    in.setup = wire::encode(setup);
     in.target_velocity = s.target.velocity_mps;  // nodes::make_entry_problem
   }
   const std::unique_ptr<sensitivity::ConstraintFunction> g = feedback_analysis::constraints_for(c, {scenario_path});

@@ -17,7 +17,7 @@ constexpr double kDeg = 57.295779513082320876798;
 
 const std::vector<std::string>& known_mode_names() {
   static const std::vector<std::string> names = {"two_dof", "fixed_reference", "open_loop", "predictor_corrector",
-                                                      "hybrid", "fixed_design", "oracle"};
+                                                      "hybrid", "fixed_design", "oracle", "two_dof_rotating"};
   return names;
 }
 
@@ -41,15 +41,18 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
     if (!schedule) schedule = std::make_shared<const std::vector<scenario::BankPoint>>(nominal_bank_schedule(base));
     return schedule;
   };
-  std::string catalog;  // resolved on first use
-  auto resolved_catalog = [&] {
-    if (catalog.empty()) {
+  std::string catalog, rotating_catalog;  // resolved on first use
+  auto resolved = [&](std::string& file, scenario::CatalogPlanet planet) {
+    if (file.empty()) {
       scenario::Scenario s = base;
       s.guidance.trajectory_update.mode = scenario::UpdateMode::Sensitivity;
-      catalog = catalog_cache::resolve_catalog(s, progress).string();
+      s.guidance.trajectory_update.catalog_planet = planet;
+      file = catalog_cache::resolve_catalog(s, progress).string();
     }
-    return catalog;
+    return file;
   };
+  auto resolved_catalog = [&] { return resolved(catalog, base.guidance.trajectory_update.catalog_planet); };
+  auto resolved_rotating_catalog = [&] { return resolved(rotating_catalog, scenario::CatalogPlanet::RotatingJ2); };
   for (size_t i = 0; i < names.size(); ++i) {  // every name checked before any costly preparation
     const std::vector<std::string>& known = known_mode_names();
     if (std::find(known.begin(), known.end(), names[i]) == known.end()) {
@@ -64,6 +67,12 @@ std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, cons
     if (n == "two_dof") {
       modes.push_back({n, [file = resolved_catalog()](scenario::Scenario& s) {
                          s.guidance.trajectory_update.mode = scenario::UpdateMode::Sensitivity;
+                         s.guidance.trajectory_update.catalog = file;
+                       }});
+    } else if (n == "two_dof_rotating") {
+      modes.push_back({n, [file = resolved_rotating_catalog()](scenario::Scenario& s) {
+                         s.guidance.trajectory_update.mode = scenario::UpdateMode::Sensitivity;
+                         s.guidance.trajectory_update.catalog_planet = scenario::CatalogPlanet::RotatingJ2;
                          s.guidance.trajectory_update.catalog = file;
                        }});
     } else if (n == "fixed_reference") {

@@ -1,10 +1,12 @@
 // Thesis Problem 6.15: Mars entry in normalised time over a non-rotating planet, in the problem
-// concept of gnc/sensitivity/problem.hpp.
+// concept of gnc/sensitivity/problem.hpp; optionally over the rotating planet, with or without J2
+// (the model's planet, planet_model.hpp).
 //   x = (h, lambda, phi, v, gamma, chi, sigma) (6.13), u = sigma_dot (6.14), free duration t_d.
 //   min  w_V (v_f - v_target)^2 + t_d int_0^1 w_H J_H' + w_L J_L' + w_R J_R' dtau          (6.16a)
 //        (normalised integrands, problem_config.hpp)
 //   x' = t_d f(x, u, p): translational rates from the libs/flight/models guidance EOM
-//        (eom_guidance.hpp: non-rotating, central gravity, no wind: exactly (6.16b)), sigma' = u
+//        (eom_guidance.hpp: with Planet::guidance() non-rotating, central gravity, no wind:
+//        exactly (6.16b); with a rotating planet and/or J2 the rotating (2.17)), sigma' = u
 //   psi_s = p(h_s..chi_s) - x(0)[0..5] = 0 (sigma(0) is free, as in the thesis)           (6.16c)
 //   psi_f = p(h_f, lambda_f, phi_f) - x(1)[0..2] = 0                                      (6.16d)
 //        v_f <= 450 m/s is a bound on the terminal state node (set by gnc_entry_ocp)       (6.16d)
@@ -32,7 +34,8 @@ class TimeProblem {
   static constexpr int nx = kNumStates, nu = 1, np = kNumParams, nc = kNumPath, n_initial = 6, n_final = 3;
   static constexpr bool free_duration = true;
 
-  // The model's planet should be Planet::guidance() (the problem is defined non-rotating).
+  // The model's planet: Planet::guidance() for Problem 6.15 as the thesis states it, or a rotating
+  // planet with or without J2 (eom_guidance.hpp); a catalog records which (planet_model.hpp).
   TimeProblem(const Model& model, const ProblemConfig& config) : model_(model), cfg_(config) {}
 
   const Model& model() const { return model_; }
@@ -104,8 +107,8 @@ class TimeProblem {
   }
 
  private:
-  // f = t_d-free rates (6.16b) through the guidance EOM (non-rotating, central gravity, no
-  // wind); returns the density at x for the Lagrange term.
+  // f = t_d-free rates (6.16b) through the guidance EOM (the model's planet, no wind); returns
+  // the density at x for the Lagrange term.
   template <class T>
   T rates(const T* x, const T* u, const T* p, const T& sin_sigma, const T& cos_sigma, T* f) const {
     return rates_full(x, u, p, sin_sigma, cos_sigma, f).rho;

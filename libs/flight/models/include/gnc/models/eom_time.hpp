@@ -60,21 +60,23 @@ Vector3<S> aero_acceleration_ned(const Vector3<S>& v_air, const S& drag, const S
   return -drag * ea + lift * el;
 }
 
-// State rates given the aerodynamic acceleration vector (NED) at state x.
+// Sines and cosines of the state's flight-path angle, heading and latitude.
 template <class S>
-StateVector<S> time_rates_from_aero(const Planet& planet, const StateVector<S>& x,
-                                    const Vector3<S>& aero_ned) {
-  using std::cos;
-  using std::sin;
-  const S r = planet.radius + x[kH];  // (2.8)
-  const S phi = x[kLat], v = x[kV], g = x[kGamma], chi = x[kChi];
-  const S sg = sin(g), cg = cos(g), sc = sin(chi), cc = cos(chi), sp = sin(phi), cp = cos(phi);
-  const Gravity<S> grav = gravity(planet, r, phi);
-  Vector3<S> a;  // specific force: gravity (north, 0, down) + aerodynamics
-  a << grav.north + aero_ned[0], aero_ned[1], grav.down + aero_ned[2];
-  const S a_v = a[0] * cg * cc + a[1] * cg * sc - a[2] * sg;
-  const S a_n = -a[0] * sg * cc - a[1] * sg * sc - a[2] * cg;
-  const S a_b = -a[0] * sc + a[1] * cc;
+struct StateTrig {
+  S sg, cg;  // sin, cos of gamma
+  S sc, cc;  // sin, cos of chi
+  S sp, cp;  // sin, cos of phi
+};
+
+// State rates (2.15, 2.17) over the rotating planet from the specific force (gravity and
+// aerodynamics) projected on the trajectory axes: a_v on e_v, a_n on e_n, a_b on e_b [m/s^2];
+// r = r_M + h (2.8). The one form of the rotating equations: the simulation (time_rates_from_aero)
+// and the rotating guidance model (eom_guidance.hpp) both end here.
+template <class S>
+StateVector<S> rates_from_trajectory_force(const Planet& planet, const StateVector<S>& x, const S& r,
+                                           const StateTrig<S>& t, const S& a_v, const S& a_n, const S& a_b) {
+  const S v = x[kV];
+  const S &sg = t.sg, &cg = t.cg, &sc = t.sc, &cc = t.cc, &sp = t.sp, &cp = t.cp;
   const double w = planet.rate();
   StateVector<S> dx;
   dx[kH] = v * sg;                    // (2.15a)
@@ -87,6 +89,24 @@ StateVector<S> time_rates_from_aero(const Planet& planet, const StateVector<S>& 
   dx[kChi] = (a_b + v * v / r * cg * cg * sc * sp / cp - 2.0 * w * v * (sg * cp * cc - cg * sp) +
               w * w * r * sp * cp * sc) / (v * cg);
   return dx;
+}
+
+// State rates given the aerodynamic acceleration vector (NED) at state x.
+template <class S>
+StateVector<S> time_rates_from_aero(const Planet& planet, const StateVector<S>& x,
+                                    const Vector3<S>& aero_ned) {
+  using std::cos;
+  using std::sin;
+  const S r = planet.radius + x[kH];  // (2.8)
+  const S phi = x[kLat], g = x[kGamma], chi = x[kChi];
+  const StateTrig<S> t{sin(g), cos(g), sin(chi), cos(chi), sin(phi), cos(phi)};
+  const Gravity<S> grav = gravity(planet, r, t.sp, t.cp);
+  Vector3<S> a;  // specific force: gravity (north, 0, down) + aerodynamics
+  a << grav.north + aero_ned[0], aero_ned[1], grav.down + aero_ned[2];
+  const S a_v = a[0] * t.cg * t.cc + a[1] * t.cg * t.sc - a[2] * t.sg;
+  const S a_n = -a[0] * t.sg * t.cc - a[1] * t.sg * t.sc - a[2] * t.cg;
+  const S a_b = -a[0] * t.sc + a[1] * t.cc;
+  return rates_from_trajectory_force(planet, x, r, t, a_v, a_n, a_b);
 }
 
 // Aerodynamic quantities at a state: air velocity, air speed, Mach, density, D, L.

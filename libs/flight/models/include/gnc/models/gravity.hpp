@@ -19,16 +19,21 @@ struct Gravity {
   S north;  // local-north component [m/s^2]
 };
 
+// With the latitude given by its sine and cosine (a caller that needs them too computes them once).
 template <class S>
-Gravity<S> gravity(const Planet& planet, const S& r, const S& phi) {
-  using std::cos;
-  using std::sin;
+Gravity<S> gravity(const Planet& planet, const S& r, const S& sin_phi, const S& cos_phi) {
   const S g0 = planet.mu / (r * r);  // (2.7)
   const double j2 = planet.j2_coefficient();
   if (j2 == 0.0) return {g0, S(g0 * 0.0)};
   const S k = (planet.radius / r) * (planet.radius / r) * j2;
-  const S s = sin(phi), c = cos(phi);
-  return {g0 * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g0 * k * s * c};
+  return {g0 * (1.0 - 1.5 * k * (3.0 * sin_phi * sin_phi - 1.0)), -3.0 * g0 * k * sin_phi * cos_phi};
+}
+
+template <class S>
+Gravity<S> gravity(const Planet& planet, const S& r, const S& phi) {
+  using std::cos;
+  using std::sin;
+  return gravity(planet, r, S(sin(phi)), S(cos(phi)));
 }
 
 // Central gravity magnitude mu/r^2 at altitude h (2.7, 2.8).

@@ -89,8 +89,9 @@ struct StepReply {
 };
 
 // The online update's set-up: the entry problem's parameters that the host derives from the
-// scenario (the on-board model is the TrackerSetup's: the entry problem uses the same guidance
-// model, nodes::make_entry_problem), the update slots, and where the catalog is.
+// scenario (the on-board model is the TrackerSetup's, on the planet model named here: the entry
+// problem uses the same guidance model, nodes::make_entry_problem), the update slots, and where
+// the catalog is.
 enum class CatalogSource : std::uint8_t {
   Link = 0,    // catalog_bytes follow in CatalogChunk frames (user mode: the pipe)
   Memory = 1,  // already in guest memory at catalog_address (bare metal: QEMU's loader device)
@@ -110,6 +111,9 @@ struct UpdateSetup {
                                                  // catalog's first reference must have been solved at it
   // trajectory_update::OnlineUpdateOptions (scenario guidance.trajectory_update.sensitivity).
   bool keep_reference_crossrange = true, activate_bounds = true, partial_steps = true;
+  // The entry problem's planet (nodes::catalog_planet): rotation and J2 of models::Planet, the
+  // TrackerSetup's constants; both false is the thesis's non-rotating model.
+  bool planet_rotation = false, planet_j2 = false;
 };
 
 enum class UpdateStatus : std::uint8_t {

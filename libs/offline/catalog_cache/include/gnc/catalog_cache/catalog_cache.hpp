@@ -6,8 +6,10 @@
 //   <key>   = 16 hex digits of a 64-bit FNV-1a hash of everything the catalog depends on: a
 //             format tag, the nominal parameter p0 (unperturbed entry and target), the target
 //             velocity, the vehicle, the atmosphere and aerodynamic tables (builtin, or the
-//             bytes of the file), and the preparation options (grid, passes, references).
-// The perturbations, noise, wind, seed and guidance keys do not enter: one catalog serves every
+//             bytes of the file), the planet model (guidance.trajectory_update.catalog_planet,
+//             added only when not the default non_rotating), and the preparation options
+//             (grid, passes, references).
+// The perturbations, noise, wind, seed and the other guidance keys do not enter: one catalog serves every
 // case of a campaign. Concurrent preparations of one key (several launches) are serialised by
 // an exclusive lock on <cache>/catalog-<key>.lock; the file is written atomically
 // (feedback_law::write_catalog_file). A cached file that fails its check (read_catalog_file,

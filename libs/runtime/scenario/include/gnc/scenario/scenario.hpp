@@ -161,6 +161,11 @@ enum class UpdateMode { Fixed, OpenLoop, Sensitivity, PredictorCorrector };
 // Mode fixed: which fixed reference is tracked.
 enum class FixedReference { Design, Catalog };
 
+// The planet model the sensitivity catalog is prepared on and Theta's G(z, p) uses on board
+// (entry/planet_model.hpp): the thesis's non-rotating planet with central gravity (Problem
+// 6.15), the rotating planet with central gravity, or the rotating planet with J2.
+enum class CatalogPlanet { NonRotating, Rotating, RotatingJ2 };
+
 // Asynchronous operation (Section 6.4): on an update slot the trajectory is recomputed only
 // when the estimated position is farther than position_error_km from the tracked trajectory
 // at the same energy, or when the drag error accumulated since it was accepted,
@@ -201,6 +206,7 @@ struct TrajectoryUpdate {
   // Sensitivity catalog (gnc prepare): "auto" (prepared on first use and cached, docs/two_dof.md)
   // or an absolute path (resolved at load against the scenario's folder).
   std::string catalog = "auto";
+  CatalogPlanet catalog_planet = CatalogPlanet::NonRotating;  // the catalog's and the on-board model's planet
   FixedReference fixed_reference = FixedReference::Design;  // mode fixed only
   Asynchronous asynchronous;                                // mode sensitivity only
   SensitivityUpdate sensitivity;                            // mode sensitivity only
@@ -336,6 +342,7 @@ const char* to_string(ExternalRole r);  // "trajectory_update", "drag_tracking" 
 // the roles there are when there is no such role.
 void add_external_role(Scenario& s, const std::string& name);
 const char* to_string(FixedReference r);
+const char* to_string(CatalogPlanet p);
 const char* to_string(ReversalPath r);
 
 }  // namespace gnc::scenario

@@ -21,8 +21,12 @@
 //   exactly (libs/offline/oracle, docs/montecarlo.md "Oracle"), flown open loop through the attitude loop
 //   (trajectory_update.mode open_loop with the oracle's command schedule). Its solves run before
 //   the runs, in worker processes (GuidanceMode::prepare).
-// The sensitivity catalog (docs/two_dof.md) is resolved once per campaign, prepared first when
-// the cache has none, and every case of both catalog modes reads that one file.
+// - two_dof_rotating (opt-in): two_dof with the catalog prepared on the rotating planet with J2
+//   and Theta's G(z, p) on that model (guidance.trajectory_update.catalog_planet rotating_j2,
+//   docs/two_dof.md "The catalog's planet"); two_dof, fixed_reference and hybrid keep the base
+//   scenario's catalog_planet (by default the thesis's non-rotating planet).
+// Each sensitivity catalog (docs/two_dof.md) is resolved once per campaign, prepared first when
+// the cache has none, and every case of the modes that use it reads that one file.
 #pragma once
 
 #include <functional>
@@ -62,7 +66,8 @@ std::vector<scenario::BankPoint> nominal_bank_schedule(const scenario::Scenario&
 // The modes named, in the order given; throws std::invalid_argument for an unknown or repeated
 // name. Computes the open-loop schedule once when open_loop is asked for, and resolves the
 // catalog once (catalog_cache::resolve_catalog on the base scenario; preparation progress to `progress`,
-// may be null) when two_dof, fixed_reference or hybrid is.
+// may be null) when two_dof, fixed_reference or hybrid is, and the rotating one when
+// two_dof_rotating is.
 std::vector<GuidanceMode> make_modes(const std::vector<std::string>& names, const scenario::Scenario& base,
                                      std::ostream* progress = nullptr);
 
