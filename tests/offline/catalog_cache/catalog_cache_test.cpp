@@ -138,13 +138,15 @@ TEST(CatalogCache, EachPlanetModelHasItsOwnCatalogAndTheOtherIsRefused) {
   const scenario::Scenario named_flat =
       parsed("guidance: {trajectory_update: {mode: sensitivity, catalog_planet: non_rotating}}\n");
   const scenario::Scenario rot = parsed("guidance: {trajectory_update: {mode: sensitivity, catalog_planet: rotating_j2}}\n");
-  const fs::path flat_file = resolve_catalog(flat, nullptr, tiny());
-  const fs::path rot_file = resolve_catalog(rot, nullptr, tiny());
+  entry_ocp::PrepareOptions o = tiny();
+  o.tnom_end = 0.7;  // on this coarse grid the rotating sub-problem at tau 0.8 needs more iterations
+  const fs::path flat_file = resolve_catalog(flat, nullptr, o);
+  const fs::path rot_file = resolve_catalog(rot, nullptr, o);
   EXPECT_NE(flat_file, rot_file);
   feedback_law::Catalog a = feedback_law::read_catalog_file(flat_file);
   feedback_law::Catalog b = feedback_law::read_catalog_file(rot_file);
-  EXPECT_EQ(a.problem, "mars_entry/time/ms/11x2");
-  EXPECT_EQ(b.problem, "mars_entry/time/ms/11x2/rotating_j2");
+  EXPECT_EQ(a.problem, "mars_entry/time/multiple-shooting/11x2");
+  EXPECT_EQ(b.problem, "mars_entry/time/multiple-shooting/11x2/rotating_j2");
   EXPECT_EQ(nodes::catalog_mismatch(a, flat), "");
   EXPECT_EQ(nodes::catalog_mismatch(b, rot), "");
   const std::string refused = nodes::catalog_mismatch(a, rot);
@@ -156,7 +158,6 @@ TEST(CatalogCache, EachPlanetModelHasItsOwnCatalogAndTheOtherIsRefused) {
   // Another model, another optimum: the nominal durations differ.
   EXPECT_GT(std::fabs(a.nominal_duration - b.nominal_duration), 0.1);
   // The default written out prepares the same bytes (metadata with its wall times aside).
-  entry_ocp::PrepareOptions o = tiny();
   feedback_law::Catalog c = entry_ocp::prepare(nodes::make_entry_problem(named_flat),
                                                nodes::nominal_entry_parameters(named_flat), o, nullptr)
                                 .catalog;

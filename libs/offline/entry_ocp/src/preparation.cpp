@@ -102,7 +102,7 @@ Eigen::VectorXd restricted_start(const entry::TimeProblem& pb, const sensitivity
 Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, const PrepareOptions& o,
                     std::ostream* progress) {
   const auto t0 = Clock::now();
-  Preparation prep{solve_refined(pb, p0, o.grid, o.refine_passes, o.solver), {}, {}, 0, 0, 0};
+  Preparation prep{solve_refined(pb, p0, o.grid, o.refine_passes, o.solver), {}, {}, {}, 0, 0, 0};
   prep.nominal_s = since(t0);
   const sensitivity::Layout& L = prep.nominal.solved.nlp.layout();
   const Eigen::VectorXd& zn = prep.nominal.solved.solution.z;
@@ -185,9 +185,22 @@ Preparation prepare(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, con
   std::vector<std::thread> pool;
   for (int r = 0; r < jobs; ++r) pool.emplace_back(analyse_all);
   for (auto& t : pool) t.join();
-  for (int k = 0; k < n; ++k)
-    if (!errors[k].empty())
-      throw std::runtime_error("prepare: sensitivity analysis of sub-problem " + std::to_string(k) + ": " + errors[k]);
+  if (!errors[0].empty())
+    throw std::runtime_error("prepare: sensitivity analysis of sub-problem 0: " + errors[0]);
+  // A later sub-problem whose KKT system is degenerate is left out of T_nom: Theta then corrects
+  // from its neighbours (preparation.hpp, step 4).
+  std::vector<SubProblem> analysed;
+  for (int k = 0; k < n; ++k) {
+    if (errors[k].empty()) {
+      analysed.push_back(std::move(prep.subproblems[k]));
+      continue;
+    }
+    prep.left_out.push_back({prep.subproblems[k].tau, errors[k]});
+    if (progress)
+      *progress << "sub-problem " << k << " (tau " << prep.subproblems[k].tau << ") left out of the catalog: " << errors[k]
+                << "\n";
+  }
+  prep.subproblems = std::move(analysed);
   prep.subproblems_s = since(t1);
 
   // The catalog.

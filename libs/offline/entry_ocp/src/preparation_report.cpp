@@ -113,6 +113,11 @@ std::string metadata_json(const entry::TimeProblem& pb, const Eigen::VectorXd& p
                     {"weakly_active", sp.analysis.weakly_active},
                     {"kkt_rcond", sp.analysis.kkt_rcond}});
   j["subproblems"] = subs;
+  if (!prep.left_out.empty()) {  // written only when there are (the catalogs without stay as they were)
+    json out = json::array();
+    for (const LeftOut& l : prep.left_out) out.push_back({{"tau", l.tau}, {"reason", l.reason}});
+    j["left_out"] = out;
+  }
   j["norm_weights"] = prep.catalog.weights;
   j["multipliers"] = o.multipliers;
   j["references"] = prep.catalog.lp();

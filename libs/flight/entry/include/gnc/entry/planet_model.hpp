@@ -2,9 +2,9 @@
 // Problem 6.15 plans on a non-rotating planet with central gravity (Planet::guidance()); the
 // catalog may also be prepared on the rotating planet, with or without J2 (eom_guidance.hpp,
 // scenario key guidance.trajectory_update.catalog_planet). A catalog's problem identifier names
-// its model: "mars_entry/time/ms/20x4" for the thesis's non-rotating model (the identifier of every
+// its model: "mars_entry/time/multiple-shooting/81x20" for the thesis's non-rotating model (the identifier of every
 // catalog before the option, so their bytes are unchanged), else the identifier followed by
-// "/" and the model's name, "mars_entry/time/ms/20x4/rotating_j2".
+// "/" and the model's name, "mars_entry/time/multiple-shooting/81x20/rotating_j2".
 #pragma once
 
 #include <string>

@@ -6,7 +6,10 @@
 //     NLP (same layout) at another parameter, warm-started from the nominal restricted to
 //     [tau(i), 1] and mapped onto [0, 1] (5.68, 5.69), t_d(i) = t_d (1 - tau(i)) (5.70);
 //  4. its KKT sensitivities dz/dp, dz/dq (ocp::analyse) and validity limits / weights (5.60),
-//     and the activation data of the v_f <= max_final_velocity bound (bound_activation.hpp);
+//     and the activation data of the v_f <= max_final_velocity bound (bound_activation.hpp); a
+//     sub-problem after the first whose analysis fails (a singular KKT matrix (5.8), a
+//     degenerate active set) is left out of T_nom and listed in Preparation::left_out (none in
+//     the thesis's non-rotating problem; one of 60 on the rotating planet with J2, tau 0.66);
 //  5. the common norm weights (5.61) and the feedback_law::Catalog.
 // Sub-problems run in `jobs` worker processes (fork: Debian's Ipopt 3.11 has no MUMPS mutex,
 // so Ipopt must not run in two threads of one process); every sub-problem depends only on the
@@ -46,9 +49,16 @@ struct SubProblem {
   double solve_s = 0.0;
 };
 
+// A sub-problem left out of T_nom: its tau and why its sensitivity analysis failed.
+struct LeftOut {
+  double tau = 0.0;
+  std::string reason;
+};
+
 struct Preparation {
   RefinedNominal nominal;
-  std::vector<SubProblem> subproblems;
+  std::vector<SubProblem> subproblems;  // the analysed ones: T_nom of the catalog
+  std::vector<LeftOut> left_out;
   feedback_law::Catalog catalog;
   double nominal_s = 0.0, subproblems_s = 0.0, wall_s = 0.0;
 };
@@ -61,7 +71,8 @@ Eigen::VectorXd restricted_start(const entry::TimeProblem& problem, const sensit
                                  const Eigen::VectorXd& z, const Eigen::VectorXd& p, double tau_i);
 
 // Runs Algorithm 2. `progress` (may be null) gets a line per finished sub-problem with an ETA.
-// Throws std::runtime_error naming the sub-problem when a solve or the analysis fails.
+// Throws std::runtime_error naming the sub-problem when a solve fails or the analysis of the
+// first (tau 0) does.
 Preparation prepare(const entry::TimeProblem& problem, const Eigen::VectorXd& p0, const PrepareOptions& options,
                     std::ostream* progress);
 
