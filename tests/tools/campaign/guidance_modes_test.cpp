@@ -1,4 +1,4 @@
-// The guidance modes: two_dof, fixed_reference, open_loop, predictor_corrector and fixed_design configure the scenario as
+// The guidance modes: two_dof, two_dof_rotating, fixed_reference, open_loop, predictor_corrector and fixed_design configure the scenario as
 // documented (one catalog file for both catalog modes), and the nominal bank profile flown open
 // loop on the undispersed entry reaches the target about as well as the drag tracker does.
 #include <gtest/gtest.h>
@@ -91,6 +91,23 @@ TEST(CampaignModes, HybridFallsBackOnThePredictorCorrector) {
   ASSERT_EQ(r.result.status, gnc::msg::RunStatus::Completed);
   EXPECT_GT(r.updates.accepted + r.updates.rejected, 0u);
   EXPECT_LT(r.miss.horizontal_km, 1.0);
+}
+
+// two_dof_rotating: two_dof on the catalog of the rotating planet with J2; two_dof keeps the base
+// scenario's planet model (the thesis's by default). With a named catalog neither prepares
+// anything (the launcher's check then refuses a file of the other model, CatalogCache tests).
+TEST(CampaignModes, TwoDofRotatingPlansOnTheRotatingPlanet) {
+  gnc::scenario::Scenario base = gnc::nodes::load_run_scenario(std::string(GNC_SOURCE_DIR) + "/scenarios/mpl_nominal.yaml");
+  base.guidance.trajectory_update.catalog = "/some/where/c.gnccat";
+  const std::vector<gc::GuidanceMode> modes = gc::make_modes({"two_dof", "two_dof_rotating"}, base);
+  gnc::scenario::Scenario thesis = base, rotating = base;
+  modes.at(0).configure(thesis);
+  modes.at(1).configure(rotating);
+  EXPECT_EQ(modes.at(1).name, "two_dof_rotating");
+  EXPECT_EQ(thesis.guidance.trajectory_update.catalog_planet, gnc::scenario::CatalogPlanet::NonRotating);
+  EXPECT_EQ(rotating.guidance.trajectory_update.catalog_planet, gnc::scenario::CatalogPlanet::RotatingJ2);
+  EXPECT_EQ(rotating.guidance.trajectory_update.mode, gnc::scenario::UpdateMode::Sensitivity);
+  EXPECT_EQ(rotating.guidance.trajectory_update.catalog, "/some/where/c.gnccat");
 }
 
 TEST(CampaignModes, UnknownOrRepeatedModesAreRefused) {

@@ -9,7 +9,7 @@
 //     and the activation data of the v_f <= max_final_velocity bound (bound_activation.hpp); a
 //     sub-problem after the first whose analysis fails (a singular KKT matrix (5.8), a
 //     degenerate active set) is left out of T_nom and listed in Preparation::left_out (none in
-//     the thesis's non-rotating problem; one of 60 on the rotating planet with J2, tau 0.66);
+//     the thesis's non-rotating problem; on the rotating planet with J2, 5 of 60, tau 0.57-0.65);
 //  5. the common norm weights (5.61) and the feedback_law::Catalog.
 // Sub-problems run in `jobs` worker processes (fork: Debian's Ipopt 3.11 has no MUMPS mutex,
 // so Ipopt must not run in two threads of one process); every sub-problem depends only on the
