@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,54 @@ rocket_car::Nlp nlp(int lu, int arcs, const Eigen::VectorXd& p) {
   return n;
 }
 
+// min (y - 500)^2 s.t. y - x = 0, x <= 450: the solution x = y = 450 has its bound active, as
+// the terminal velocity of the entry problem on the rotating planet (v_f <= 450 m/s) has.
+class BoundOnALinkedVariable : public ocp::Nlp {
+ public:
+  int n() const override { return 2; }
+  int m() const override { return 1; }
+  void bounds(Eigen::VectorXd& z_l, Eigen::VectorXd& z_u, Eigen::VectorXd& g_l, Eigen::VectorXd& g_u) const override {
+    z_l = Eigen::Vector2d::Constant(-1e19);
+    z_u = Eigen::Vector2d(450.0, 1e19);
+    g_l = g_u = Eigen::VectorXd::Zero(1);
+  }
+  Eigen::VectorXd start() const override { return Eigen::Vector2d(400.0, 400.0); }
+  double objective(const Eigen::VectorXd& z) override { return (z[1] - 500.0) * (z[1] - 500.0); }
+  void gradient(const Eigen::VectorXd& z, Eigen::VectorXd& grad) override { grad = Eigen::Vector2d(0.0, 2.0 * (z[1] - 500.0)); }
+  void constraints(const Eigen::VectorXd& z, Eigen::VectorXd& g) override { g = Eigen::VectorXd::Constant(1, z[1] - z[0]); }
+  const ocp::Pattern& jacobian_pattern() const override { return jac_; }
+  void jacobian_values(const Eigen::VectorXd&, double* v) override { v[0] = -1.0; v[1] = 1.0; }
+  const ocp::Pattern& hessian_pattern() const override { return hess_; }
+  void hessian_values(const Eigen::VectorXd&, double sigma, const Eigen::VectorXd&, double* v) override { v[0] = 2.0 * sigma; }
+  bool scaling(double&, Eigen::VectorXd&, Eigen::VectorXd&) const override { return false; }
+
+ private:
+  ocp::Pattern jac_{{0, 0}, {0, 1}};
+  ocp::Pattern hess_{{1, 1}};
+};
+
+double equality_residual(const ocp::NlpSolution& s) { return std::abs(s.z[1] - s.z[0]); }
+
 }  // namespace
+
+// Ipopt solves with every bound relaxed by 1e-8 |bound|; projecting the final point back onto
+// the bound (honor_original_bounds, Ipopt's default) moves x alone and opens the equality by
+// about 450e-8. Without the projection the returned point satisfies the equality to
+// constr_viol_tol and the bound to the relaxation.
+TEST(IpoptSolver, FinalPointKeepsItsConstraintsWithoutTheBoundProjection) {
+  ocp::SolverOptions o;
+  BoundOnALinkedVariable nlp;
+  const ocp::NlpSolution projected = ocp::solve(nlp, o);
+  ASSERT_TRUE(projected.success) << projected.status_name;
+  EXPECT_EQ(projected.z[0], 450.0);
+  EXPECT_GT(equality_residual(projected), 1e-6);
+  o.honor_original_bounds = false;
+  const ocp::NlpSolution kept = ocp::solve(nlp, o);
+  ASSERT_TRUE(kept.success) << kept.status_name;
+  EXPECT_LE(equality_residual(kept), o.constr_viol_tol);
+  EXPECT_NEAR(kept.z[0], 450.0, 450.0 * 1e-8);
+  EXPECT_NEAR(kept.z[1], 450.0, 450.0 * 1e-8);
+}
 
 TEST(IpoptSolver, SolvesTheRocketCar) {
   rocket_car::Nlp n = nlp(21, 20, rocket_car::nominal_parameters());

@@ -56,6 +56,7 @@ ocp::SolverOptions solver_options() {
   o.dual_inf_tol = 1e-8;
   o.max_iter = 500;
   o.use_scaling = true;
+  o.honor_original_bounds = false;  // an active v_f bound keeps its terminal defect closed (entry_nlp.hpp)
   return o;
 }
 

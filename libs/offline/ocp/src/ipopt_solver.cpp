@@ -177,6 +177,7 @@ NlpSolution solve(Nlp& nlp, const SolverOptions& o, const NlpSolution* warm) {
   app->Options()->SetIntegerValue("max_iter", o.max_iter);
   app->Options()->SetNumericValue("acceptable_tol", o.acceptable_tol);
   app->Options()->SetIntegerValue("acceptable_iter", o.acceptable_iter);
+  app->Options()->SetStringValue("honor_original_bounds", o.honor_original_bounds ? "yes" : "no");
   app->Options()->SetIntegerValue("print_level", o.print_level);
   app->Options()->SetStringValue("sb", "yes");  // no banner
   app->Options()->SetStringValue("nlp_scaling_method", o.use_scaling ? "user-scaling" : "none");

@@ -39,7 +39,10 @@ sensitivity::Layout make_layout(const std::vector<double>& tau, Method method, i
 EntryNlp make_nlp(const entry::TimeProblem& problem, const sensitivity::Layout& layout, const Eigen::VectorXd& p);
 
 // Tolerances 1e-10 (thesis Section 6.3 uses 1e-12; 1e-10 is ample for the sensitivities and
-// twice as fast), Appendix F scaling on.
+// twice as fast), Appendix F scaling on, and the final point not projected onto the bounds
+// (SolverOptions::honor_original_bounds): projected, a solution on the v_f <= 450 m/s bound
+// kept v_f = 450 on the terminal node while its last arc ended at 450 + 4.5e-6 m/s, so G(z0, p0)
+// of every such catalog reference had a 4.5e-6 velocity defect.
 ocp::SolverOptions solver_options();
 
 }  // namespace gnc::entry_ocp

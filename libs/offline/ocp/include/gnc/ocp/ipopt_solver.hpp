@@ -19,6 +19,12 @@ struct SolverOptions {
   int acceptable_iter = 15;         // ... reached this many times in a row ends the solve
   int print_level = 0;              // 0 quiet, 5 Ipopt default
   bool use_scaling = true;          // the Nlp's scaling (Appendix F) if it provides one
+  // Ipopt relaxes every bound by bound_relax_factor (1e-8, relative) while it solves; with
+  // honor_original_bounds it then moves the final point back onto the bounds, which leaves a
+  // constraint through an active bounded variable violated by up to 1e-8 |bound| (4.5e-6 for
+  // v_f <= 450 m/s). false keeps the point Ipopt converged to (constraints within
+  // constr_viol_tol, bounds within the relaxation).
+  bool honor_original_bounds = true;
 };
 
 struct NlpSolution {
