@@ -73,7 +73,8 @@ GC=-Wl,--gc-sections
 ((WHOLE)) && GC=-Wl,--no-gc-sections
 NL=$LEON2_NEWLIB/sparc-leon-elf/lib
 if [[ $VARIANT == bare ]]; then
-  LDARGS=(-T "$RT/leon2-bare.ld" "$RTB/start.o")
+  # The linker script discards .note sections: no build id to ask for.
+  LDARGS=(-T "$RT/leon2-bare.ld" -Wl,--build-id=none "$RTB/start.o")
 else
   LDARGS=(-Wl,-e,_start "$RTB/start.o")
 fi

@@ -150,3 +150,6 @@ leon2_halt:
         .align  4
 leon2_fsr_init:
         .word   0
+
+/* No executable stack (the linker warns of an object without this note). */
+        .section .note.GNU-stack, "", @progbits

@@ -14,3 +14,6 @@ _start:
         mov     %l1, %o1
         call    exit
         nop
+
+/* No executable stack (the linker warns of an object without this note). */
+        .section .note.GNU-stack, "", @progbits
