@@ -1,6 +1,7 @@
 // Only a regular file within its kind's size limit is read: a directory, a FIFO (without a
 // writer: opening it must not block), /dev/zero (reading it would never end) and a file over the
 // limit (checked before a byte is read) are refused with a message naming the path.
+#include "temp_dir.hpp"
 #include "gnc/input_file/input_file.hpp"
 
 #include <gtest/gtest.h>
@@ -17,15 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  TempDir() : path(fs::temp_directory_path() / ("gnc_input_file_test_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path path;
-};
-
 std::string error_of(const std::function<void()>& f) {
   try {
     f();
@@ -36,7 +28,7 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(InputFile, ReadsARegularFile) {
-  TempDir d;
+  const gnc::test::TempDir d("input_file_test");
   const fs::path p = d.path / "s.yaml";
   std::ofstream(p) << "seed: 1\n";
   EXPECT_EQ(read(p.string(), Kind::Scenario), "seed: 1\n");
@@ -45,13 +37,13 @@ TEST(InputFile, ReadsARegularFile) {
 }
 
 TEST(InputFile, RefusesADirectory) {
-  TempDir d;
+  const gnc::test::TempDir d("input_file_test");
   const std::string e = error_of([&] { read(d.path.string(), Kind::Scenario); });
   EXPECT_EQ(e, d.path.string() + ": a directory, not a regular file: refused as a scenario file");
 }
 
 TEST(InputFile, RefusesAFifoWithoutBlocking) {
-  TempDir d;
+  const gnc::test::TempDir d("input_file_test");
   const fs::path p = d.path / "fifo.csv";
   ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
   const auto t0 = std::chrono::steady_clock::now();
@@ -66,7 +58,7 @@ TEST(InputFile, RefusesACharacterDevice) {
 }
 
 TEST(InputFile, RefusesAFileOverTheLimitBeforeReadingIt) {
-  TempDir d;
+  const gnc::test::TempDir d("input_file_test");
   const fs::path p = d.path / "big.yaml";
   { std::ofstream(p) << "seed: 1\n"; }
   fs::resize_file(p, 31u * 1024u * 1024u);  // sparse: 31 MiB without writing them

@@ -18,3 +18,4 @@ add_executable(gnc_nodes_unit_tests predictor_corrector_test.cpp shared_catalog_
 target_link_libraries(gnc_nodes_unit_tests PRIVATE gnc_nodes gnc_entry_ocp gnc_feedback_analysis GTest::gtest_main)
 target_compile_definitions(gnc_nodes_unit_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(gnc_nodes_unit_tests DISCOVERY_TIMEOUT 60)
+target_include_directories(gnc_nodes_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -2,6 +2,7 @@
 // resolves it), a corrupt catalog file is refused naming the key and file, the runs of a
 // process share one decoded catalog until the file changes, and the launcher's check refuses a
 // catalog of another problem at the scenario's file:line:column: key.
+#include "temp_dir.hpp"
 #include "gnc/nodes/shared_catalog.hpp"
 
 #include <gtest/gtest.h>
@@ -21,16 +22,6 @@ namespace fs = std::filesystem;
 
 scenario::Scenario parsed(const std::string& yaml) { return scenario::parse_scenario(yaml, "t.yaml", "."); }
 
-// A fresh folder for the test's catalog files, removed after it.
-struct TempDir {
-  TempDir() : dir(fs::temp_directory_path() / ("gnc_shared_catalog_test_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~TempDir() { fs::remove_all(dir); }
-  fs::path dir;
-};
-
 TEST(SharedCatalog, AutoIsRefusedNamingTheKey) {
   const scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
   try {
@@ -43,8 +34,8 @@ TEST(SharedCatalog, AutoIsRefusedNamingTheKey) {
 }
 
 TEST(SharedCatalog, CorruptFileIsRefusedNamingKeyAndFile) {
-  TempDir tmp;
-  const fs::path file = tmp.dir / "corrupt.gnccat";
+  const gnc::test::TempDir tmp("shared_catalog_test");
+  const fs::path file = tmp.path / "corrupt.gnccat";
   std::ofstream(file) << "not a catalog";
   scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
   s.guidance.trajectory_update.catalog = file.string();
@@ -59,8 +50,8 @@ TEST(SharedCatalog, CorruptFileIsRefusedNamingKeyAndFile) {
 }
 
 TEST(SharedCatalog, RunsShareOneDecodedCatalogUntilTheFileChanges) {
-  TempDir tmp;
-  const fs::path file = tmp.dir / "shared.gnccat";
+  const gnc::test::TempDir tmp("shared_catalog_test");
+  const fs::path file = tmp.path / "shared.gnccat";
   scenario::Scenario s = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
   s.guidance.trajectory_update.catalog = file.string();
   feedback_analysis::RocketCarCatalogOptions six;
@@ -79,8 +70,8 @@ TEST(SharedCatalog, RunsShareOneDecodedCatalogUntilTheFileChanges) {
 }
 
 TEST(SharedCatalog, ACatalogOfAnotherProblemIsRefusedAtTheKey) {
-  TempDir tmp;
-  const fs::path file = tmp.dir / "rocket_car.gnccat";
+  const gnc::test::TempDir tmp("shared_catalog_test");
+  const fs::path file = tmp.path / "rocket_car.gnccat";
   const feedback_law::Catalog rocket_car = feedback_analysis::rocket_car_catalog({});
   feedback_law::write_catalog_file(file, rocket_car);
   scenario::KeyPlaces places;

@@ -22,3 +22,4 @@ target_compile_definitions(gnc_scenario_tests PRIVATE
   GNC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   GNC_DOCS_SCENARIO_MD="${PROJECT_SOURCE_DIR}/docs/scenario.md")
 gtest_discover_tests(gnc_scenario_tests)
+target_include_directories(gnc_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "temp_dir.hpp"
 #include "expect_error.hpp"
 
 namespace gnc::scenario::test {
@@ -16,21 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  TempDir() : path(fs::temp_directory_path() / ("gnc_scenario_input_test_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name) << text;
-    return (path / name).string();
-  }
-  fs::path path;
-};
-
 TEST(InputFiles, ScenarioMustBeARegularFileWithinTheLimit) {
-  TempDir d;
+  const gnc::test::TempDir d("scenario_input_test");
   ScenarioError e = error_of([&] { load_scenario(d.path.string()); });
   EXPECT_EQ(std::string(e.what()), d.path.string() + ": a directory, not a regular file: refused as a scenario file");
   const fs::path fifo = d.path / "fifo.yaml";
@@ -47,7 +35,7 @@ TEST(InputFiles, ScenarioMustBeARegularFileWithinTheLimit) {
 }
 
 TEST(InputFiles, TableErrorsNameTheKeyAndTheTablesLineAndColumn) {
-  TempDir d;
+  const gnc::test::TempDir d("scenario_input_test");
   d.file("atm.csv", "altitude_m,density_kgm3,sound_speed_mps\n0,0.02,240\n100000,nan,200\n");
   ScenarioError e = error_of([&] { parse_scenario("atmosphere:\n  table: atm.csv\n", "t.yaml", d.path.string()); });
   EXPECT_EQ(std::string(e.what()), "t.yaml:2:10: atmosphere.table: " + (d.path / "atm.csv").string() +
@@ -65,7 +53,7 @@ TEST(InputFiles, TableErrorsNameTheKeyAndTheTablesLineAndColumn) {
 }
 
 TEST(InputFiles, TablesMustCoverTheFlight) {
-  TempDir d;
+  const gnc::test::TempDir d("scenario_input_test");
   d.file("atm3m.csv", "altitude_m,density_kgm3,sound_speed_mps\n0,0.02,240\n1,0.019,240\n2,0.018,240\n3,0.017,240\n");
   ScenarioError e = error_of([&] { parse_scenario("atmosphere: {table: atm3m.csv}\n", "t.yaml", d.path.string()); });
   EXPECT_EQ(std::string(e.what()), "t.yaml:1:21: atmosphere.table: " + (d.path / "atm3m.csv").string() +
@@ -89,7 +77,7 @@ TEST(InputFiles, TablesMustCoverTheFlight) {
 }
 
 TEST(InputFiles, CatalogMustBeARegularFile) {
-  TempDir d;
+  const gnc::test::TempDir d("scenario_input_test");
   const fs::path fifo = d.path / "c.gnccat";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   ScenarioError e = error_of([&] {
