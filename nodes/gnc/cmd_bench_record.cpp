@@ -1,9 +1,11 @@
 // gnc bench record [--topics N] [--rate-hz R] [--duration-s S] [--compression none|lz4|zstd|all] [--keep DIR]
-//                  [--progress-s S]
+//                  [--progress-s S] [--runs N] [--stall-at-s T --stall-s D]
 // The recorder load test over DDS (libs/tools/replay record_load_test.hpp): N topics at R Hz for S s,
-// recorded by `gnc record` in another process; prints progress while it runs, then per codec
-// the published and recorded counts, the offered, written and recorded rates, percentiles of the
-// delay from the writer to the recorder, the recorder's peak memory and the file size.
+// recorded by `gnc record` in another process; prints progress while it runs, then per run and codec
+// the published and recorded counts, the offered, written and recorded rates, how far behind the
+// recorder was when the publisher stopped, percentiles of the delay from the writer to the
+// recorder, the recorder's peak memory and the file size, and how many runs kept up.
+// --stall-at-s/--stall-s stop the recorder process for a moment while the publisher writes.
 // Exit codes: 0 every published sample recorded, 1 samples lost or the test failed, 2 bad usage.
 #include <CLI/CLI.hpp>
 #include <stdlib.h>
@@ -24,6 +26,7 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
     gnc::replay::LoadTestOptions test;
     std::string compression = "all";
     std::string keep;
+    int runs = 1;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* c = bench->add_subcommand("record", "Recorder load test and throughput over DDS (none, lz4, zstd)");
@@ -37,6 +40,14 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
   c->add_option("--progress-s", o->test.progress_s, "Print a progress line this often (0: none)")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
+  c->add_option("--runs", o->runs,
+                "Runs of every codec (default 1), one row each, then \"K of N kept up\": a run kept up when every "
+                "published sample is in the file and its recorded rate is within 0.5 % of the offered one")
+      ->check(CLI::Range(1, 1000));
+  c->add_option("--stall-at-s", o->test.stall_at_s, "Stop the recorder process (SIGSTOP) this long after the first write ...")
+      ->check(CLI::Range(0.0, 3600.0));
+  c->add_option("--stall-s", o->test.stall_s, "... for this long, then continue it (default 0: never stopped)")
+      ->check(CLI::Range(0.0, 3600.0));
   c->callback([o, &rc] {
     const std::map<std::string, gnc::mcap::Compression> codecs = {
         {"none", gnc::mcap::Compression::None}, {"lz4", gnc::mcap::Compression::Lz4}, {"zstd", gnc::mcap::Compression::Zstd}};
@@ -56,13 +67,15 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
     o->test.keep = !o->keep.empty();
     rc = gnc::cli::run_verb("bench record", [&] {
       std::vector<gnc::replay::LoadTestResult> results;
-      for (const auto& name : {"none", "lz4", "zstd"}) {
-        if (o->compression != "all" && o->compression != name) continue;
-        o->test.compression = codecs.at(name);
-        std::cout << "recording " << name << " ..." << std::endl;
-        results.push_back(gnc::replay::run_load_test(o->test, &std::cout));
-      }
-      std::cout << gnc::replay::load_test_text(o->test, results);
+      for (int run = 1; run <= o->runs; ++run)
+        for (const auto& name : {"none", "lz4", "zstd"}) {
+          if (o->compression != "all" && o->compression != name) continue;
+          o->test.compression = codecs.at(name);
+          if (o->runs > 1) std::cout << "run " << run << " of " << o->runs << ": ";
+          std::cout << "recording " << name << " ..." << std::endl;
+          results.push_back(gnc::replay::run_load_test(o->test, &std::cout));
+        }
+      std::cout << gnc::replay::load_test_text(o->test, results, o->runs);
       for (const auto& r : results)
         if (!r.complete()) return gnc::cli::kRunFailed;
       return gnc::cli::kSuccess;

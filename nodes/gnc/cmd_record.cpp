@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -89,7 +90,9 @@ int run_record(const RecordArgs& a) {
     if (a.progress_s > 0 && std::chrono::steady_clock::now() >= next) {
       next += std::chrono::duration<double>(a.progress_s);
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::cerr << "gnc record: " << static_cast<long>(t) << " s: " << progress_text(r.progress()) << std::endl;
+      char when[32];
+      std::snprintf(when, sizeof when, a.progress_s < 1 ? "%.2f" : "%.0f", t);
+      std::cerr << "gnc record: " << when << " s: " << progress_text(r.progress()) << std::endl;
     }
   }
   const gnc::recorder::TopicCounts c = r.stop();

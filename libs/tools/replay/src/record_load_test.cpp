@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -50,6 +52,40 @@ int recorder_matched(const std::string& log) {
   return std::atoi(p.c_str() + (from == std::string::npos ? 0 : from + 1));
 }
 
+// The messages in the recorder's file, from its last progress line (-1 before it).
+long long recorder_written(const std::string& log) {
+  const std::string p = recorder_progress(log);
+  const auto at = p.find(" s: ");
+  return at == std::string::npos ? -1 : std::atoll(p.c_str() + at + 4);
+}
+
+// Stops the recorder process during the run (the transient of LoadTestOptions), continued at
+// the latest when this goes out of scope.
+class Stall {
+ public:
+  Stall(int pid, const LoadTestOptions& o) : pid_(pid), from_s_(o.stall_at_s), to_s_(o.stall_at_s + o.stall_s), on_(o.stall_s > 0) {}
+  ~Stall() { resume(); }
+  Stall(const Stall&) = delete;
+  Stall& operator=(const Stall&) = delete;
+  void at(double t_s) {
+    if (on_ && !stopped_ && t_s >= from_s_ && t_s < to_s_) {
+      stopped_ = ::kill(pid_, SIGSTOP) == 0;
+      on_ = stopped_;
+    } else if (stopped_ && t_s >= to_s_) {
+      resume();
+    }
+  }
+
+ private:
+  void resume() {
+    if (stopped_) ::kill(pid_, SIGCONT);
+    stopped_ = on_ = false;
+  }
+  int pid_;
+  double from_s_, to_s_;
+  bool on_, stopped_ = false;
+};
+
 // Percentiles p (0..100) of v (sorted in place).
 std::vector<double> percentiles(std::vector<double>& v) {
   std::vector<double> out;
@@ -77,16 +113,24 @@ double LoadTestResult::reliability() const {
 double LoadTestResult::offered_per_s(const LoadTestOptions& o) const { return o.topics * o.rate_hz; }
 double LoadTestResult::written_per_s() const { return write_s > 0 ? total_published() / write_s : 0.0; }
 double LoadTestResult::recorded_per_s() const { return record_s > 0 ? total_recorded() / record_s : 0.0; }
+bool LoadTestResult::kept_up(const LoadTestOptions& o) const {
+  const double target = o.rate_hz > 0 ? offered_per_s(o) : written_per_s();
+  return complete() && std::abs(recorded_per_s() - target) <= kKeptUpRateTolerance * target;
+}
 
 LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
   if (o.topics < 1 || o.duration_s <= 0 || o.rate_hz < 0) throw std::invalid_argument("load test: bad topics, rate or duration");
+  if (o.stall_at_s < 0 || o.stall_s < 0 || (o.stall_s > 0 && o.stall_at_s + o.stall_s >= o.duration_s))
+    throw std::invalid_argument("load test: the recorder's stop (at " + std::to_string(o.stall_at_s) + " s for " +
+                                std::to_string(o.stall_s) + " s) must end before the publisher does (" +
+                                std::to_string(o.duration_s) + " s)");
   LoadTestResult r;
   r.compression = o.compression;
   r.file = o.out_dir + "/load_" + codec(o.compression) + ".mcap";
   dds::DomainLease lease = dds::DomainLease::acquire();
   std::vector<recorder::NamedTopic> topics;
   std::vector<std::string> argv = {o.gnc_bin, "record", "--domain", std::to_string(lease.domain_id()), "--out", r.file,
-                                   "--compression", codec(o.compression), "--topics", "gnc/tick", "--progress-s", "1"};
+                                   "--compression", codec(o.compression), "--topics", "gnc/tick", "--progress-s", std::to_string(kRecorderProgress_s)};
   for (int i = 0; i < o.topics; ++i) {
     topics.push_back({topic_name(i), msg::Topic::ImuSample});
     argv.push_back("--extra-topic");
@@ -129,6 +173,7 @@ LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
     const auto end = start + std::chrono::duration<double>(o.duration_s);
     msg::ImuSample s;
     const std::uint64_t sample_bytes = dds::serialize(s).size();  // fixed-size type
+    Stall stall(recorder.pid(), o);
     for (std::uint64_t k = 0;; ++k) {
       if (o.rate_hz > 0) {
         const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(k / o.rate_hz));
@@ -147,10 +192,20 @@ LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
         r.payload_bytes += sample_bytes;
       }
       report("publishing", start);
+      stall.at(std::chrono::duration<double>(Clock::now() - start).count());
     }
-    r.write_s = std::chrono::duration<double>(Clock::now() - start).count();
+    const auto last_write = Clock::now();
+    r.write_s = std::chrono::duration<double>(last_write - start).count();
     // A recorder behind a loaded machine may lag: allow it the timeout plus ten times the run.
     const auto flush_end = Clock::now() + std::chrono::duration<double>(o.timeout_s + 10.0 * o.duration_s);
+    while (recorder_written(r.file + ".log") < static_cast<long long>(r.total_published())) {
+      if (Clock::now() >= flush_end || !recorder.running())
+        throw std::runtime_error("load test: the recorder (" + recorder.status_text() + ") did not write every sample "
+                                 "within the timeout; see " + r.file + ".log");
+      report("waiting   ", start);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    r.behind_s = std::chrono::duration<double>(Clock::now() - last_write).count();
     while (!writers.flush(std::min(1.0, std::max(0.0, std::chrono::duration<double>(flush_end - Clock::now()).count())))) {
       if (Clock::now() >= flush_end)
         throw std::runtime_error("load test: samples not acknowledged by the recorder within the timeout");
@@ -195,27 +250,41 @@ LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
   return r;
 }
 
-std::string load_test_text(const LoadTestOptions& o, const std::vector<LoadTestResult>& results) {
+std::string load_test_text(const LoadTestOptions& o, const std::vector<LoadTestResult>& results, int runs) {
   std::ostringstream s;
   s << "recorder load test: " << o.topics << " topics x " << (o.rate_hz > 0 ? std::to_string(o.rate_hz) + " Hz" : "max rate")
-    << " x " << o.duration_s << " s over DDS (loopback), recorded by `gnc record` in another process\n";
-  s << "codec  published  recorded   complete %  offered/s  written/s  recorded/s  delay ms p50   p95    p99    "
-       "max      peak RSS MiB  file MB\n";
-  for (const LoadTestResult& r : results) {
+    << " x " << o.duration_s << " s over DDS (loopback), recorded by `gnc record` in another process";
+  if (runs > 1) s << ", " << runs << " runs";
+  if (o.stall_s > 0) s << "; the recorder stopped at " << o.stall_at_s << " s for " << o.stall_s << " s";
+  s << "\n" << (runs > 1 ? "run  " : "")
+    << "codec  published  recorded   complete %  offered/s  written/s  recorded/s  behind s  delay ms p50   p95    "
+       "p99    max      peak RSS MiB  file MB\n";
+  const std::size_t per_run = results.size() / static_cast<std::size_t>(std::max(1, runs));
+  int kept = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const LoadTestResult& r = results[i];
     std::vector<double> d = r.delay_ms;
     d.resize(std::size(kDelayPercentiles), 0.0);
-    char line[320];
+    const bool up = r.kept_up(o);
+    kept += up;
+    char line[360];
     std::snprintf(line, sizeof line,
-                  "%-6s %-10llu %-10llu %-11.6f %-10.0f %-10.0f %-11.0f %-13.3f %-6.2f %-6.2f %-8.1f %-13.1f %.3f%s\n",
+                  "%-6s %-10llu %-10llu %-11.6f %-10.0f %-10.0f %-11.0f %-9.2f %-13.3f %-6.2f %-6.2f %-8.1f %-13.1f %.3f%s\n",
                   codec(r.compression), static_cast<unsigned long long>(r.total_published()),
                   static_cast<unsigned long long>(r.total_recorded()), 100.0 * r.reliability(), r.offered_per_s(o),
-                  r.written_per_s(), r.recorded_per_s(), d[0], d[1], d[2], d[3], r.recorder_rss_kib / 1024.0,
-                  r.file_bytes / 1e6, r.complete() ? "" : "   INCOMPLETE");
+                  r.written_per_s(), r.recorded_per_s(), r.behind_s, d[0], d[1], d[2], d[3], r.recorder_rss_kib / 1024.0,
+                  r.file_bytes / 1e6, !r.complete() ? "   INCOMPLETE" : up ? "" : "   BEHIND");
+    if (runs > 1) s << std::left << std::setw(5) << (per_run ? i / per_run + 1 : 1);
     s << line;
   }
+  s << kept << " of " << results.size() << " kept up\n";
   s << "(complete: recorded / published, every topic compared; offered: topics x rate; written: what the publisher "
-       "achieved; recorded: samples in the file per second from the first write to the last reception; delay: log time "
-       "(reception) - publish time (the writer's timestamp); peak RSS: the recorder process)\n";
+       "achieved; recorded: samples in the file per second from the first write to the last reception; behind: the "
+       "recorder's lag when the publisher stopped (to "
+    << kRecorderProgress_s
+    << " s); delay: log time (reception) - publish time (the writer's timestamp); peak RSS: the recorder process; "
+       "kept up: every sample recorded and recorded/s within "
+    << 100.0 * kKeptUpRateTolerance << " % of offered/s)\n";
   return s.str();
 }
 
