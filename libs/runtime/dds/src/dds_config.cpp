@@ -56,7 +56,10 @@ eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& cf
   eprosima::fastdds::dds::DomainParticipantQos qos;
   qos.name(name);
   qos.transport().use_builtin_transports = false;
-  qos.transport().user_transports.push_back(std::make_shared<rtps::SharedMemTransportDescriptor>());
+  auto shm = std::make_shared<rtps::SharedMemTransportDescriptor>();
+  shm->port_queue_capacity(kShmPortQueue);
+  shm->segment_size(kShmSegmentBytes);
+  qos.transport().user_transports.push_back(shm);
   auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList = interfaces;
   udp->maxInitialPeersRange = kMaxInitialPeersRange;

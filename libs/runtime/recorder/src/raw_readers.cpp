@@ -11,7 +11,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <algorithm>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -63,9 +64,6 @@ fdds::DomainParticipantQos recorder_qos(const dds::DdsConfig& cfg, const RawRead
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
   discovery.leaseDuration = eprosima::fastrtps::Duration_t(s.lease_s);
   discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(s.lease_s / 4.0);
-  for (auto& t : qos.transport().user_transports)
-    if (auto shm = std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t))
-      shm->port_queue_capacity(s.shm_port_queue);
   return qos;
 }
 
@@ -120,7 +118,13 @@ std::size_t RawReaders::take(std::vector<RawSample>& out) {
     Endpoint& ep = *endpoints_[i];
     RawDataSeq data;
     fdds::SampleInfoSeq infos;
-    while (ep.reader->take(data, infos) == ReturnCode_t::RETCODE_OK) {
+    // Asks for the samples the reader can deliver (its unread count), no more: a take() that
+    // finds fewer walks on through every sample the reader holds behind a gap in a writer's
+    // sequence (received, deliverable once the writer repairs the gap), at a system call each in
+    // Fast DDS 2.9 (docs/recording.md), and the recorder polls often.
+    for (std::uint64_t unread; (unread = ep.reader->get_unread_count()) > 0;) {
+      const auto n = static_cast<std::int32_t>(std::min<std::uint64_t>(unread, std::numeric_limits<std::int32_t>::max()));
+      if (ep.reader->take(data, infos, n) != ReturnCode_t::RETCODE_OK) break;
       for (fdds::LoanableCollection::size_type k = 0; k < infos.length(); ++k) {
         const fdds::SampleInfo& info = infos[k];
         if (!info.valid_data) continue;

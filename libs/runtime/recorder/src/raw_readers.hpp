@@ -34,8 +34,7 @@ struct RawSample {
 };
 
 struct RawReaderSettings {
-  double lease_s = 2.0;                 // liveliness lease the participant announces
-  std::uint32_t shm_port_queue = 4096;  // messages the shared-memory port holds before it drops
+  double lease_s = 2.0;  // liveliness lease the participant announces
 };
 
 class RawReaders {

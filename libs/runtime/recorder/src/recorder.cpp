@@ -23,7 +23,7 @@ void Recorder::start() {
   std::vector<NamedTopic> all;
   for (msg::Topic t : o_.topics) all.push_back({msg::topic_name(t), t});
   all.insert(all.end(), o_.extra_topics.begin(), o_.extra_topics.end());
-  readers_ = std::make_unique<detail::RawReaders>(o_.dds, all, detail::RawReaderSettings{o_.lease_s, o_.shm_port_queue});
+  readers_ = std::make_unique<detail::RawReaders>(o_.dds, all, detail::RawReaderSettings{o_.lease_s});
   stop_ = false;
   thread_ = std::thread([this] { loop(); });
 }

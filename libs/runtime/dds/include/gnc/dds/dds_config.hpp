@@ -8,6 +8,7 @@
 // the whitelist and the discovery locators, `peers` (IPv4 addresses) replace the initial peer.
 #pragma once
 
+#include <cstdint>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <optional>
 #include <string>
@@ -22,6 +23,14 @@ namespace gnc::dds {
 inline constexpr int kMaxDomainId = 232;
 // Participant ids each initial peer address is probed for (participants per host and domain).
 inline constexpr unsigned kMaxInitialPeersRange = 16;
+// The shared-memory transport of every participant: messages its port queues, which in Fast DDS
+// 2.9 is also the number of buffers its own segment holds (beyond it a sender reuses its oldest
+// buffer not yet read, which the reader then drops), and the segment's bytes (16384 messages of
+// up to 256 bytes). Both sides bound what a reader that stopped for a moment finds when it goes
+// on: 16384 messages are 0.8 s of 20 streams at 1 kHz (Fast DDS's defaults, 512 messages in
+// 512 KiB, are 25 ms; docs/recording.md).
+inline constexpr std::uint32_t kShmPortQueue = 16384;
+inline constexpr std::uint32_t kShmSegmentBytes = 4u << 20;
 
 struct DdsConfig {
   int domain_id = 0;

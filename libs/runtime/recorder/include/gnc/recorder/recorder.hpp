@@ -48,9 +48,6 @@ struct RecorderOptions {
   // Liveliness lease the recorder's participant announces: the run's writers drop a recorder
   // that died or stopped within it (and stop keeping samples and waiting for it).
   double lease_s = 2.0;
-  // Messages its shared-memory port queues before it drops (Fast DDS's default is 512: 25 ms of
-  // a 20 kHz stream; a descheduled recorder then loses samples that reliability must repair).
-  std::uint32_t shm_port_queue = 4096;
   double poll_s = 0.005;       // the writing thread takes what has arrived this often
   double quiet_s = 0.2;        // stop(): drain until nothing arrives for this long ...
   double drain_limit_s = 2.0;  // ... or this long has passed since stop()
