@@ -1,5 +1,6 @@
-# Drag-tracking guidance (portable: std + Eigen + gnc_models + gnc_msg).
+# Drag-tracking guidance and the attitude loop's law (portable: std + Eigen + gnc_models + gnc_msg).
 add_library(gnc_guidance STATIC
+  src/attitude_loop.cpp
   src/bank_magnitude.cpp
   src/blend_gain.cpp
   src/drag_law.cpp

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gnc_guidance_tests
+  attitude_loop_test.cpp
   bank_magnitude_test.cpp
   blend_gain_test.cpp
   closed_loop.cpp

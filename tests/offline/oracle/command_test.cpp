@@ -1,5 +1,5 @@
 // The oracle's bank commands: the profile's exact integrals against the closed forms, and the
-// attitude loop (sim::attitude_rates, integrated finely with the command held over each 0.1 s
+// attitude loop (guidance::attitude_rates, integrated finely with the command held over each 0.1 s
 // step as the simulation holds it) flying the command schedule along the planned profile, which
 // the plain profile as a command does not; a profile through 180 deg is flown through it.
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include "gnc/models/constants.hpp"
 #include "gnc/oracle/command.hpp"
 #include "gnc/scenario/derived.hpp"
-#include "gnc/sim/attitude_loop.hpp"
+#include "gnc/guidance/attitude_loop.hpp"
 
 namespace {
 
@@ -27,7 +27,7 @@ BankProfile sampled(const std::function<double(double)>& a, double end, double s
 
 // The loop flown from rest at sigma0 with each tick's command held, RK4 at 1 ms; returns the
 // largest |bank - profile| over the ticks (and the smallest |bank| when min_abs is given).
-double loop_error(const gnc::sim::AttitudeLoopConfig& c, const std::vector<gnc::scenario::BankPoint>& schedule,
+double loop_error(const gnc::guidance::AttitudeLoopConfig& c, const std::vector<gnc::scenario::BankPoint>& schedule,
                   const BankProfile& p, double* min_abs = nullptr) {
   gnc::scenario::OpenLoop o;
   o.schedule = schedule;
@@ -37,7 +37,7 @@ double loop_error(const gnc::sim::AttitudeLoopConfig& c, const std::vector<gnc::
     const double t = static_cast<double>(k) * kStep;
     const double cmd = gnc::scenario::open_loop_bank_deg(o, t) * kDeg;
     auto f = [&](const double* s, double* d) {
-      const gnc::sim::AttitudeRates r = gnc::sim::attitude_rates(c, cmd, s[0], s[1], s[2]);
+      const gnc::guidance::AttitudeRates r = gnc::guidance::attitude_rates(c, cmd, s[0], s[1], s[2]);
       d[0] = r.bank_rate, d[1] = r.bank_accel, d[2] = r.error;
     };
     const int n = 100;
@@ -77,7 +77,7 @@ TEST(OracleCommand, ProfileIntegratesItsAccelerationExactly) {
 }
 
 TEST(OracleCommand, TheLoopFliesTheScheduleAlongTheProfile) {
-  const gnc::sim::AttitudeLoopConfig c;  // the simulation's defaults: 15 deg/s, 5 deg/s^2
+  const gnc::guidance::AttitudeLoopConfig c;  // the simulation's defaults: 15 deg/s, 5 deg/s^2
   // A reversal-like profile within the oracle's limits (7.5 deg/s, 3 deg/s^2): up to 6.4 deg/s.
   const auto accel = [](double t) { return 0.5 * kDeg * std::sin(2.0 * gnc::models::kPi * t / 40.0); };
   const BankProfile p = sampled(accel, 80.0, 60.0 * kDeg);
@@ -93,7 +93,7 @@ TEST(OracleCommand, TheLoopFliesTheScheduleAlongTheProfile) {
 }
 
 TEST(OracleCommand, AProfileThroughLiftDownIsFlownThroughIt) {
-  const gnc::sim::AttitudeLoopConfig c;
+  const gnc::guidance::AttitudeLoopConfig c;
   // From 150 deg up through 180 deg to 214 deg (= -146 deg) at up to 6.4 deg/s.
   const auto accel = [](double t) { return t < 20.0 ? 1.0 * kDeg * std::sin(2.0 * gnc::models::kPi * t / 20.0) : 0.0; };
   const BankProfile p = sampled(accel, 40.0, 150.0 * kDeg);

@@ -12,9 +12,8 @@ add_dependencies(gnc_nodes_tests gnc gnc-environment gnc-navigation gnc-trajecto
 gtest_discover_tests(gnc_nodes_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Unit tests of the parts that need no launcher.
-add_executable(gnc_nodes_unit_tests predictor_corrector_test.cpp shared_catalog_test.cpp
-  reference_design_test.cpp sensitivity_reference_test.cpp topology_test.cpp update_trigger_test.cpp
-  update_verdict_test.cpp)
+add_executable(gnc_nodes_unit_tests shared_catalog_test.cpp reference_design_test.cpp sensitivity_reference_test.cpp
+  topology_test.cpp update_stats_test.cpp)
 target_link_libraries(gnc_nodes_unit_tests PRIVATE gnc_nodes gnc_entry_ocp gnc_feedback_analysis GTest::gtest_main)
 target_compile_definitions(gnc_nodes_unit_tests PRIVATE GNC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(gnc_nodes_unit_tests DISCOVERY_TIMEOUT 60)

@@ -28,7 +28,7 @@ TEST(ReferenceDesign, NominalHitsTargetAtStopEnergy) {
   ASSERT_TRUE(d.reference.valid) << d.reference.reason;
   EXPECT_EQ(guidance::check_reference(d.reference), guidance::ReferenceError::None);
   EXPECT_LT(std::fabs(d.miss.downrange_km), 0.05);
-  const nodes::DesignFlight f = nodes::fly_design(s, nodes::make_guidance_model(s), c, d.bank_start_deg * M_PI / 180, d.bank_end_deg * M_PI / 180, false);
+  const trajectory_update::DesignFlight f = nodes::fly_design(s, nodes::make_guidance_model(s), c, d.bank_start_deg * M_PI / 180, d.bank_end_deg * M_PI / 180, false);
   EXPECT_NEAR(f.miss.downrange_km, d.miss.downrange_km, 1e-6);
   EXPECT_LT(std::fabs(f.miss.crossrange_km), 2.0);
 }

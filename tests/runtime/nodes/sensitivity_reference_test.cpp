@@ -17,7 +17,7 @@
 #include "gnc/models/constants.hpp"
 #include "gnc/models/energy.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
-#include "gnc/nodes/update_verdict.hpp"
+#include "gnc/trajectory_update/update_verdict.hpp"
 #include "gnc/scenario/load.hpp"
 
 namespace gnc::nodes {
@@ -113,8 +113,8 @@ TEST_F(SensitivityReferenceTest, StateOutsideTheCorrectionSpaceIsRejected) {
   const msg::ReferenceTrajectory r = g.update(n);
   EXPECT_FALSE(r.valid);
   EXPECT_FALSE(r.reason.empty());
-  EXPECT_NE(parse_verdict(r.reason).outcome, "converged");
-  EXPECT_GE(parse_verdict(r.reason).tau, 0.0);
+  EXPECT_NE(trajectory_update::parse_verdict(r.reason).outcome, "converged");
+  EXPECT_GE(trajectory_update::parse_verdict(r.reason).tau, 0.0);
   EXPECT_TRUE(r.energy_jkg.empty());
   EXPECT_EQ(guidance::check_reference(r), guidance::ReferenceError::NotValid);
 }
@@ -137,7 +137,7 @@ TEST_F(SensitivityReferenceTest, RejectedFullStepIsTakenPartOfTheWay) {
     const msg::ReferenceTrajectory w = whole.update(n);
     if (w.valid) continue;
     const msg::ReferenceTrajectory r = partial.update(n);
-    const Verdict v = parse_verdict(r.reason);
+    const trajectory_update::Verdict v = trajectory_update::parse_verdict(r.reason);
     if (!r.valid) {  // every fraction rejected too: the full step's verdict is reported
       EXPECT_EQ(r.reason, w.reason);
       continue;

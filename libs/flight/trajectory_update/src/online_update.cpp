@@ -10,12 +10,6 @@
 
 namespace gnc::trajectory_update {
 
-std::string verdict_text(const std::string& outcome, double tau) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f)", tau);
-  return outcome + kVerdictTauTag + buf;
-}
-
 namespace {
 
 feedback_law::ThetaOptions theta_options(const OnlineUpdateOptions& o) {

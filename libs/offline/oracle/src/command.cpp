@@ -39,7 +39,7 @@ BankProfile::Value BankProfile::at(double t) const {
           rate_[i] + a_[i] * s + da * s * s / 2.0, a_[i] + da * s};
 }
 
-std::vector<scenario::BankPoint> command_schedule(const BankProfile& p, const sim::AttitudeLoopConfig& c,
+std::vector<scenario::BankPoint> command_schedule(const BankProfile& p, const guidance::AttitudeLoopConfig& c,
                                                   double step_s, double end_s) {
   std::vector<scenario::BankPoint> out;
   double integral = 0.0;  // of the angle error, as the loop integrates it

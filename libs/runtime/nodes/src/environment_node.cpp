@@ -66,7 +66,7 @@ void EnvironmentNode::on_command(const msg::BankCommand& c) {
 void EnvironmentNode::on_reference(const msg::ReferenceTrajectory& r) {
   // The references published at start (computed_tick 0) are not updates.
   if (finished_ || r.source != msg::ReferenceSource::Sensitivity || r.computed_tick == 0) return;
-  updates_.add(parse_verdict(r.reason), r.valid, r.computed_tick);
+  updates_.add(trajectory_update::parse_verdict(r.reason), r.valid, r.computed_tick);
 }
 
 void EnvironmentNode::publish_tick() {

@@ -1,8 +1,8 @@
 #include "gnc/nodes/trajectory_update_node.hpp"
 
+#include "gnc/nodes/predictor_config_factory.hpp"
 #include "gnc/nodes/shared_catalog.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
-#include "gnc/nodes/update_verdict.hpp"
 #include "gnc/scenario/derived.hpp"
 
 namespace gnc::nodes {
@@ -12,7 +12,7 @@ TrajectoryUpdateNode::TrajectoryUpdateNode(const scenario::Scenario& s, bus::Bus
       bus_(bus),
       period_ticks_(scenario::update_period_ticks(s)),
       latency_ticks_(scenario::update_latency_ticks(s)),
-      trigger_(s.guidance.trajectory_update.asynchronous),
+      trigger_(update_thresholds(s)),
       next_update_tick_(period_ticks_) {
   bus_.subscribe(msg::Topic::NavEstimate, [this](const msg::Message& m) { on_nav(std::get<msg::NavEstimate>(m)); });
   bus_.subscribe(msg::Topic::RunResult, [this](const msg::Message&) { finished_ = true; });
@@ -34,14 +34,16 @@ void TrajectoryUpdateNode::start() {
     generator_ = std::make_unique<SensitivityReference>(scenario_, load_catalog(scenario_));
     publish(generator_->nominal(), 0, 0);
     if (u.mode == scenario::UpdateMode::Sensitivity && u.sensitivity.predictor_corrector_fallback) {
-      fallback_ = std::make_unique<PredictorCorrector>(scenario_, make_tracker_config(scenario_));
+      fallback_ = std::make_unique<trajectory_update::PredictorCorrector>(predictor_config(scenario_),
+                                                                       predictor_corrector_options(scenario_));
       fallback_->initial();  // the warm start of the first re-plan; the catalog nominal is flown
     }
   } else if (u.mode == scenario::UpdateMode::Fixed) {
     design_ = design_fixed_reference(scenario_, make_tracker_config(scenario_));
     publish(design_.reference, 0, 0);
   } else if (u.mode == scenario::UpdateMode::PredictorCorrector) {
-    planner_ = std::make_unique<PredictorCorrector>(scenario_, make_tracker_config(scenario_));
+    planner_ = std::make_unique<trajectory_update::PredictorCorrector>(predictor_config(scenario_),
+                                                                      predictor_corrector_options(scenario_));
     publish(planner_->initial().reference, 0, 0);
   }
   bus_.publish(msg::NodeStatus{id(), msg::NodeState::Ready, 0, refs_published_, ""});
@@ -58,7 +60,7 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
     const bool accepted = theta.valid;
     publish(std::move(theta), n.tick, n.tick + latency_ticks_);
     if (fallback_) {  // re-planned on every update, flown when Theta rejects
-      PredictorPlan plan = fallback_->update(n);
+      trajectory_update::PredictorPlan plan = fallback_->update(n);
       if (!accepted) publish(std::move(plan.reference), n.tick, n.tick + latency_ticks_);
     }
   }
@@ -68,7 +70,7 @@ void TrajectoryUpdateNode::on_nav(const msg::NavEstimate& n) {
 }
 
 msg::ReferenceTrajectory TrajectoryUpdateNode::sensitivity_update(const msg::NavEstimate& n) {
-  return generator_->update(n);  // reason: the verdict text (update_verdict.hpp)
+  return generator_->update(n);  // reason: the verdict text (trajectory_update/update_verdict.hpp)
 }
 
 std::string TrajectoryUpdateNode::waiting_for() const {

@@ -90,8 +90,8 @@ WindProfile make_wind(const scenario::Scenario& s) {
   return WindProfile();
 }
 
-AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a) {
-  AttitudeLoopConfig c;
+guidance::AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a) {
+  guidance::AttitudeLoopConfig c;
   c.kp = a.kp;
   c.ki = a.ki;
   c.kd = a.kd;

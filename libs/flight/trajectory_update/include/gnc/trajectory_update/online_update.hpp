@@ -9,7 +9,7 @@
 //    default options (Algorithm 3; partial steps below), and for a valid result the adapted trajectory
 //    (entry::reference_from_solution, times from nav.time_s on); an invalid result carries
 //    no samples. reason is the verdict text: Theta's outcome and the normalised time tau of the
-//    nearest reference, "iteration limit (tau 0.3120)" (verdict_text).
+//    nearest reference, "iteration limit (tau 0.3120)" (update_verdict.hpp).
 // source is Sensitivity; seq, computed_tick and valid_from_tick are left to the caller. The
 // native node (nodes::SensitivityReference) runs this same class.
 #pragma once
@@ -22,12 +22,9 @@
 #include "gnc/feedback_law/theta.hpp"
 #include "gnc/msg/messages.hpp"
 #include "gnc/sensitivity/transcription.hpp"
+#include "gnc/trajectory_update/update_verdict.hpp"
 
 namespace gnc::trajectory_update {
-
-// "OUTCOME (tau X)" with X to 4 decimals; kVerdictTauTag is what separates the two.
-constexpr const char* kVerdictTauTag = " (tau ";
-std::string verdict_text(const std::string& outcome, double tau);
 
 // The lateral target and the bound activation (docs/two_dof.md): with the capped tracker and
 // reversals through lift-up, on Monte Carlo cases 100-299 both on lower the two_dof mean miss 26.1 ->

@@ -1,5 +1,5 @@
 // From a planned bank profile to the bank commands that make the simulation's attitude loop fly
-// it (sim::attitude_rates: a rate demand r_d = R tanh((kp e + ki I) / R) from the angle error e
+// it (guidance::attitude_rates: a rate demand r_d = R tanh((kp e + ki I) / R) from the angle error e
 // and its integral I, a bank acceleration A tanh(kd (r_d - sigma_dot) / A)). For a smooth
 // profile sigma(t) the loop's inverse is exact:
 //   r_d = sigma_dot + (A / kd) atanh(sigma_ddot / A),   e = (R atanh(r_d / R) - ki I) / kp,
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "gnc/scenario/scenario.hpp"
-#include "gnc/sim/attitude_loop.hpp"
+#include "gnc/guidance/attitude_loop.hpp"
 
 namespace gnc::oracle {
 
@@ -36,7 +36,7 @@ class BankProfile {
 
 // The command of every lockstep tick k (time k step_s, for k step_s <= end_s) as an open-loop
 // schedule [time_s, bank_deg] (scenario::open_loop_bank_deg then returns it exactly at the tick).
-std::vector<scenario::BankPoint> command_schedule(const BankProfile& profile, const sim::AttitudeLoopConfig& loop,
+std::vector<scenario::BankPoint> command_schedule(const BankProfile& profile, const guidance::AttitudeLoopConfig& loop,
                                                   double step_s, double end_s);
 
 }  // namespace gnc::oracle

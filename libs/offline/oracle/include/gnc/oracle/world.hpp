@@ -8,7 +8,7 @@
 #include "gnc/entry/problem_config.hpp"
 #include "gnc/models/state.hpp"
 #include "gnc/scenario/scenario.hpp"
-#include "gnc/sim/attitude_loop.hpp"
+#include "gnc/guidance/attitude_loop.hpp"
 #include "gnc/sim/environment_simulation.hpp"
 #include "gnc/sim/wind_profile.hpp"
 
@@ -18,7 +18,7 @@ struct World {
   scenario::Scenario scenario;         // the case as flown (dispersions, seed)
   sim::TruthModel model;               // the simulation's truth
   sim::WindProfile wind;
-  sim::AttitudeLoopConfig attitude;
+  guidance::AttitudeLoopConfig attitude;
   models::StateVector<double> entry;   // perturbed entry state (SI, rad)
   double initial_bank_rad = 0.0;       // the attitude loop starts here, at rest
   double step_s = 0.1;                 // the lockstep step: the command is held over it

@@ -2,7 +2,7 @@
 // Waits for every other node's Ready, then per tick k publishes TruthState(k), ImuSample(k),
 // Tick(k); once NavEstimate(k), BankCommand(k) and, on trajectory-update ticks, the
 // trajectory-update status for k are in, it checks the stop condition and integrates to k+1.
-// It counts the outcomes of the sensitivity updates (ReferenceTrajectory.reason, update_verdict.hpp).
+// It counts the outcomes of the sensitivity updates (ReferenceTrajectory.reason, update_stats.hpp).
 // It keeps the run log and writes DIR/trajectory.csv and DIR/summary.json at the end.
 #pragma once
 
@@ -15,7 +15,7 @@
 #include "gnc/bus/bus.hpp"
 #include "gnc/nodes/node.hpp"
 #include "gnc/nodes/run_log.hpp"
-#include "gnc/nodes/update_verdict.hpp"
+#include "gnc/nodes/update_stats.hpp"
 #include "gnc/scenario/scenario.hpp"
 #include "gnc/sim/environment_simulation.hpp"
 

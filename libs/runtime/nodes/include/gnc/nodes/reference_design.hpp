@@ -13,17 +13,12 @@
 // the states), keeping only samples of strictly decreasing energy.
 #pragma once
 
-#include <functional>
-#include <string>
-
-#include <Eigen/Core>
-
 #include "gnc/guidance/drag_tracker_config.hpp"
 #include "gnc/guidance/guidance_model.hpp"
-#include "gnc/models/state.hpp"
-#include "gnc/msg/messages.hpp"
 #include "gnc/guidance/miss_distance.hpp"
+#include "gnc/msg/messages.hpp"
 #include "gnc/scenario/scenario.hpp"
+#include "gnc/trajectory_update/bank_profile.hpp"
 
 namespace gnc::nodes {
 
@@ -37,41 +32,12 @@ struct ReferenceDesign {
   int flights = 0;
 };
 
-struct DesignFlight {
-  guidance::Miss miss;
-  double terminal_velocity_mps = 0.0;
-  bool reached_energy = false;
-  msg::ReferenceTrajectory samples;
-};
-
-// Appends one sample to a reference: time, energy, drag, vertical L/D = (L/D) cos(bank), the six
-// states of x and the bank wrapped to (-pi, pi].
-void append_sample(msg::ReferenceTrajectory& ref, double time_s, double energy_jkg, double drag_mps2,
-                   double lift_mps2, const models::StateVector<double>& x, double bank_rad);
-
 // One flight of the design model with the linear bank profile; g is the scenario's on-board
 // model (make_guidance_model), built once by the caller for all flights of a design.
-DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
-                        const guidance::DragTrackerConfig& lateral, double bank_start_rad,
-                        double bank_end_rad, bool record);
-
-// Levenberg-Marquardt on the two bank parameters p = (sigma_0, sigma_f), minimising |W r(p)| with
-// W = diag(weight) (r unweighted, |r| the stop test), with a forward-difference
-// Jacobian (step 0.2 deg, backwards at the upper bound), Marquardt's diagonal scaling and p
-// clamped to [lo, hi], a parameter at a bound that the descent direction pushes outward held
-// there (active set: the step in the other parameter alone): from p, at most max_iterations
-// iterations, until |r| <= tolerance, no trial step (up to 8 per iteration) lowers |W r|, or both
-// parameters are held. The result is the least-squares compromise
-// when r = 0 is not reachable.
-struct BankProfileFit {
-  Eigen::Vector2d p;
-  Eigen::Vector2d r;  // unweighted
-  int iterations = 0;
-};
-using BankResidual = std::function<Eigen::Vector2d(const Eigen::Vector2d&)>;
-BankProfileFit fit_bank_profile(const BankResidual& residual, Eigen::Vector2d p, double lo, double hi,
-                                int max_iterations, double tolerance,
-                                const Eigen::Vector2d& weight = Eigen::Vector2d::Ones());
+// The fit of (sigma_0, sigma_f): trajectory_update::fit_bank_profile.
+trajectory_update::DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
+                                           const guidance::DragTrackerConfig& lateral, double bank_start_rad,
+                                           double bank_end_rad, bool record);
 
 ReferenceDesign design_fixed_reference(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral);
 

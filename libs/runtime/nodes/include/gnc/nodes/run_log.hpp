@@ -9,7 +9,7 @@
 
 #include "gnc/msg/messages.hpp"
 #include "gnc/guidance/miss_distance.hpp"
-#include "gnc/nodes/update_verdict.hpp"
+#include "gnc/nodes/update_stats.hpp"
 
 namespace gnc::nodes {
 

@@ -11,7 +11,7 @@
 //    times from nav.time_s on). valid carries Theta's verdict (converged and no inactive
 //    constraint violated); an invalid result carries no samples, so the tracker keeps its
 //    current reference (msg::ReferenceTrajectory); reason is the verdict text
-//    (update_verdict.hpp).
+//    (trajectory_update/update_verdict.hpp).
 // seq, computed_tick and valid_from_tick are left to the node.
 #pragma once
 

@@ -8,26 +8,26 @@
 //    catalog's nominal at start, then on every update tick k runs Theta on NavEstimate(k)
 //    (sensitivity_reference.hpp) and publishes the result with valid_from_tick = k + latency,
 //    valid or rejected, its reason Theta's outcome and the tau of the nearest reference
-//    (update_verdict.hpp). Asynchronous (asynchronous.enabled): on an update tick
+//    (trajectory_update/update_verdict.hpp). Asynchronous (asynchronous.enabled): on an update tick
 //    it recomputes only when the tracked trajectory's errors cross a threshold
-//    (update_trigger.hpp), else it only acknowledges;
+//    (trajectory_update/update_trigger.hpp), else it only acknowledges;
 //    With sensitivity.predictor_corrector_fallback the node also re-plans by the
 //    predictor-corrector below on every update and publishes that plan right after a rejected
 //    Theta result (same ticks), so the tracker flies it (docs/two_dof.md);
 //  - predictor_corrector (Section 3.2.2, docs/predictor_corrector.md): publishes a plan from the
 //    unperturbed entry at start, then on every update tick k re-plans from NavEstimate(k)
-//    (predictor_corrector.hpp) and publishes it with valid_from_tick = k + latency.
+//    (trajectory_update/predictor_corrector.hpp) and publishes it with valid_from_tick = k + latency.
 #pragma once
 
 #include <memory>
 
 #include "gnc/bus/bus.hpp"
 #include "gnc/nodes/node.hpp"
-#include "gnc/nodes/predictor_corrector.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/nodes/sensitivity_reference.hpp"
-#include "gnc/nodes/update_trigger.hpp"
 #include "gnc/scenario/scenario.hpp"
+#include "gnc/trajectory_update/predictor_corrector.hpp"
+#include "gnc/trajectory_update/update_trigger.hpp"
 
 namespace gnc::nodes {
 
@@ -52,9 +52,9 @@ class TrajectoryUpdateNode final : public Node {
   uint32_t latency_ticks_;
   ReferenceDesign design_;
   std::unique_ptr<SensitivityReference> generator_;  // modes using the catalog
-  std::unique_ptr<PredictorCorrector> planner_;      // mode predictor_corrector
-  std::unique_ptr<PredictorCorrector> fallback_;     // mode sensitivity, predictor_corrector_fallback
-  UpdateTrigger trigger_;
+  std::unique_ptr<trajectory_update::PredictorCorrector> planner_;   // mode predictor_corrector
+  std::unique_ptr<trajectory_update::PredictorCorrector> fallback_;  // mode sensitivity, predictor_corrector_fallback
+  trajectory_update::UpdateTrigger trigger_;
   uint32_t refs_published_ = 0;
   uint32_t next_update_tick_;
   bool finished_ = false;

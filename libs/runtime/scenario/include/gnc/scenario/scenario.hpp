@@ -143,7 +143,7 @@ struct Navigation {
 // never 180 deg) or the shortest way (through 180 deg when |sigma| > 90 deg).
 enum class ReversalPath { LiftUp, Shortest };
 
-// Bank-angle loop (gnc/sim/attitude_loop.hpp): rate demand from kp e + ki int(e), bank
+// Bank-angle loop (gnc/guidance/attitude_loop.hpp): rate demand from kp e + ki int(e), bank
 // acceleration kd (rate demand - rate), both smoothly limited.
 struct Attitude {
   double kp = 1.0;  // 1/s

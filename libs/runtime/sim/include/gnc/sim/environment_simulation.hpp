@@ -14,7 +14,7 @@
 #include "gnc/msg/messages.hpp"
 #include "gnc/random/random_source.hpp"
 #include "gnc/scenario/scenario.hpp"
-#include "gnc/sim/attitude_loop.hpp"
+#include "gnc/guidance/attitude_loop.hpp"
 #include "gnc/sim/cvode_integrator.hpp"
 #include "gnc/sim/truth_rates.hpp"
 #include "gnc/sim/wind_profile.hpp"
@@ -26,7 +26,7 @@ using TruthModel = models::EntryModel<models::PerturbedAtmosphere, models::Pertu
 // The truth model a scenario describes (tables loaded, perturbations applied).
 TruthModel make_truth_model(const scenario::Scenario& s);
 WindProfile make_wind(const scenario::Scenario& s);
-AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a);
+guidance::AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a);
 // Entry state of the scenario with its perturbation offsets, SI units.
 models::StateVector<double> entry_state(const scenario::Scenario& s);
 
@@ -51,7 +51,7 @@ class EnvironmentSimulation {
 
   TruthModel model_;
   WindProfile wind_;
-  AttitudeLoopConfig attitude_;
+  guidance::AttitudeLoopConfig attitude_;
   double step_s_;
   double bank_cmd_ = 0.0;
   uint32_t tick_ = 0;

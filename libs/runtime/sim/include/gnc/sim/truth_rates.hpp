@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include "gnc/models/eom_time.hpp"
-#include "gnc/sim/attitude_loop.hpp"
+#include "gnc/guidance/attitude_loop.hpp"
 
 namespace gnc::sim {
 
@@ -16,13 +16,13 @@ enum SimIndex : int { kBank = 6, kBankRate = 7, kBankErrorIntegral = 8, kSimStat
 using SimState = Eigen::Matrix<double, kSimStateSize, 1>;
 
 template <class Model>
-SimState truth_rates(const Model& m, const models::Vector3<double>& wind_ned, const AttitudeLoopConfig& attitude,
+SimState truth_rates(const Model& m, const models::Vector3<double>& wind_ned, const guidance::AttitudeLoopConfig& attitude,
                      double bank_cmd, const SimState& x) {
   const models::StateVector<double> xs = x.head<6>();
   const models::AeroState<double> a = models::aero_state(m, xs, wind_ned);
   SimState dx;
   dx.head<6>() = models::time_rates_from_aero(m.planet, xs, models::aero_acceleration_ned(a.v_air, a.drag, a.lift, x[kBank]));
-  const AttitudeRates r = attitude_rates(attitude, bank_cmd, x[kBank], x[kBankRate], x[kBankErrorIntegral]);
+  const guidance::AttitudeRates r = guidance::attitude_rates(attitude, bank_cmd, x[kBank], x[kBankRate], x[kBankErrorIntegral]);
   dx[kBank] = r.bank_rate;
   dx[kBankRate] = r.bank_accel;
   dx[kBankErrorIntegral] = r.error;

@@ -9,13 +9,18 @@
 //  - total drag error: |int (D - D_ref(E)) dE| / int D_ref(E) dE since the trajectory was
 //    accepted (trapezoidal in E between estimates; D the sensed drag), the mean relative drag
 //    bias the tracker's integral term has been fighting.
-// needs_update() when either exceeds its threshold (scenario::Asynchronous).
+// needs_update() when either exceeds its threshold (UpdateThresholds; the scenario's keys
+// trajectory_update.asynchronous.*, nodes::update_thresholds).
 #pragma once
 
 #include "gnc/msg/messages.hpp"
-#include "gnc/scenario/scenario.hpp"
 
-namespace gnc::nodes {
+namespace gnc::trajectory_update {
+
+struct UpdateThresholds {
+  double position_error_km = 0.0;    // km, state error above which a new trajectory is computed
+  double drag_error_fraction = 0.0;  // total drag error (a fraction) above which likewise
+};
 
 struct TrackingErrors {
   double position_km = 0.0;
@@ -24,7 +29,7 @@ struct TrackingErrors {
 
 class UpdateTrigger {
  public:
-  explicit UpdateTrigger(const scenario::Asynchronous& thresholds) : cfg_(thresholds) {}
+  explicit UpdateTrigger(const UpdateThresholds& thresholds) : cfg_(thresholds) {}
 
   // A new tracked trajectory (valid, energy decreasing, with longitude and latitude): the
   // accumulated errors start anew.
@@ -36,7 +41,7 @@ class UpdateTrigger {
   bool needs_update() const;
 
  private:
-  scenario::Asynchronous cfg_;
+  UpdateThresholds cfg_;
   msg::ReferenceTrajectory ref_;
   bool tracking_ = false;
   bool have_previous_ = false;
@@ -45,4 +50,4 @@ class UpdateTrigger {
   TrackingErrors errors_;
 };
 
-}  // namespace gnc::nodes
+}  // namespace gnc::trajectory_update

@@ -1,7 +1,7 @@
 // UpdateTrigger (asynchronous mode, Section 6.4): the position error against the analytic
 // great-circle distance, the accumulated drag error against the analytic integral of a constant
 // bias, the thresholds, and the start at valid_from_tick and at track().
-#include "gnc/nodes/update_trigger.hpp"
+#include "gnc/trajectory_update/update_trigger.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "gnc/models/constants.hpp"
 
-namespace gnc::nodes {
+namespace gnc::trajectory_update {
 namespace {
 
 constexpr double kR = models::kMarsRadius;
@@ -41,9 +41,8 @@ msg::NavEstimate nav(uint32_t tick, double energy, double dlat_rad, double drag)
   return n;
 }
 
-scenario::Asynchronous thresholds() {
-  scenario::Asynchronous a;
-  a.enabled = true;
+UpdateThresholds thresholds() {
+  UpdateThresholds a;
   a.position_error_km = 2.0;
   a.drag_error_fraction = 0.02;
   return a;

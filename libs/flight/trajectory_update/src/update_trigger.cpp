@@ -1,4 +1,4 @@
-#include "gnc/nodes/update_trigger.hpp"
+#include "gnc/trajectory_update/update_trigger.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -7,7 +7,7 @@
 #include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/models/constants.hpp"
 
-namespace gnc::nodes {
+namespace gnc::trajectory_update {
 
 namespace {
 
@@ -60,4 +60,4 @@ bool UpdateTrigger::needs_update() const {
   return errors_.position_km > cfg_.position_error_km || errors_.drag_fraction > cfg_.drag_error_fraction;
 }
 
-}  // namespace gnc::nodes
+}  // namespace gnc::trajectory_update

@@ -1,10 +1,10 @@
-#include "gnc/sim/attitude_loop.hpp"
+#include "gnc/guidance/attitude_loop.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using namespace gnc::sim;
+using namespace gnc::guidance;
 
 // Small errors: the loop is the linear PD loop sigma'' = kd (kp e - sigma').
 TEST(AttitudeLoop, LinearForSmallErrors) {

@@ -1,20 +1,17 @@
-#include "gnc/nodes/predictor_corrector.hpp"
+#include "gnc/trajectory_update/predictor_corrector.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "gnc/entry/model_adapters.hpp"
 #include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/models/energy.hpp"
 #include "gnc/models/eom_time.hpp"
 #include "gnc/models/rk4.hpp"
-#include "gnc/nodes/guidance_model_factory.hpp"
-#include "gnc/scenario/derived.hpp"
-#include "gnc/sim/attitude_loop.hpp"
-#include "gnc/sim/environment_simulation.hpp"
 
-namespace gnc::nodes {
+namespace gnc::trajectory_update {
 
 namespace {
 constexpr double kDeg = models::kDegToRad;
@@ -41,34 +38,8 @@ PredictorStart predictor_start(const msg::NavEstimate& n) {
   return x;
 }
 
-PredictorStart nominal_start(const scenario::Scenario& s) {
-  scenario::Scenario nominal = s;
-  nominal.perturbations = scenario::Perturbations{};
-  const State e = sim::entry_state(nominal);
-  PredictorStart x;
-  x.altitude_m = e[models::kH];
-  x.longitude_rad = e[models::kLon];
-  x.latitude_rad = e[models::kLat];
-  x.velocity_mps = e[models::kV];
-  x.flight_path_rad = e[models::kGamma];
-  x.heading_rad = e[models::kChi];
-  x.bank_rad = s.attitude.initial_bank_deg * kDeg;
-  return x;
-}
-
-Predictor::Predictor(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral)
-    : scenario_(s),
-      lateral_(lateral),
-      model_(make_guidance_model(s)),
-      stop_energy_(scenario::stop_energy_jkg(s)),
-      step_s_(s.guidance.trajectory_update.predictor_corrector.step_s),
-      ratio_height_m_(s.guidance.trajectory_update.predictor_corrector.ratio_height_m),
-      attitude_(sim::make_attitude_config(s.attitude)),
-      attitude_substeps_(2 * std::max(1L, std::lround(0.5 * step_s_ / kAttitudeStep_s))) {
-  model_.planet = models::Planet::simulation();  // as fly_design: the scenario's rotation and J2
-  model_.planet.rotation = s.planet.rotation;
-  model_.planet.j2_on = s.planet.j2;
-}
+Predictor::Predictor(const PredictorConfig& c)
+    : config_(c), attitude_substeps_(2 * std::max(1L, std::lround(0.5 * c.step_s / kAttitudeStep_s))) {}
 
 double Predictor::energy_jkg(const PredictorStart& x0) const {
   return models::specific_energy(models::Planet::guidance(), x0.altitude_m, x0.velocity_mps);  // (2.20)
@@ -79,15 +50,15 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
   // deviation from the model decays as exp(-(h0 - h) / H), H = ratio_height_m: far below, the model.
   const double drag_ratio = x0.drag_factor / x0.mass_factor, lift_ratio = x0.lift_factor / x0.mass_factor;
   auto model_at = [&](double h) {
-    const double d = std::exp(-std::fmax(0.0, x0.altitude_m - h) / ratio_height_m_);
-    return entry::perturbed_model(model_, (lift_ratio - 1.0) * d, (drag_ratio - 1.0) * d, 0.0);
+    const double d = std::exp(-std::fmax(0.0, x0.altitude_m - h) / config_.ratio_height_m);
+    return entry::perturbed_model(config_.model, (lift_ratio - 1.0) * d, (drag_ratio - 1.0) * d, 0.0);
   };
   const models::Planet energy_planet = models::Planet::guidance();  // as the navigation computes E
   const models::Vector3<double> calm = models::Vector3<double>::Zero();
   State x;
   x << x0.altitude_m, x0.longitude_rad, x0.latitude_rad, x0.velocity_mps, x0.flight_path_rad, x0.heading_rad;
-  const double e0 = energy_jkg(x0), ef = stop_energy_;
-  const double dt = step_s_;
+  const double e0 = energy_jkg(x0), ef = config_.stop_energy_jkg;
+  const double dt = config_.step_s;
   const long sample_every = std::lround(kSampleEvery_s / dt) > 0 ? std::lround(kSampleEvery_s / dt) : 1;
   guidance::BankSignLogic sign_logic;
   sign_logic.update(x0.bank_rad < 0.0 ? 1.0 : -1.0, 0.0);  // primed: the first sign is the current one
@@ -95,7 +66,7 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
   // it depends on the command only, so it is integrated on its own, in sub-steps.
   Eigen::Vector3d att(guidance::wrap_angle(x0.bank_rad), 0.0, 0.0);
   auto attitude = [&](double cmd, const Eigen::Vector3d& a) {
-    const sim::AttitudeRates r = sim::attitude_rates(attitude_, cmd, a[0], a[1], a[2]);
+    const guidance::AttitudeRates r = guidance::attitude_rates(config_.attitude, cmd, a[0], a[1], a[2]);
     return Eigen::Vector3d(r.bank_rate, r.bank_accel, r.error);
   };
   const double h_att = dt / attitude_substeps_;
@@ -103,19 +74,19 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
   DesignFlight out;
   msg::ReferenceTrajectory& ref = out.samples;
   double last_sample_e = 1e300;
-  const double t_max = scenario_.stop.max_time_s;
+  const double t_max = config_.max_time_s;
   double t = x0.time_s, e_prev = e0;
   State x_prev = x;
   for (long k = 0; t <= t_max; ++k, t = x0.time_s + k * dt) {
     const double e = models::specific_energy(energy_planet, x[0], x[3]);
-    if (e <= ef || x[0] < scenario_.stop.altitude_floor_m || !(x[3] > 0.0)) {
+    if (e <= ef || x[0] < config_.altitude_floor_m || !(x[3] > 0.0)) {
       const double w = (e_prev == e || e > ef) ? 1.0 : (e_prev - ef) / (e_prev - e);
       const State xf = x_prev + w * (x - x_prev);
       out.reached_energy = e <= ef;
       out.terminal_velocity_mps = xf[3];
-      out.miss = guidance::miss_distance({scenario_.entry.longitude_deg * kDeg, scenario_.entry.latitude_deg * kDeg},
-                               {scenario_.target.longitude_deg * kDeg, scenario_.target.latitude_deg * kDeg},
-                               scenario_.target.altitude_m, {xf[1], xf[2]}, xf[0]);
+      out.miss = guidance::miss_distance({config_.entry_longitude_rad, config_.entry_latitude_rad},
+                                         {config_.target_longitude_rad, config_.target_latitude_rad},
+                                         config_.target_altitude_m, {xf[1], xf[2]}, xf[0]);
       break;
     }
     // Bank magnitude from the profile, sign from the reversal logic; the command is held over the
@@ -123,9 +94,10 @@ DesignFlight Predictor::fly(const PredictorStart& x0, double bank_start, double 
     double f = e0 > ef ? (e0 - e) / (e0 - ef) : 1.0;
     f = clamp(f, 0.0, 1.0);
     const double mag = bank_start + (bank_end - bank_start) * f;  // |sigma|(E), linear in energy
-    const double bearing = guidance::bearing_to(x[1], x[2], lateral_.target_longitude_rad, lateral_.target_latitude_rad);
+    const double bearing = guidance::bearing_to(x[1], x[2], config_.lateral.target_longitude_rad,
+                                                config_.lateral.target_latitude_rad);
     const double err = guidance::wrap_angle(x[5] - bearing);
-    const int sign = sign_logic.update(err, guidance::deadband_half_width(lateral_.deadband, x[3]));
+    const int sign = sign_logic.update(err, guidance::deadband_half_width(config_.lateral.deadband, x[3]));
     const double bank = att[0];
     if (record && k % sample_every == 0 && e < last_sample_e) {
       const models::AeroState<double> a = models::aero_state(model_at(x[0]), x, calm);
@@ -195,23 +167,24 @@ PredictorPlan correct_plan(const Predictor& p, const PredictorStart& x0, double 
   return plan;
 }
 
-PredictorCorrector::PredictorCorrector(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral)
-    : predictor_(s, lateral), options_(s.guidance.trajectory_update.predictor_corrector), nominal_(nominal_start(s)) {}
+PredictorCorrector::PredictorCorrector(const PredictorConfig& c, const PredictorCorrectorOptions& o)
+    : predictor_(c), options_(o) {}
 
 CorrectorOptions PredictorCorrector::corrector(int max_iterations) const {
   return {max_iterations, options_.tolerance_km, options_.altitude_weight};
 }
 
 const PredictorPlan& PredictorCorrector::initial() {
+  const PredictorStart& nominal = predictor_.config().nominal_start;
   double best = 1e300, bank = 60 * kDeg;
   int flights = 0;
   for (double b = 20; b <= 160; b += 20) {  // the constant bank with the smallest miss
-    const DesignFlight f = predictor_.fly(nominal_, b * kDeg, b * kDeg, false);
+    const DesignFlight f = predictor_.fly(nominal, b * kDeg, b * kDeg, false);
     ++flights;
     const double r = corrector_residual(f.miss, options_.altitude_weight).norm();
     if (r < best) best = r, bank = b * kDeg;
   }
-  plan_ = correct_plan(predictor_, nominal_, bank, bank, corrector(kInitialIterations));
+  plan_ = correct_plan(predictor_, nominal, bank, bank, corrector(kInitialIterations));
   plan_.flights += flights;
   return plan_;
 }
@@ -232,9 +205,9 @@ PredictorPlan PredictorCorrector::update(const msg::NavEstimate& n) {
   const double f = span > 0.0 ? clamp((plan_.start_energy_jkg - e_now) / span, 0.0, 1.0) : 1.0;
   const double guess_start = plan_.bank_start_rad + (plan_.bank_end_rad - plan_.bank_start_rad) * f;
   PredictorPlan next =
-      correct_plan(predictor_, x0, guess_start, plan_.bank_end_rad, corrector(static_cast<int>(options_.max_iterations)));
+      correct_plan(predictor_, x0, guess_start, plan_.bank_end_rad, corrector(options_.max_iterations));
   if (next.reference.valid) plan_ = next;  // an invalid plan is published (rejected) but not kept
   return next;
 }
 
-}  // namespace gnc::nodes
+}  // namespace gnc::trajectory_update

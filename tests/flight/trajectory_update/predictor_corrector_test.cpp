@@ -1,6 +1,6 @@
 // The numeric predictor-corrector (docs/predictor_corrector.md): the predictor against the truth
 // simulation, the corrector from a perturbed state, the node's update slots, the scenario keys.
-#include "gnc/nodes/predictor_corrector.hpp"
+#include "gnc/trajectory_update/predictor_corrector.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include "gnc/guidance/reference_profile.hpp"
 #include "gnc/models/energy.hpp"
 #include "gnc/guidance/miss_distance.hpp"
+#include "gnc/nodes/predictor_config_factory.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 #include "gnc/nodes/trajectory_update_node.hpp"
 #include "gnc/scenario/derived.hpp"
@@ -21,6 +22,7 @@
 #include "gnc/sim/environment_simulation.hpp"
 
 using namespace gnc;
+namespace tu = gnc::trajectory_update;
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
@@ -42,6 +44,16 @@ msg::NavEstimate estimate_at(const msg::ReferenceTrajectory& r, std::size_t i) {
   n.bank_rad = r.bank_rad[i];
   n.energy_jkg = r.energy_jkg[i];
   return n;
+}
+
+// The scenario's predictor flying the tracker configuration lateral, and its planner.
+tu::Predictor predictor(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral) {
+  tu::PredictorConfig c = nodes::predictor_config(s);
+  c.lateral = lateral;
+  return tu::Predictor(c);
+}
+tu::PredictorCorrector planner(const scenario::Scenario& s) {
+  return tu::PredictorCorrector(nodes::predictor_config(s), nodes::predictor_corrector_options(s));
 }
 
 scenario::Scenario pc_scenario() {
@@ -96,11 +108,11 @@ TEST(PredictorCorrector, PredictorAgreesWithTruthSimulation) {
   c.deadband.width_high_rad = c.deadband.width_low_rad = 3.0;
   const TruthEnd truth = fly_truth(s, c, 30 * kDeg, 100.0);
   ASSERT_NEAR(truth.mid.time_s, 100.0, 1e-9);
-  const nodes::Predictor p1(s, c);
-  const nodes::DesignFlight f1 = p1.fly(nodes::kinematic_start(truth.mid), 30 * kDeg, 30 * kDeg, false);
+  const tu::Predictor p1 = predictor(s, c);
+  const tu::DesignFlight f1 = p1.fly(tu::kinematic_start(truth.mid), 30 * kDeg, 30 * kDeg, false);
   scenario::Scenario fine = s;
   fine.guidance.trajectory_update.predictor_corrector.step_s = 0.1;
-  const nodes::DesignFlight f01 = nodes::Predictor(fine, c).fly(nodes::kinematic_start(truth.mid), 30 * kDeg, 30 * kDeg, false);
+  const tu::DesignFlight f01 = predictor(fine, c).fly(tu::kinematic_start(truth.mid), 30 * kDeg, 30 * kDeg, false);
   std::printf("downrange / crossrange / altitude: truth %.4f / %.4f / %.4f km; predicted (1 s) %.4f / %.4f / %.4f km, "
               "(0.1 s) %.4f / %.4f / %.4f km\n",
               truth.miss.downrange_km, truth.miss.crossrange_km, truth.miss.altitude_km, f1.miss.downrange_km,
@@ -129,16 +141,16 @@ TEST(PredictorCorrector, EkfRatioDecaysBelowTheStartAltitude) {
   scenario::Scenario dense = s;
   dense.aerodynamics.cd_scale = 1.2;
   const TruthEnd truth_dense = fly_truth(dense, c, 30 * kDeg, 100.0);
-  nodes::PredictorStart x0 = nodes::kinematic_start(truth_dense.mid);
+  tu::PredictorStart x0 = tu::kinematic_start(truth_dense.mid);
   x0.drag_factor = 1.2;
   auto predicted = [&](double h) {
     scenario::Scenario p = s;
     p.guidance.trajectory_update.predictor_corrector.ratio_height_m = h;
-    return nodes::Predictor(p, c).fly(x0, 30 * kDeg, 30 * kDeg, false).miss.downrange_km;
+    return predictor(p, c).fly(x0, 30 * kDeg, 30 * kDeg, false).miss.downrange_km;
   };
   const double held = predicted(1e7), gone = predicted(1.0), decayed = predicted(kDefaultRatioHeight_m);
   x0.drag_factor = 1.0;
-  const double factor_one = nodes::Predictor(s, c).fly(x0, 30 * kDeg, 30 * kDeg, false).miss.downrange_km;
+  const double factor_one = predictor(s, c).fly(x0, 30 * kDeg, 30 * kDeg, false).miss.downrange_km;
   std::printf("downrange: truth C_D x 1.2 %.3f km, predicted H 1e7 m %.3f, H 1 m %.3f (factor 1: %.3f), H %.0f m %.3f\n",
               truth_dense.miss.downrange_km, held, gone, factor_one, kDefaultRatioHeight_m, decayed);
   EXPECT_GT(std::fabs(truth_dense.miss.downrange_km - factor_one), 1.0);  // the ratio matters
@@ -156,7 +168,7 @@ TEST(PredictorCorrector, PredictorWithReversalsAgreesWithTruthSimulation) {
   const scenario::Scenario s = pc_scenario();
   const guidance::DragTrackerConfig c = nodes::make_tracker_config(s);
   const TruthEnd truth = fly_truth(s, c, 60 * kDeg, 40.0);
-  const nodes::DesignFlight f = nodes::Predictor(s, c).fly(nodes::kinematic_start(truth.mid), 60 * kDeg, 60 * kDeg, false);
+  const tu::DesignFlight f = predictor(s, c).fly(tu::kinematic_start(truth.mid), 60 * kDeg, 60 * kDeg, false);
   std::printf("with reversals: downrange / crossrange / altitude: truth %.3f / %.3f / %.3f km; predicted %.3f / %.3f / %.3f km\n",
               truth.miss.downrange_km, truth.miss.crossrange_km, truth.miss.altitude_km, f.miss.downrange_km,
               f.miss.crossrange_km, f.miss.altitude_km);
@@ -171,8 +183,8 @@ TEST(PredictorCorrector, PredictorWithReversalsAgreesWithTruthSimulation) {
 TEST(PredictorCorrector, CorrectorDrivesThePredictedMissToZero) {
   scenario::Scenario s = pc_scenario();
   s.guidance.trajectory_update.predictor_corrector.factor_gain = 1.0;  // the predictor flies this estimate's factors
-  nodes::PredictorCorrector pc(s, nodes::make_tracker_config(s));
-  const nodes::PredictorPlan& first = pc.initial();
+  tu::PredictorCorrector pc = planner(s);
+  const tu::PredictorPlan& first = pc.initial();
   ASSERT_TRUE(first.reference.valid) << first.reference.reason;
   EXPECT_LT(std::hypot(first.miss.downrange_km, first.miss.altitude_km), s.guidance.trajectory_update.predictor_corrector.tolerance_km);
   const msg::ReferenceTrajectory& r = first.reference;
@@ -180,19 +192,19 @@ TEST(PredictorCorrector, CorrectorDrivesThePredictedMissToZero) {
   n.longitude_rad -= 0.2 * kDeg;
   n.velocity_mps -= 100.0;
   n.drag_factor = 1.05;
-  const nodes::PredictorStart x0 = nodes::predictor_start(n);
+  const tu::PredictorStart x0 = tu::predictor_start(n);
   const double e_now = pc.predictor().energy_jkg(x0);
   const double f = (first.start_energy_jkg - e_now) / (first.start_energy_jkg - pc.predictor().stop_energy_jkg());
   const double guess = first.bank_start_rad + (first.bank_end_rad - first.bank_start_rad) * f;
-  const nodes::DesignFlight before = pc.predictor().fly(x0, guess, first.bank_end_rad, false);
-  const nodes::PredictorPlan plan = pc.update(n);
+  const tu::DesignFlight before = pc.predictor().fly(x0, guess, first.bank_end_rad, false);
+  const tu::PredictorPlan plan = pc.update(n);
   std::printf("before %.2f km downrange; after %.4f km downrange, %.4f km altitude, %d iterations, %d flights; %s\n",
               before.miss.downrange_km, plan.miss.downrange_km, plan.miss.altitude_km, plan.iterations, plan.flights,
               plan.reference.reason.c_str());
   EXPECT_GT(std::fabs(before.miss.downrange_km), 10.0);
   ASSERT_TRUE(plan.reference.valid) << plan.reference.reason;
   EXPECT_LT(std::hypot(plan.miss.downrange_km, plan.miss.altitude_km), s.guidance.trajectory_update.predictor_corrector.tolerance_km);
-  const nodes::DesignFlight again = pc.predictor().fly(x0, plan.bank_start_rad, plan.bank_end_rad, false);
+  const tu::DesignFlight again = pc.predictor().fly(x0, plan.bank_start_rad, plan.bank_end_rad, false);
   EXPECT_EQ(again.miss.downrange_km, plan.miss.downrange_km);
   // The reference the tracker gets: accepted, from E_now down, sampled at 1 s.
   EXPECT_EQ(guidance::check_reference(plan.reference), guidance::ReferenceError::None);
@@ -212,7 +224,7 @@ TEST(PredictorCorrector, FadingMemoryOfTheEkfRatios) {
   s.guidance.trajectory_update.predictor_corrector.factor_gain = 0.1;
   scenario::Scenario raw = s;
   raw.guidance.trajectory_update.predictor_corrector.factor_gain = 1.0;
-  nodes::PredictorCorrector filtered(s, nodes::make_tracker_config(s)), by_hand(raw, nodes::make_tracker_config(raw));
+  tu::PredictorCorrector filtered = planner(s), by_hand = planner(raw);
   const msg::ReferenceTrajectory r = filtered.initial().reference;
   by_hand.initial();
   double rd = 1.0, rl = 1.0;
@@ -228,7 +240,7 @@ TEST(PredictorCorrector, FadingMemoryOfTheEkfRatios) {
     h.drag_factor = rd;
     h.lift_factor = rl;
     h.mass_factor = 1.0;
-    const nodes::PredictorPlan a = filtered.update(n), b = by_hand.update(h);
+    const tu::PredictorPlan a = filtered.update(n), b = by_hand.update(h);
     ASSERT_TRUE(a.reference.valid) << a.reference.reason;
     EXPECT_EQ(a.bank_start_rad, b.bank_start_rad) << "update " << k;
     EXPECT_EQ(a.bank_end_rad, b.bank_end_rad) << "update " << k;
@@ -244,11 +256,11 @@ TEST(PredictorCorrector, FadingMemoryOfTheEkfRatios) {
 // compromise, published valid with its residual in the reason.
 TEST(PredictorCorrector, UnreachableTargetIsTheLeastSquaresCompromise) {
   const scenario::Scenario s = pc_scenario();
-  nodes::PredictorCorrector pc(s, nodes::make_tracker_config(s));
+  tu::PredictorCorrector pc = planner(s);
   const msg::ReferenceTrajectory& r = pc.initial().reference;
   msg::NavEstimate n = estimate_at(r, 60);
   n.longitude_rad -= 3.0 * kDeg;
-  const nodes::PredictorPlan plan = pc.update(n);
+  const tu::PredictorPlan plan = pc.update(n);
   std::printf("%s\n", plan.reference.reason.c_str());
   ASSERT_TRUE(plan.reference.valid) << plan.reference.reason;
   EXPECT_GT(std::hypot(plan.miss.downrange_km, plan.miss.altitude_km), 1.0);
@@ -258,30 +270,30 @@ TEST(PredictorCorrector, UnreachableTargetIsTheLeastSquaresCompromise) {
 namespace {
 // The smallest weighted residual |(downrange, w x altitude)| over a 4 deg grid of (sigma_0,
 // sigma_f) within the tracker's bank limits: the corrector's independent reference.
-double scanned_minimum(const nodes::Predictor& p, const nodes::PredictorStart& x0, double w) {
+double scanned_minimum(const tu::Predictor& p, const tu::PredictorStart& x0, double w) {
   const double lo = p.lateral().bank_min_rad, hi = p.lateral().bank_max_rad;
   double best = 1e300;
   for (double s0 = lo; s0 <= hi + 1e-12; s0 += 4 * kDeg)
     for (double sf = lo; sf <= hi + 1e-12; sf += 4 * kDeg)
-      best = std::fmin(best, nodes::corrector_residual(p.fly(x0, s0, sf, false).miss, w).norm());
+      best = std::fmin(best, tu::corrector_residual(p.fly(x0, s0, sf, false).miss, w).norm());
   return best;
 }
 
 // A plan from the nominal plan's state at time_s with dv [m/s] and dlon [deg] added.
 struct CorrectorCase {
   scenario::Scenario s = pc_scenario();
-  nodes::PredictorCorrector pc{s, nodes::make_tracker_config(s)};
-  nodes::PredictorStart x0;
-  nodes::PredictorPlan first;
+  tu::PredictorCorrector pc = planner(s);
+  tu::PredictorStart x0;
+  tu::PredictorPlan first;
   CorrectorCase(std::size_t time_s, double dv, double dlon) {
     first = pc.initial();
     msg::NavEstimate n = estimate_at(first.reference, time_s);
     n.velocity_mps += dv;
     n.longitude_rad += dlon * kDeg;
-    x0 = nodes::predictor_start(n);
+    x0 = tu::predictor_start(n);
   }
-  nodes::PredictorPlan plan(double w) const {
-    return nodes::correct_plan(pc.predictor(), x0, first.bank_start_rad, first.bank_end_rad, {30, 0.05, w});
+  tu::PredictorPlan plan(double w) const {
+    return tu::correct_plan(pc.predictor(), x0, first.bank_start_rad, first.bank_end_rad, {30, 0.05, w});
   }
 };
 }  // namespace
@@ -293,7 +305,7 @@ struct CorrectorCase {
 // bound instead: 1.61 km residual (downrange -1.59 km) after 30 iterations, the scan 0.51 km.
 TEST(PredictorCorrector, CorrectorHoldsABankAtItsLimitAndMovesTheOther) {
   const CorrectorCase c(100, 0.0, -0.25);
-  const nodes::PredictorPlan plan = c.plan(1.0);
+  const tu::PredictorPlan plan = c.plan(1.0);
   const double scan = scanned_minimum(c.pc.predictor(), c.x0, 1.0);
   std::printf("downrange %.3f km, altitude %.3f km, sigma_0 %.2f deg, sigma_f %.2f deg, %d iterations; scan %.3f km\n",
               plan.miss.downrange_km, plan.miss.altitude_km, plan.bank_start_rad / kDeg, plan.bank_end_rad / kDeg,
@@ -311,7 +323,7 @@ TEST(PredictorCorrector, CorrectorHoldsABankAtItsLimitAndMovesTheOther) {
 // scan's minimum of its own weighted residual.
 TEST(PredictorCorrector, AltitudeWeightTradesAltitudeForRange) {
   const CorrectorCase c(120, -100.0, 0.0);
-  const nodes::PredictorPlan equal = c.plan(1.0), weighted = c.plan(0.1);
+  const tu::PredictorPlan equal = c.plan(1.0), weighted = c.plan(0.1);
   std::printf("w 1: downrange %.3f km, altitude %.3f km; w 0.1: downrange %.3f km, altitude %.3f km; %s\n",
               equal.miss.downrange_km, equal.miss.altitude_km, weighted.miss.downrange_km, weighted.miss.altitude_km,
               weighted.reference.reason.c_str());
@@ -319,8 +331,8 @@ TEST(PredictorCorrector, AltitudeWeightTradesAltitudeForRange) {
   EXPECT_GT(std::fabs(equal.miss.downrange_km), 0.05);  // equal weights give up range
   EXPECT_LT(std::fabs(weighted.miss.downrange_km), std::fabs(equal.miss.downrange_km) / 10.0);
   EXPECT_GT(weighted.miss.altitude_km, equal.miss.altitude_km);
-  EXPECT_LT(nodes::corrector_residual(equal.miss, 1.0).norm(), scanned_minimum(c.pc.predictor(), c.x0, 1.0) + 0.02);
-  EXPECT_LT(nodes::corrector_residual(weighted.miss, 0.1).norm(), scanned_minimum(c.pc.predictor(), c.x0, 0.1) + 0.02);
+  EXPECT_LT(tu::corrector_residual(equal.miss, 1.0).norm(), scanned_minimum(c.pc.predictor(), c.x0, 1.0) + 0.02);
+  EXPECT_LT(tu::corrector_residual(weighted.miss, 0.1).norm(), scanned_minimum(c.pc.predictor(), c.x0, 0.1) + 0.02);
   EXPECT_NE(weighted.reference.reason.find("least squares, residual"), std::string::npos);
 }
 

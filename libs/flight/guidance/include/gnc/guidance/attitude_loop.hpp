@@ -1,5 +1,7 @@
 // The "half" degree of freedom: the bank angle realised through a lagging attitude loop
-// (Section 6.5.1: a PID controller tracks the guidance command). Cascaded and smoothly
+// (Section 6.5.1: a PID controller tracks the guidance command). The flight computer's model of
+// the actuator loop: the truth simulation integrates it (sim::truth_rates) and the on-board
+// predictor flies it (trajectory_update::Predictor). Cascaded and smoothly
 // saturated so that CVODE sees a Lipschitz right-hand side:
 //   outer (PI on the angle error e):
 //     rate_des = max_rate * tanh((kp e + ki int_e) / max_rate)
@@ -16,7 +18,7 @@
 // wrap(sigma_cmd - sigma), the smaller roll, through 180 deg when |sigma| > 90 deg.
 #pragma once
 
-namespace gnc::sim {
+namespace gnc::guidance {
 
 struct AttitudeLoopConfig {
   double kp = 1.0;          // 1/s, angle error -> rate demand
@@ -36,4 +38,4 @@ struct AttitudeRates {
 AttitudeRates attitude_rates(const AttitudeLoopConfig& c, double bank_cmd, double bank,
                              double bank_rate, double error_integral);
 
-}  // namespace gnc::sim
+}  // namespace gnc::guidance
