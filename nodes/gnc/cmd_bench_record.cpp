@@ -66,6 +66,7 @@ gnc::cli::Registrar reg{"bench record", [](CLI::App& app, int& rc) {
     o->test.out_dir = o->keep.empty() ? tmp : o->keep;
     o->test.keep = !o->keep.empty();
     rc = gnc::cli::run_verb("bench record", [&] {
+      gnc::replay::check(o->test);
       std::vector<gnc::replay::LoadTestResult> results;
       for (int run = 1; run <= o->runs; ++run)
         for (const auto& name : {"none", "lz4", "zstd"}) {

@@ -118,12 +118,16 @@ bool LoadTestResult::kept_up(const LoadTestOptions& o) const {
   return complete() && std::abs(recorded_per_s() - target) <= kKeptUpRateTolerance * target;
 }
 
-LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
+void check(const LoadTestOptions& o) {
   if (o.topics < 1 || o.duration_s <= 0 || o.rate_hz < 0) throw std::invalid_argument("load test: bad topics, rate or duration");
   if (o.stall_at_s < 0 || o.stall_s < 0 || (o.stall_s > 0 && o.stall_at_s + o.stall_s >= o.duration_s))
     throw std::invalid_argument("load test: the recorder's stop (at " + std::to_string(o.stall_at_s) + " s for " +
                                 std::to_string(o.stall_s) + " s) must end before the publisher does (" +
                                 std::to_string(o.duration_s) + " s)");
+}
+
+LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
+  check(o);
   LoadTestResult r;
   r.compression = o.compression;
   r.file = o.out_dir + "/load_" + codec(o.compression) + ".mcap";

@@ -65,6 +65,9 @@ struct LoadTestResult {
 
 inline constexpr double kDelayPercentiles[] = {50.0, 95.0, 99.0, 100.0};
 
+// Throws std::invalid_argument for options no run can use (run_load_test checks them first).
+void check(const LoadTestOptions& o);
+
 // Prints a progress line to `progress` (if given) every o.progress_s while it publishes and
 // while it waits for the recorder. Throws std::runtime_error when the recorder cannot be
 // started, does not match in time or does not finalise its file.
