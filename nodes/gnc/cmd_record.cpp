@@ -15,7 +15,9 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -52,6 +54,15 @@ struct RecordArgs {
 std::string progress_text(const gnc::recorder::RecorderProgress& p) {
   return std::to_string(p.written) + " messages in " + std::to_string(p.chunks) + " chunks, " + std::to_string(p.lost) +
          " lost, " + std::to_string(p.matched) + " writers matched";
+}
+
+// This process's peak resident memory in KiB since its exec (VmHWM; 0 when unknown). wait4's
+// ru_maxrss of a child also counts the image of its parent that fork copied before the exec.
+long peak_resident_kib() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
+  return 0;
 }
 
 int run_record(const RecordArgs& a) {
@@ -105,6 +116,7 @@ int run_record(const RecordArgs& a) {
     std::cout << "  " << o.extra_topics[i].name << " " << r.extra_counts()[i] << '\n';
   if (r.progress().lost > 0)
     std::cout << "  lost " << r.progress().lost << " samples: the writing thread fell behind its readers\n";
+  std::cout << "  peak resident memory " << peak_resident_kib() << " KiB\n";
   return gnc::cli::kSuccess;
 }
 

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,11 +44,7 @@ ChildProcess::~ChildProcess() {
 }
 
 bool ChildProcess::reap(int options) {
-  struct rusage ru {};
-  if (::wait4(pid_, &status_, options, &ru) == pid_) {
-    done_ = true;
-    max_rss_kib_ = ru.ru_maxrss;
-  }
+  if (::waitpid(pid_, &status_, options) == pid_) done_ = true;
   return done_;
 }
 

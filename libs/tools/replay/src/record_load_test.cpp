@@ -43,6 +43,15 @@ std::string recorder_progress(const std::string& log) {
   return last;
 }
 
+// The peak resident memory `gnc record` printed at its end, in KiB (0 when it did not).
+long recorder_peak_kib(const std::string& log) {
+  std::ifstream in(log);
+  const std::string key = "  peak resident memory ";
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key, 0) == 0) return std::atol(line.c_str() + key.size());
+  return 0;
+}
+
 // The writers the recorder's readers have matched, from its last progress line (-1 before it).
 int recorder_matched(const std::string& log) {
   const std::string p = recorder_progress(log);
@@ -220,7 +229,7 @@ LoadTestResult run_load_test(const LoadTestOptions& o, std::ostream* progress) {
     if (!recorder.wait(o.timeout_s)) throw std::runtime_error("load test: the recorder did not end after SIGINT");
     if (!recorder.exited_cleanly())
       throw std::runtime_error("load test: the recorder ended with " + recorder.status_text() + "; see " + r.file + ".log");
-    r.recorder_rss_kib = recorder.max_rss_kib();
+    r.recorder_rss_kib = recorder_peak_kib(r.file + ".log");
   }
   dds::remove_domain_ports(lease.domain_id());
   mcap::Reader reader(r.file);

@@ -23,14 +23,12 @@ class ChildProcess {
   // "exit 0", "killed by signal 9 (Killed)"; "running" while it runs.
   std::string status_text() const;
   bool exited_cleanly() const;  // ended with exit 0
-  long max_rss_kib() const { return max_rss_kib_; }  // peak resident memory, once it ended
   int pid() const { return pid_; }
 
  private:
   int pid_ = -1;
   int status_ = 0;
   bool done_ = false;
-  long max_rss_kib_ = 0;
   bool reap(int options);  // wait4; true when it has ended
 };
 

@@ -50,7 +50,7 @@ struct LoadTestResult {
   // the recorder's progress line counts every published sample in its file.
   double behind_s = 0.0;
   std::vector<double> delay_ms;     // percentiles of log time - publish time: 50, 95, 99, 100
-  long recorder_rss_kib = 0;        // the recorder's peak resident memory
+  long recorder_rss_kib = 0;        // the recorder's peak resident memory (its VmHWM at its end)
   std::uint64_t file_bytes = 0;
   std::string file;
   std::uint64_t total_published() const;
