@@ -9,11 +9,13 @@
 //  - a guest that stops answering ends the run naming the update, or with
 //    on_guest_loss: keep_last_trajectory the run goes on with the last valid trajectory;
 //  - bare metal through gnc launch (catalog with the image): terminal state within 1e-6;
-//  - the predictor-corrector fallback (host code) is refused.
+//  - the predictor-corrector (mpl_predictor_corrector) and the hybrid (mpl_hybrid) on the guest:
+//    native guest bit-identical, user mode within 1e-6.
 // The catalog is the scenario's `auto` catalog (prepared on first use and cached, as for
 // tests/runtime/nodes two_dof_run_test).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -146,20 +148,105 @@ TEST(GuestUpdate, SensitivityKeysReachTheGuest) {
   EXPECT_NE(r.csv, native_run().csv);
 }
 
-// The guest runs Theta only: a scenario built in code with the predictor-corrector fallback (the
-// parser refuses it in a file, tests/runtime/scenario) is refused by the bridge before a guest starts.
-TEST(GuestUpdate, PredictorCorrectorFallbackIsRefused) {
-  Env link("GNC_LEON2_LINK", native_guest());
-  scenario::Scenario s = leon2_two_dof();
-  s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback = true;
-  bus::InProcessBus bus;
-  try {
-    bridge::make_bridge_node(s, bus, "");
-    FAIL() << "the fallback was accepted on the guest";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("sensitivity.predictor_corrector_fallback"), std::string::npos) << e.what();
-  }
+// The predictor-corrector on the guest (trajectory-update mode predictor_corrector, and the
+// hybrid's fallback): scenarios/mpl_predictor_corrector.yaml and mpl_hybrid.yaml with
+// guidance.target leon2-qemu, against the same scenario on the native nodes.
+namespace {
+scenario::Scenario on_the_guest(const std::string& file) {
+  scenario::Scenario s = catalog_cache::load_resolved_scenario(kRoot + "/scenarios/" + file, &std::cerr);
+  s.guidance.target = scenario::GuidanceTarget::Leon2Qemu;
+  return s;
 }
+
+LoopRun native_of(scenario::Scenario s) {
+  s.guidance.target = scenario::GuidanceTarget::Native;
+  return run(s);
+}
+
+// The native guest (host build of the guest program over pipes) runs the native node's classes
+// on the same inputs: the same references, bit for bit, and the same trajectory.
+void expect_bit_identical(const LoopRun& r, const LoopRun& n) {
+  expect_same_sequence(r.references, n.references);
+  for (std::size_t i = 0; i < r.references.size() && i < n.references.size(); ++i) {
+    EXPECT_EQ(r.references[i].drag_mps2, n.references[i].drag_mps2) << i;
+    EXPECT_EQ(r.references[i].lod_vertical, n.references[i].lod_vertical) << i;
+    EXPECT_EQ(r.references[i].iterations, n.references[i].iterations) << i;
+  }
+  EXPECT_EQ(r.csv, n.csv);
+  EXPECT_EQ(r.summary.references_flown, n.summary.references_flown);
+  EXPECT_EQ(r.link["updates"].get<std::size_t>(), n.references.size() - 1);  // every reply after the first
+}
+}  // namespace
+
+TEST(GuestUpdate, PredictorCorrectorOnTheNativeGuestIsBitIdentical) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  const scenario::Scenario s = on_the_guest("mpl_predictor_corrector.yaml");
+  const LoopRun r = run(s), n = native_of(s);
+  ASSERT_GT(n.references.size(), 10u);  // the plan at start and one per 10 s
+  for (const msg::ReferenceTrajectory& ref : n.references)
+    EXPECT_NE(ref.reason.find("predictor-corrector"), std::string::npos) << ref.reason;
+  expect_bit_identical(r, n);
+}
+
+// The hybrid on the guest (was refused: the guest ran Theta only): Theta's rejected references
+// are followed by the guest's fallback plan, as the native node publishes them.
+TEST(GuestUpdate, PredictorCorrectorFallbackRunsOnTheGuest) {
+  Env link("GNC_LEON2_LINK", native_guest());
+  const scenario::Scenario s = on_the_guest("mpl_hybrid.yaml");
+  ASSERT_TRUE(s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback);
+  const LoopRun r = run(s), n = native_of(s);
+  std::size_t plans = 0;
+  for (std::size_t i = 1; i < r.references.size(); ++i)
+    if (r.references[i].source == msg::ReferenceSource::Fixed) {
+      ++plans;
+      EXPECT_EQ(r.references[i - 1].source, msg::ReferenceSource::Sensitivity) << i;
+      EXPECT_FALSE(r.references[i - 1].valid) << i;  // only after a rejected Theta update
+      EXPECT_EQ(r.references[i].computed_tick, r.references[i - 1].computed_tick) << i;
+    }
+  EXPECT_GT(plans, 0u);
+  expect_bit_identical(r, n);
+}
+
+// User mode (qemu-sparc -cpu LEON2): the SPARC build has no fused multiply-add (the host build
+// neither: -ffp-contract=off on both) but newlib's libm (exp, tanh, sin, cos, atan2) differs from
+// glibc's in the last bits, and the predictor's Levenberg-Marquardt fit, flying 1 s RK4 steps
+// through the reversal logic, carries those bits into its plan. Tolerance: the same sequence of
+// references (seq, ticks, validity, source) and the terminal state within 1e-6 relative (the
+// two-DOF guest test's), with every plan's bank profile within 1e-6 rad.
+namespace {
+void expect_user_mode_agrees(const char* file, const char* what) {
+  if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
+  if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
+  Env link("GNC_LEON2_LINK", "user");
+  const scenario::Scenario s = on_the_guest(file);
+  const LoopRun r = run(s), n = native_of(s);
+  ASSERT_EQ(r.references.size(), n.references.size());
+  double worst_bank = 0.0;
+  for (std::size_t i = 0; i < r.references.size(); ++i) {
+    EXPECT_EQ(r.references[i].seq, n.references[i].seq) << i;
+    EXPECT_EQ(r.references[i].computed_tick, n.references[i].computed_tick) << i;
+    EXPECT_EQ(r.references[i].valid, n.references[i].valid) << i;
+    EXPECT_EQ(r.references[i].source, n.references[i].source) << i;
+    const auto& a = r.references[i].bank_rad;
+    const auto& b = n.references[i].bank_rad;
+    if (a.empty() || b.empty()) continue;
+    worst_bank = std::max({worst_bank, std::fabs(a.front() - b.front()), std::fabs(a.back() - b.back())});
+  }
+  EXPECT_LT(worst_bank, 1e-6);
+  EXPECT_EQ(r.summary.references_flown, n.summary.references_flown);
+  const double d = terminal_difference(r.summary.result, n.summary.result);
+  EXPECT_LT(d, 1e-6);
+  std::cout << "user mode " << what << ": terminal state max relative difference " << d
+            << ", plans' bank ends max difference " << worst_bank << " rad, references " << r.summary.references
+            << ", identical trajectory: " << (r.csv == n.csv) << "\n  link " << r.link.dump() << "\n";
+}
+}  // namespace
+
+TEST(GuestUpdate, PredictorCorrectorInUserModeAgreesWithTheNativeRun) {
+  expect_user_mode_agrees("mpl_predictor_corrector.yaml", "predictor-corrector");
+}
+
+TEST(GuestUpdate, HybridInUserModeAgreesWithTheNativeRun) { expect_user_mode_agrees("mpl_hybrid.yaml", "hybrid"); }
 
 TEST(GuestUpdate, UserModeAgreesWithTheNativeRun) {
   if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";

@@ -47,6 +47,59 @@ TEST(UpdateMessages, SetupRoundTripAndRefusals) {
   EXPECT_FALSE(decode(p, b));
 }
 
+// Every member of the predictor's set-up round-trips (each given a distinct value), the size is
+// checked and an unknown role is refused.
+TEST(UpdateMessages, PredictorSetupRoundTripAndRefusals) {
+  PredictorSetup s;
+  s.role = PredictorRole::Fallback;
+  s.planet_rotation = false;
+  s.stop_energy_jkg = 1.1e5;
+  s.step_s = 0.5;
+  s.ratio_height_m = 5000.0;
+  s.attitude.kp = 1.5;
+  s.attitude.ki = 0.1;
+  s.attitude.kd = 3.0;
+  s.attitude.max_rate = 0.3;
+  s.attitude.max_accel = 0.09;
+  s.attitude.through_lift_up = false;
+  s.entry_longitude_rad = 0.01;
+  s.entry_latitude_rad = 0.43;
+  s.target_longitude_rad = 0.197;
+  s.target_latitude_rad = 0.406;
+  s.target_altitude_m = 1e4;
+  s.max_time_s = 2000.0;
+  s.altitude_floor_m = 5000.0;
+  s.nominal_altitude_m = 1.2e5;
+  s.nominal_longitude_rad = 0.02;
+  s.nominal_latitude_rad = 0.44;
+  s.nominal_velocity_mps = 5440.8;
+  s.nominal_flight_path_rad = -0.25;
+  s.nominal_heading_rad = 1.7;
+  s.nominal_bank_rad = 0.6;
+  s.factor_gain = 0.1;
+  s.max_iterations = 6;
+  s.tolerance_km = 0.05;
+  s.altitude_weight = 0.7;
+  s.period_ticks = 100;
+  s.latency_ticks = 1;
+  PredictorSetup b;
+  ASSERT_TRUE(decode(encode(s), b));
+  EXPECT_EQ(encode(b), encode(s));
+  EXPECT_EQ(b.role, PredictorRole::Fallback);
+  EXPECT_FALSE(b.planet_rotation);
+  EXPECT_TRUE(b.planet_j2);
+  EXPECT_EQ(b.attitude.kd, 3.0);
+  EXPECT_FALSE(b.attitude.through_lift_up);
+  EXPECT_EQ(b.nominal_bank_rad, 0.6);
+  EXPECT_EQ(b.max_iterations, 6u);
+  EXPECT_EQ(b.altitude_weight, 0.7);
+  EXPECT_EQ(b.latency_ticks, 1u);
+  expect_size_checked(s);
+  std::vector<std::uint8_t> p = encode(s);
+  p[0] = 2;  // the role: unknown
+  EXPECT_FALSE(decode(p, b));
+}
+
 TEST(UpdateMessages, AckRoundTripAndRefusals) {
   const UpdateAck a{UpdateStatus::BadCatalog, 18232980u, 60u, "catalog: CRC mismatch"};
   UpdateAck b;

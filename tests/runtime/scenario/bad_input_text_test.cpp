@@ -47,14 +47,6 @@ TEST(BadInputText, TrajectoryUpdateKeys) {
                "guidance.trajectory_update.sensitivity.activate_bounds", "expected true or false, got no");
 }
 
-// The LEON2 guest runs Theta only: the host's predictor-corrector cannot stand in for it there.
-TEST(BadInputText, PredictorCorrectorFallbackOnTheGuest) {
-  expect_error("guidance:\n  target: leon2-qemu\n  trajectory_update:\n    sensitivity: {predictor_corrector_fallback: true}\n",
-               4, 49, "guidance.trajectory_update.sensitivity.predictor_corrector_fallback",
-               "true is not available with guidance.target leon2-qemu: the guest runs Theta only (the "
-               "predictor-corrector is host code)");
-}
-
 TEST(BadInputText, ExternalRoles) {
   expect_error("guidance:\n  external: drag_trackin\n", 2, 13, "guidance.external",
                "must be trajectory_update or drag_tracking (or a list of them), got drag_trackin (did you mean "

@@ -76,6 +76,17 @@ void GuestTracker::on_frame(const wire::Frame& f, std::vector<std::uint8_t>& out
       on_update_setup(s, out);
       return;
     }
+    case MsgType::PredictorSetup: {
+      wire::PredictorSetup s;
+      if (!wire::decode(f.payload, s)) {
+        ++malformed_;
+        const auto a = wire::frame_of(MsgType::UpdateAck, wire::UpdateAck{wire::UpdateStatus::Malformed, heap(), 0, ""});
+        out.insert(out.end(), a.begin(), a.end());
+        return;
+      }
+      on_predictor_setup(s, out);
+      return;
+    }
     case MsgType::UpdateRequest: {
       wire::UpdateRequest q;
       if (!wire::decode(f.payload, q)) {
@@ -124,6 +135,7 @@ void GuestTracker::on_setup(const wire::TrackerSetup& s, std::vector<std::uint8_
   if ((bad && *bad) || s.every_ticks == 0) return ack(wire::SetupStatus::BadConfig);
   tracker_ = std::make_unique<guidance::DragTracker>(s.config, model);
   model_ = model;
+  config_ = s.config;
   every_ticks_ = s.every_ticks;
   references_.clear();
   active_seq_ = 0;
@@ -235,6 +247,7 @@ wire::UpdateAck GuestTracker::load_update(const wire::UpdateSetup& s) {
 void GuestTracker::on_update_setup(const wire::UpdateSetup& s, std::vector<std::uint8_t>& out) {
   update_.reset();
   catalog_.reset();
+  planner_.reset();
   wire::UpdateAck ack;
   if (!tracker_) {
     ack.status = wire::UpdateStatus::NoTracker;
@@ -251,6 +264,81 @@ void GuestTracker::on_update_setup(const wire::UpdateSetup& s, std::vector<std::
   reply_reference(std::move(nominal), out);
 }
 
+wire::UpdateAck GuestTracker::load_predictor(const wire::PredictorSetup& s) {
+  wire::UpdateAck ack;
+  ack.status = wire::UpdateStatus::BadSetup;
+  const bool fallback = s.role == wire::PredictorRole::Fallback;
+  if (fallback && !update_) {
+    ack.text = "the fallback's set-up before the update set-up";
+    return ack;
+  }
+  if ((!fallback && s.period_ticks == 0) || !(s.step_s > 0.0) || !(s.ratio_height_m > 0.0) || s.max_iterations == 0) {
+    ack.text = "period, step, ratio height or iterations out of range";
+    return ack;
+  }
+  trajectory_update::PredictorConfig c;  // as nodes::predictor_config
+  c.model = model_;                       // the tracker's model on the scenario's planet
+  c.model.planet.rotation = s.planet_rotation;
+  c.model.planet.j2_on = s.planet_j2;
+  c.stop_energy_jkg = s.stop_energy_jkg;
+  c.step_s = s.step_s;
+  c.ratio_height_m = s.ratio_height_m;
+  c.attitude = s.attitude;
+  c.entry_longitude_rad = s.entry_longitude_rad;
+  c.entry_latitude_rad = s.entry_latitude_rad;
+  c.target_longitude_rad = s.target_longitude_rad;
+  c.target_latitude_rad = s.target_latitude_rad;
+  c.target_altitude_m = s.target_altitude_m;
+  c.max_time_s = s.max_time_s;
+  c.altitude_floor_m = s.altitude_floor_m;
+  c.lateral = config_;
+  c.nominal_start.altitude_m = s.nominal_altitude_m;
+  c.nominal_start.longitude_rad = s.nominal_longitude_rad;
+  c.nominal_start.latitude_rad = s.nominal_latitude_rad;
+  c.nominal_start.velocity_mps = s.nominal_velocity_mps;
+  c.nominal_start.flight_path_rad = s.nominal_flight_path_rad;
+  c.nominal_start.heading_rad = s.nominal_heading_rad;
+  c.nominal_start.bank_rad = s.nominal_bank_rad;
+  const trajectory_update::PredictorCorrectorOptions o{s.factor_gain, static_cast<int>(s.max_iterations),
+                                                       s.tolerance_km, s.altitude_weight};
+  planner_ = std::make_unique<trajectory_update::PredictorCorrector>(c, o);
+  planner_is_fallback_ = fallback;
+  if (!fallback) {
+    update_period_ = s.period_ticks;
+    update_latency_ = s.latency_ticks;
+    next_update_tick_ = s.period_ticks;
+    refs_made_ = 0;
+  }
+  ack.status = wire::UpdateStatus::Ok;
+  ack.heap_bytes = heap();
+  return ack;
+}
+
+void GuestTracker::on_predictor_setup(const wire::PredictorSetup& s, std::vector<std::uint8_t>& out) {
+  planner_.reset();
+  if (s.role == wire::PredictorRole::Planner) {  // the plan is the update: no Theta
+    update_.reset();
+    catalog_.reset();
+  }
+  wire::UpdateAck ack;
+  if (!tracker_) {
+    ack.status = wire::UpdateStatus::NoTracker;
+    ack.heap_bytes = heap();
+  } else {
+    ack = load_predictor(s);
+  }
+  const auto a = wire::frame_of(MsgType::UpdateAck, ack);
+  out.insert(out.end(), a.begin(), a.end());
+  if (ack.status != wire::UpdateStatus::Ok) return;
+  // As the native node's start: the Planner's first plan is published (seq 1, valid from tick
+  // 0); the Fallback's only warm-starts its first re-plan (the catalog nominal is flown).
+  msg::ReferenceTrajectory first = planner_->initial().reference;
+  if (planner_is_fallback_) return;
+  first.computed_tick = 0;
+  first.valid_from_tick = 0;
+  reply_reference(std::move(first), out);
+}
+
 void GuestTracker::reply_reference(msg::ReferenceTrajectory r, std::vector<std::uint8_t>& out) {
   r.seq = ++refs_made_;
   store(msg::ReferenceTrajectory(r));
@@ -260,13 +348,22 @@ void GuestTracker::reply_reference(msg::ReferenceTrajectory r, std::vector<std::
 }
 
 void GuestTracker::on_update(const wire::UpdateRequest& q, std::vector<std::uint8_t>& out) {
-  if (!update_) return fault(4, "update request before the update set-up", out);
+  if (!update_ && !planner_) return fault(4, "update request before the update set-up", out);
   if (q.tick != next_update_tick_ || q.nav.tick != q.tick) return fault(5, "update request off its slot", out);
   next_update_tick_ += update_period_;
-  msg::ReferenceTrajectory r = update_->update(q.nav);
-  r.computed_tick = q.tick;
-  r.valid_from_tick = q.tick + update_latency_;
-  reply_reference(std::move(r), out);
+  auto answer = [&](msg::ReferenceTrajectory r) {
+    r.computed_tick = q.tick;
+    r.valid_from_tick = q.tick + update_latency_;
+    reply_reference(std::move(r), out);
+  };
+  if (!update_) return answer(planner_->update(q.nav).reference);  // mode predictor_corrector
+  msg::ReferenceTrajectory theta = update_->update(q.nav);
+  const bool accepted = theta.valid;
+  answer(std::move(theta));
+  if (!planner_) return;
+  // The hybrid: re-planned on every update (the warm start), answered when Theta rejected.
+  trajectory_update::PredictorPlan plan = planner_->update(q.nav);
+  if (!accepted) answer(std::move(plan.reference));
 }
 
 msg::BankCommand GuestTracker::step(const wire::StepRequest& q) {

@@ -140,6 +140,29 @@ void update_setup_fields(IO& io, S& s) {
     io.b(*b);
 }
 
+template <class IO, class S>
+void predictor_setup_fields(IO& io, S& s) {
+  std::uint8_t role = static_cast<std::uint8_t>(s.role);
+  io.u8(role);
+  s.role = static_cast<PredictorRole>(role);
+  io.b(s.planet_rotation);
+  io.b(s.planet_j2);
+  auto& a = s.attitude;
+  for (auto* d : {&s.stop_energy_jkg, &s.step_s, &s.ratio_height_m, &a.kp, &a.ki, &a.kd, &a.max_rate, &a.max_accel})
+    io.f64(*d);
+  io.b(a.through_lift_up);
+  for (auto* d : {&s.entry_longitude_rad, &s.entry_latitude_rad, &s.target_longitude_rad, &s.target_latitude_rad,
+                  &s.target_altitude_m, &s.max_time_s, &s.altitude_floor_m, &s.nominal_altitude_m,
+                  &s.nominal_longitude_rad, &s.nominal_latitude_rad, &s.nominal_velocity_mps,
+                  &s.nominal_flight_path_rad, &s.nominal_heading_rad, &s.nominal_bank_rad, &s.factor_gain})
+    io.f64(*d);
+  io.u32(s.max_iterations);
+  io.f64(s.tolerance_km);
+  io.f64(s.altitude_weight);
+  io.u32(s.period_ticks);
+  io.u32(s.latency_ticks);
+}
+
 template <class IO, class G>
 void counts_fields(IO& io, G& g) {
   for (auto* u : {&g.frames, &g.bad_crc, &g.bad_length, &g.malformed, &g.heap_bytes}) io.u32(*u);
@@ -322,6 +345,14 @@ bool decode(const std::vector<std::uint8_t>& p, UpdateReply& m) {
 bool decode(const std::vector<std::uint8_t>& p, DropReference& m) {
   return get(p, [&](Get& io) { io.u32(m.seq); });
 }
+std::vector<std::uint8_t> encode(const PredictorSetup& m) {
+  PredictorSetup c = m;
+  return put([&](Put& io) { predictor_setup_fields(io, c); });
+}
+bool decode(const std::vector<std::uint8_t>& p, PredictorSetup& m) {
+  const bool ok = get(p, [&](Get& io) { predictor_setup_fields(io, m); });
+  return ok && static_cast<std::uint8_t>(m.role) <= static_cast<std::uint8_t>(PredictorRole::Fallback);
+}
 
 template <class M>
 std::vector<std::uint8_t> frame_of(MsgType t, const M& m) {
@@ -339,5 +370,6 @@ template std::vector<std::uint8_t> frame_of(MsgType, const UpdateAck&);
 template std::vector<std::uint8_t> frame_of(MsgType, const UpdateRequest&);
 template std::vector<std::uint8_t> frame_of(MsgType, const UpdateReply&);
 template std::vector<std::uint8_t> frame_of(MsgType, const DropReference&);
+template std::vector<std::uint8_t> frame_of(MsgType, const PredictorSetup&);
 
 }  // namespace gnc::wire

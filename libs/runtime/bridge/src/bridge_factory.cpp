@@ -12,11 +12,7 @@ std::unique_ptr<nodes::Node> make_bridge_node(const scenario::Scenario& s, bus::
   BridgeOptions o = bridge_options_from_env(s);
   if (!out_dir.empty()) o.stats_path = (std::filesystem::path(out_dir) / kLinkStatsFile).string();
   GuestCommand cmd = guest_command_from_env();
-  if (guest_runs_update(s)) {
-    if (s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback)
-      throw std::runtime_error(
-          "leon2 bridge: guidance.trajectory_update.sensitivity.predictor_corrector_fallback is not available on the "
-          "guest (it runs Theta only)");
+  if (guest_runs_update(s) && s.guidance.trajectory_update.mode == scenario::UpdateMode::Sensitivity) {
     // The scenario's prepared catalog, as the native node's.
     o.catalog_file = nodes::prepared_catalog(s).string();
     if (cmd.mode == GuestMode::Bare) {  // with the image: QEMU's loader puts it above the image's 64 MiB

@@ -29,8 +29,9 @@ void feed(guest::GuestTracker& g, const std::vector<std::uint8_t>& frame, std::v
 }  // namespace
 
 bool guest_runs_update(const scenario::Scenario& s) {
+  const scenario::UpdateMode m = s.guidance.trajectory_update.mode;
   return s.guidance.target == scenario::GuidanceTarget::Leon2Qemu &&
-         s.guidance.trajectory_update.mode == scenario::UpdateMode::Sensitivity;
+         (m == scenario::UpdateMode::Sensitivity || m == scenario::UpdateMode::PredictorCorrector);
 }
 
 BridgeOptions bridge_options_from_env(const scenario::Scenario& s) {
@@ -57,17 +58,24 @@ BridgeNode::BridgeNode(const scenario::Scenario& s, bus::Bus& bus, std::unique_p
   if (s.guidance.trajectory_update.mode == scenario::UpdateMode::OpenLoop)
     throw std::runtime_error("guidance.target leon2-qemu runs the drag tracker on the guest: "
                              "guidance.trajectory_update.mode open_loop has no tracker to run");
-  if (update_role_ && s.guidance.trajectory_update.asynchronous.enabled)
+  const bool sensitivity = s.guidance.trajectory_update.mode == scenario::UpdateMode::Sensitivity;
+  if (update_role_ && sensitivity && s.guidance.trajectory_update.asynchronous.enabled)
     throw std::runtime_error("guidance.target leon2-qemu: the asynchronous trajectory update "
                              "(guidance.trajectory_update.asynchronous.enabled) does not run on the guest");
   session_.handshake(setup_);
-  if (update_role_) {
+  if (update_role_ && sensitivity) {
     if (options_.catalog_file.empty()) throw std::runtime_error("leon2 bridge: no catalog file for the online update");
     const wire::UpdateSetup u =
         make_update_setup(s, options_.catalog_file, options_.catalog_source, options_.catalog_address);
     nominal_ = session_.setup_update(u, options_.catalog_file, options_.catalog_load_timeout_s);
-    update_period_ = u.period_ticks;
-    next_update_tick_ = u.period_ticks;
+    guest_fallback_ = s.guidance.trajectory_update.sensitivity.predictor_corrector_fallback;
+    if (guest_fallback_) session_.setup_predictor(make_predictor_setup(s, wire::PredictorRole::Fallback));
+  } else if (update_role_) {  // mode predictor_corrector
+    nominal_ = *session_.setup_predictor(make_predictor_setup(s, wire::PredictorRole::Planner));
+  }
+  if (update_role_) {
+    update_period_ = scenario::update_period_ticks(s);
+    next_update_tick_ = update_period_;
   }
   bus_.subscribe(msg::Topic::Tick, [this](const msg::Message& m) {
     const auto& t = std::get<msg::Tick>(m);
@@ -138,6 +146,12 @@ void BridgeNode::lose_guest(std::uint32_t k, const std::string& why) {
 void BridgeNode::run_update(std::uint32_t k, const msg::NavEstimate& nav) {
   if (fallback_) return;  // the guest is lost: no new trajectory, the status still acknowledges the slot
   wire::UpdateReply reply = session_.update(wire::UpdateRequest{k, nav});
+  const bool rejected_on_guest = !reply.reference.valid;
+  publish_update(std::move(reply));
+  if (guest_fallback_ && rejected_on_guest) publish_update(session_.next_update_reply(k));
+}
+
+void BridgeNode::publish_update(wire::UpdateReply reply) {
   msg::ReferenceTrajectory& r = reply.reference;
   if (session_.last_update_missed_slot()) {
     session_.drop_reference(r.seq);  // the guest's tracker never flies it

@@ -142,18 +142,40 @@ msg::ReferenceTrajectory GuestSession::setup_update(const wire::UpdateSetup& u, 
   return nominal.reference;
 }
 
+std::optional<msg::ReferenceTrajectory> GuestSession::setup_predictor(const wire::PredictorSetup& p) {
+  send(MsgType::PredictorSetup, wire::encode(p));
+  wire::Frame f = receive("the guest's UpdateAck of the predictor-corrector's set-up");
+  wire::UpdateAck ack;
+  if (f.type != static_cast<std::uint8_t>(MsgType::UpdateAck) || !wire::decode(f.payload, ack))
+    fail("expected the guest's UpdateAck, got frame type " + std::to_string(f.type));
+  if (ack.status != wire::UpdateStatus::Ok)
+    fail(std::string("guest refused the predictor-corrector: ") + wire::update_status_text(ack.status) +
+         (ack.text.empty() ? "" : ": " + ack.text));
+  if (p.role != wire::PredictorRole::Planner) return std::nullopt;
+  f = receive("the guest's first plan");
+  wire::UpdateReply first;
+  if (f.type != static_cast<std::uint8_t>(MsgType::UpdateReply) || !wire::decode(f.payload, first))
+    fail("expected the guest's first plan, got frame type " + std::to_string(f.type));
+  stats_.guest = first.counts;
+  return first.reference;
+}
+
 wire::UpdateReply GuestSession::update(const wire::UpdateRequest& q) {
-  const auto t0 = std::chrono::steady_clock::now();
+  update_sent_ = std::chrono::steady_clock::now();
   send(MsgType::UpdateRequest, wire::encode(q));
+  return next_update_reply(q.tick);
+}
+
+wire::UpdateReply GuestSession::next_update_reply(std::uint32_t tick) {
   wire::UpdateReply reply;
   for (;;) {
-    const wire::Frame f = receive("the UpdateReply of tick " + std::to_string(q.tick));
+    const wire::Frame f = receive("the UpdateReply of tick " + std::to_string(tick));
     if (f.type == static_cast<std::uint8_t>(MsgType::UpdateReply) && wire::decode(f.payload, reply) &&
-        reply.reference.computed_tick == q.tick)
+        reply.reference.computed_tick == tick)
       break;
     ++stats_.host_malformed;  // not acted on
   }
-  last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  last_update_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - update_sent_).count();
   stats_.update_total_s += last_update_s_;
   stats_.update_max_s = std::max(stats_.update_max_s, last_update_s_);
   last_update_missed_ = stats_.update_slot_s > 0.0 && last_update_s_ > stats_.update_slot_s;

@@ -66,9 +66,6 @@ void check_sections(const Checker& c, const Scenario& s) {
   if (w.model != WindModel::Sine && c.given("wind.sine"))
     c.fail("wind.sine", "is used with wind.model: sine only" + model);
   const Guidance& g = s.guidance;
-  if (g.trajectory_update.sensitivity.predictor_corrector_fallback && g.target == GuidanceTarget::Leon2Qemu)
-    c.fail("guidance.trajectory_update.sensitivity.predictor_corrector_fallback",
-           "true is not available with guidance.target leon2-qemu: the guest runs Theta only (the predictor-corrector is host code)");
   if (!g.external.empty() && g.target == GuidanceTarget::Leon2Qemu)
     c.fail("guidance.external", "cannot be combined with guidance.target leon2-qemu: the LEON2 guest plays the guidance "
                                 "roles (give one of them)");

@@ -12,6 +12,12 @@
 // tick 0), and on UpdateRequest(k) for the update tick k = n period runs Theta and answers the
 // reference with seq + 1, computed_tick k, valid_from_tick k + latency, which its own tracker
 // stores as if the host had relayed it. A request for another tick is answered with a Fault.
+// With PredictorSetup it runs the predictor-corrector (trajectory_update/predictor_corrector.hpp,
+// the native node's class): role Planner (mode predictor_corrector) answers UpdateAck and the
+// plan from the nominal entry (seq 1, valid from tick 0), then one plan per update tick; role
+// Fallback (the hybrid, after UpdateSetup) plans from the nominal entry without answering it,
+// re-plans on every update after Theta and answers the plan as a second reference when Theta
+// rejected.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +27,7 @@
 #include "gnc/feedback_law/catalog.hpp"
 #include "gnc/guidance/drag_tracker.hpp"
 #include "gnc/trajectory_update/online_update.hpp"
+#include "gnc/trajectory_update/predictor_corrector.hpp"
 #include "gnc/wire/frame.hpp"
 #include "gnc/wire/guest_messages.hpp"
 
@@ -56,12 +63,15 @@ class GuestTracker {
   void on_update_setup(const wire::UpdateSetup& s, std::vector<std::uint8_t>& out);
   wire::UpdateAck load_update(const wire::UpdateSetup& s);
   void on_update(const wire::UpdateRequest& q, std::vector<std::uint8_t>& out);
+  void on_predictor_setup(const wire::PredictorSetup& s, std::vector<std::uint8_t>& out);
+  wire::UpdateAck load_predictor(const wire::PredictorSetup& s);
   void reply_reference(msg::ReferenceTrajectory r, std::vector<std::uint8_t>& out);
   static std::size_t pull_catalog(void* self, std::uint8_t* buffer, std::size_t n);
 
   std::uint32_t (*heap_bytes_)();
   LinkRead read_link_;
   guidance::GuidanceModel model_;  // of the tracker set-up (also the entry problem's model)
+  guidance::DragTrackerConfig config_;  // of the tracker set-up (also the predictor's lateral one)
   wire::FrameDecoder decoder_;
   wire::Frame frame_;
   std::uint32_t malformed_ = 0;
@@ -76,6 +86,9 @@ class GuestTracker {
   std::unique_ptr<feedback_law::Catalog> catalog_;
   std::unique_ptr<trajectory_update::OnlineUpdate> update_;
   std::uint32_t update_period_ = 0, update_latency_ = 0, next_update_tick_ = 0, refs_made_ = 0;
+  // The predictor-corrector (after PredictorSetup): the update itself, or Theta's fallback.
+  std::unique_ptr<trajectory_update::PredictorCorrector> planner_;
+  bool planner_is_fallback_ = false;
   std::uint32_t catalog_left_ = 0;  // bytes of the catalog still to come over the link
   wire::Frame chunk_;
   std::size_t chunk_pos_ = 0;

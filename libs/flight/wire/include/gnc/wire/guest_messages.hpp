@@ -10,6 +10,13 @@
 // tick's StepRequest and the guest answers UpdateReply (the whole ReferenceTrajectory, valid or
 // rejected, with seq, computed_tick and valid_from_tick set as the trajectory-update node sets
 // them); the guest's tracker takes the reference at once (it is never sent back).
+// With the predictor-corrector on the guest (trajectory-update mode predictor_corrector, role
+// Planner; or the hybrid's fallback, role Fallback, after the UpdateAck of UpdateSetup): the host
+// sends PredictorSetup and the guest answers UpdateAck, then for the Planner the UpdateReply of
+// the plan from the nominal entry (seq 1). On an update tick the Planner answers UpdateRequest
+// with its plan; with the Fallback the guest answers Theta's reference and, when Theta
+// rejected, a second UpdateReply with the fallback's plan (the fallback re-plans on every
+// update, as the native node's).
 // DropReference (real-time mode: the reply missed its slot) makes the guest's tracker treat
 // that reference as rejected.
 // decode_* return false when the payload does not have exactly the size its fields imply
@@ -20,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "gnc/guidance/attitude_loop.hpp"
 #include "gnc/guidance/drag_tracker_config.hpp"
 #include "gnc/models/constants.hpp"
 #include "gnc/models/vehicle.hpp"
@@ -27,7 +35,7 @@
 
 namespace gnc::wire {
 
-constexpr std::uint32_t kProtocolVersion = 3;
+constexpr std::uint32_t kProtocolVersion = 4;
 
 enum class MsgType : std::uint8_t {
   Ready = 0x01,      // guest -> host
@@ -42,6 +50,7 @@ enum class MsgType : std::uint8_t {
   UpdateRequest = 0x43,  // host -> guest
   UpdateReply = 0x44,    // guest -> host
   DropReference = 0x45,  // host -> guest
+  PredictorSetup = 0x46,  // host -> guest (answered by UpdateAck)
   Fault = 0x7F,        // guest -> host
 };
 
@@ -116,6 +125,38 @@ struct UpdateSetup {
   bool planet_rotation = false, planet_j2 = false;
 };
 
+// The predictor-corrector's set-up (trajectory_update::PredictorConfig and
+// PredictorCorrectorOptions as nodes::predictor_config and nodes::predictor_corrector_options
+// derive them from the scenario) less what the TrackerSetup carries: the on-board model's
+// tables, vehicle and planet constants, and the lateral configuration (the tracker's).
+enum class PredictorRole : std::uint8_t {
+  Planner = 0,   // trajectory-update mode predictor_corrector: the plan is the update
+  Fallback = 1,  // the hybrid: flown when Theta rejects (after UpdateSetup)
+};
+
+struct PredictorSetup {
+  PredictorRole role = PredictorRole::Planner;
+  bool planet_rotation = true, planet_j2 = true;  // the predictor's planet: the scenario's truth flags
+  double stop_energy_jkg = 0.0;                   // J/kg, E_f
+  double step_s = 0.0;                            // s, the predictor's RK4 step
+  double ratio_height_m = 0.0;                    // m, H of the EKF ratios' decay
+  guidance::AttitudeLoopConfig attitude;          // the bank loop the predictor flies
+  double entry_longitude_rad = 0.0, entry_latitude_rad = 0.0;    // rad, the downrange origin
+  double target_longitude_rad = 0.0, target_latitude_rad = 0.0;  // rad
+  double target_altitude_m = 0.0;                 // m
+  double max_time_s = 0.0, altitude_floor_m = 0.0;  // s, m: where a prediction also ends
+  // The unperturbed entry (time 0, factors 1): m, rad, rad, m/s, rad, rad, rad.
+  double nominal_altitude_m = 0.0, nominal_longitude_rad = 0.0, nominal_latitude_rad = 0.0;
+  double nominal_velocity_mps = 0.0, nominal_flight_path_rad = 0.0, nominal_heading_rad = 0.0;
+  double nominal_bank_rad = 0.0;
+  double factor_gain = 0.0;                       // fading-memory gain on the EKF ratios
+  std::uint32_t max_iterations = 0;               // Levenberg-Marquardt iterations per update
+  double tolerance_km = 0.0;                      // km
+  double altitude_weight = 0.0;                   // of the altitude residual
+  std::uint32_t period_ticks = 0;                 // Planner: an update on every tick k = n period_ticks
+  std::uint32_t latency_ticks = 0;                // Planner: valid_from_tick = k + latency_ticks
+};
+
 enum class UpdateStatus : std::uint8_t {
   Ok = 0, Malformed = 1, NoTracker = 2, BadCatalog = 3, WrongProblem = 4, BadSetup = 5
 };
@@ -159,6 +200,7 @@ std::vector<std::uint8_t> encode(const UpdateAck& m);
 std::vector<std::uint8_t> encode(const UpdateRequest& m);
 std::vector<std::uint8_t> encode(const UpdateReply& m);
 std::vector<std::uint8_t> encode(const DropReference& m);
+std::vector<std::uint8_t> encode(const PredictorSetup& m);
 
 bool decode(const std::vector<std::uint8_t>& p, Ready& m);
 bool decode(const std::vector<std::uint8_t>& p, TrackerSetup& m);
@@ -172,6 +214,7 @@ bool decode(const std::vector<std::uint8_t>& p, UpdateAck& m);
 bool decode(const std::vector<std::uint8_t>& p, UpdateRequest& m);
 bool decode(const std::vector<std::uint8_t>& p, UpdateReply& m);
 bool decode(const std::vector<std::uint8_t>& p, DropReference& m);
+bool decode(const std::vector<std::uint8_t>& p, PredictorSetup& m);
 
 // A whole frame of one message (frame.hpp).
 template <class M>

@@ -7,14 +7,17 @@
 // carry NodeId::DragTracking (the role it plays). Because the guest answers exactly one request
 // per tick from the same inputs, the result does not depend on timing.
 //
-// With trajectory-update mode sensitivity (guest_runs_update) the guest also does the
-// trajectory-update node's job and the bridge takes that role too (the native node is not
-// started): at start it publishes the guest's catalog nominal (seq 1) and a Ready status of
+// With trajectory-update mode sensitivity or predictor_corrector (guest_runs_update) the guest
+// also does the trajectory-update node's job and the bridge takes that role too (the native node
+// is not started): at start it publishes the guest's first reference (seq 1: the catalog
+// nominal, or the predictor-corrector's plan from the nominal entry) and a Ready status of
 // NodeId::TrajectoryUpdate; on every update tick k (k = n period) it sends UpdateRequest(k)
 // with NavEstimate(k) before the step of tick k and publishes the guest's reference (valid or
 // rejected, seq / computed_tick / valid_from_tick as the node sets them) and the
-// TrajectoryUpdate status {Running, k, refs_published}. It does not subscribe to
-// ReferenceTrajectory then (it publishes them; the guest's tracker already has them).
+// TrajectoryUpdate status {Running, k, refs_published}. With the predictor-corrector fallback
+// (the hybrid) a rejected Theta reference is followed by the guest's plan, published the same way.
+// It does not subscribe to ReferenceTrajectory then (it publishes them; the guest's tracker
+// already has them).
 //
 // Real-time mode: a StepReply that arrives later than slot_s after its request has missed its
 // slot, as an overrun task on the bench: it is counted (LinkStats::slot_misses) and not used;
@@ -74,7 +77,8 @@ struct BridgeOptions {
 // 1 / (simulation.rate_hz * realtime_factor), update_slot_s = max(1, latency ticks) slot_s.
 BridgeOptions bridge_options_from_env(const scenario::Scenario& s);
 
-// True when the guest also runs the trajectory update (target leon2-qemu, mode sensitivity).
+// True when the guest also runs the trajectory update (target leon2-qemu, mode sensitivity or
+// predictor_corrector).
 bool guest_runs_update(const scenario::Scenario& s);
 
 class BridgeNode final : public nodes::Node {
@@ -96,12 +100,14 @@ class BridgeNode final : public nodes::Node {
   msg::BankCommand step(std::uint32_t k, double time_s, std::uint32_t announced, const msg::NavEstimate& nav);
   void lose_guest(std::uint32_t k, const std::string& why);
   void keep(const msg::ReferenceTrajectory& r);
+  void publish_update(wire::UpdateReply reply);
 
   bus::Bus& bus_;
   BridgeOptions options_;
   GuestSession session_;
   wire::TrackerSetup setup_;
   bool update_role_ = false;
+  bool guest_fallback_ = false;  // the hybrid: the guest's plan follows a rejected Theta reference
   std::uint32_t update_period_ = 0;
   std::uint32_t next_update_tick_ = 0;
   msg::ReferenceTrajectory nominal_;   // the guest's catalog nominal (update role)

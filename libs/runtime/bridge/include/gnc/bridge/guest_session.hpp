@@ -6,7 +6,9 @@
 // Faults throw std::runtime_error naming what was awaited, the guest process state and the link.
 #pragma once
 
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "gnc/bridge/guest_link.hpp"
@@ -35,8 +37,14 @@ class GuestSession {
   // (refusals throw with the guest's text) and returns the guest's nominal reference (seq 1).
   msg::ReferenceTrajectory setup_update(const wire::UpdateSetup& u, const std::string& catalog_file,
                                         double load_timeout_s);
+  // The predictor-corrector's set-up: sends `p`, waits for the UpdateAck (refusals throw with
+  // the guest's text) and for role Planner returns the guest's first plan (seq 1).
+  std::optional<msg::ReferenceTrajectory> setup_predictor(const wire::PredictorSetup& p);
   // Sends the request and returns the guest's reference computed at that tick.
   wire::UpdateReply update(const wire::UpdateRequest& q);
+  // The next reference the guest computed at tick (the hybrid's fallback plan after Theta's
+  // rejected one), timed from the last request.
+  wire::UpdateReply next_update_reply(std::uint32_t tick);
   // Real-time mode: an update whose round trip exceeds slot_s misses its slot (0: off).
   void set_update_slot(double slot_s) { stats_.update_slot_s = slot_s; }
   bool last_update_missed_slot() const { return last_update_missed_; }
@@ -61,6 +69,7 @@ class GuestSession {
   bool last_missed_ = false;
   bool last_update_missed_ = false;
   double last_update_s_ = 0.0;
+  std::chrono::steady_clock::time_point update_sent_;  // of the last UpdateRequest
 };
 
 }  // namespace gnc::bridge
