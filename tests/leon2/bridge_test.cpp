@@ -200,8 +200,10 @@ TEST(Launch, MissingImageSaysHowToBuildIt) {
   EXPECT_NE(se.str().find("build the images with scripts/build.sh --leon2"), std::string::npos) << se.str();
 }
 
-// gnc bench leon2: the drag-tracking step is counted on the guest; the cycle model gives at least
-// one cycle per instruction (loads, FP operations cost more) at 80 MHz.
+// gnc bench leon2: the drag-tracking step and the predictor-corrector's re-plan are counted on the
+// guest; the cycle model gives at least one cycle per instruction (loads, FP operations cost more)
+// at 80 MHz; a re-plan (up to 6 iterations of 3 predicted flights of some 200 RK4 steps each) costs
+// far more than a step.
 TEST(UserMode, BenchCountsTheDragTrackingStep) {
   if (!on_path("qemu-sparc")) GTEST_SKIP() << "qemu-sparc not found: install the Debian package qemu-user";
   if (!std::filesystem::exists(kBin + "/../leon2/gnc_guest_user.elf")) GTEST_SKIP() << "no guest image (test leon2_guest)";
@@ -212,6 +214,13 @@ TEST(UserMode, BenchCountsTheDragTrackingStep) {
   EXPECT_GT(step.leon2_ms, step.instructions / 80e3);
   EXPECT_LT(step.leon2_ms, 10.0 * step.instructions / 80e3);
   EXPECT_GT(step.host_us, 0.0);
-  EXPECT_EQ(b.rows.size(), 7u);
+  ASSERT_EQ(b.rows.size(), 9u);
   EXPECT_EQ(b.rows[5].thesis_leon2_ms, 989.0);
+  const bench::Leon2BenchRow& plan = b.rows[6];
+  EXPECT_NE(plan.computation.find("Predictor-corrector update"), std::string::npos) << plan.computation;
+  EXPECT_GT(plan.instructions, 100.0 * step.instructions);
+  EXPECT_GT(plan.leon2_ms, plan.instructions / 80e3);
+  EXPECT_GT(plan.host_us, 0.0);
+  EXPECT_GE(b.rows[7].instructions, plan.instructions);  // the slowest of the re-plans
+  std::cout << bench::to_text(b);
 }

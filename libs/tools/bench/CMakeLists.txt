@@ -1,10 +1,11 @@
 # The measurements behind `gnc bench launch` (dynamics rate, in-process against distributed wall
 # time) and `gnc bench leon2` (Table 6.6 on the LEON2 guest: instruction counts through the
-# icount plugin, Theta on the bench guest). The Google Benchmark executables are in tests/bench.
+# icount plugin, Theta on the bench guest, the predictor-corrector on the guidance guest). The Google Benchmark executables are in tests/bench.
 find_package(nlohmann_json 3.10 REQUIRED)
 add_library(gnc_bench STATIC
   src/launch_benchmark.cpp
   src/leon2_benchmark.cpp
+  src/leon2_predictor_rows.cpp
   src/leon2_theta_rows.cpp
   src/leon2_tools.cpp
   src/theta_on_guest.cpp)

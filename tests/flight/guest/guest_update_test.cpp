@@ -7,6 +7,8 @@
 // trajectory-update node in tests/leon2 (bridge_update_test.cpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 
 #include "../feedback_law/small_catalog.hpp"
@@ -78,6 +80,59 @@ TEST(GuestUpdate, RefusedBeforeTheTrackerAndWhenMalformed) {
   const auto r = feed(g, wire::frame_of(MsgType::UpdateRequest, wire::UpdateRequest{100, {}}));
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].type, static_cast<std::uint8_t>(MsgType::Fault));
+  EXPECT_EQ(g.counts().malformed, 1u);
+}
+
+// The predictor-corrector's set-up: refused before the tracker, malformed, as a fallback before
+// the online update's set-up, and with a zero period or step; an accepted Planner answers its
+// UpdateAck and the first plan (seq 1, valid from tick 0).
+TEST(GuestUpdate, PredictorSetupRefusalsAndThePlannersFirstPlan) {
+  wire::PredictorSetup p;
+  p.period_ticks = 100;
+  p.latency_ticks = 1;
+  p.step_s = 1.0;
+  p.ratio_height_m = 5000.0;
+  p.max_iterations = 2;
+  p.tolerance_km = 0.05;
+  p.altitude_weight = 1.0;
+  p.factor_gain = 0.1;
+  p.stop_energy_jkg = 2.2e5;
+  p.max_time_s = 2000.0;
+  p.altitude_floor_m = 5000.0;
+  p.target_altitude_m = 1e4;
+  p.target_longitude_rad = 11.3 * M_PI / 180;
+  p.target_latitude_rad = 23.3 * M_PI / 180;
+  p.entry_latitude_rad = 25.0 * M_PI / 180;
+  p.nominal_altitude_m = 1.2e5;
+  p.nominal_latitude_rad = 25.0 * M_PI / 180;
+  p.nominal_velocity_mps = 5440.8;
+  p.nominal_flight_path_rad = -14.5 * M_PI / 180;
+  p.nominal_heading_rad = 97.4 * M_PI / 180;
+  guest::GuestTracker g;
+  EXPECT_EQ(ack_of(feed(g, wire::frame_of(MsgType::PredictorSetup, p))).status, wire::UpdateStatus::NoTracker);
+  ASSERT_FALSE(feed(g, wire::frame_of(MsgType::Setup, nominal_tracker_setup())).empty());
+  EXPECT_EQ(ack_of(feed(g, wire::encode_frame(static_cast<std::uint8_t>(MsgType::PredictorSetup), {0, 1}))).status,
+            wire::UpdateStatus::Malformed);
+  wire::PredictorSetup fallback = p;
+  fallback.role = wire::PredictorRole::Fallback;
+  EXPECT_EQ(ack_of(feed(g, wire::frame_of(MsgType::PredictorSetup, fallback))).status, wire::UpdateStatus::BadSetup);
+  for (double wire::PredictorSetup::*bad : {&wire::PredictorSetup::step_s, &wire::PredictorSetup::ratio_height_m}) {
+    wire::PredictorSetup b = p;
+    b.*bad = 0.0;
+    EXPECT_EQ(ack_of(feed(g, wire::frame_of(MsgType::PredictorSetup, b))).status, wire::UpdateStatus::BadSetup);
+  }
+  wire::PredictorSetup no_period = p;
+  no_period.period_ticks = 0;
+  EXPECT_EQ(ack_of(feed(g, wire::frame_of(MsgType::PredictorSetup, no_period))).status, wire::UpdateStatus::BadSetup);
+  const auto r = feed(g, wire::frame_of(MsgType::PredictorSetup, p));
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(ack_of(r).status, wire::UpdateStatus::Ok);
+  wire::UpdateReply first;
+  ASSERT_EQ(r[1].type, static_cast<std::uint8_t>(MsgType::UpdateReply));
+  ASSERT_TRUE(wire::decode(r[1].payload, first));
+  EXPECT_EQ(first.reference.seq, 1u);
+  EXPECT_EQ(first.reference.valid_from_tick, 0u);
+  EXPECT_NE(first.reference.reason.find("predictor-corrector"), std::string::npos) << first.reference.reason;
   EXPECT_EQ(g.counts().malformed, 1u);
 }
 

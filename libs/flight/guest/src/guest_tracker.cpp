@@ -206,8 +206,7 @@ wire::UpdateAck GuestTracker::load_update(const wire::UpdateSetup& s) {
   entry::ProblemConfig config;
   config.target_velocity = s.target_velocity_mps;  // v_target of (6.16a), as nodes::make_entry_problem
   guidance::GuidanceModel model = model_;  // the tracker's model on the entry problem's planet
-  model.planet.rotation = s.planet_rotation;
-  model.planet.j2_on = s.planet_j2;
+  model.planet = wire::entry_problem_planet(model_.planet, s);
   const entry::TimeProblem problem(model, config);
   const char* bad = trajectory_update::OnlineUpdate::compatible(*catalog_, problem);
   if (*bad) {

@@ -187,6 +187,13 @@ bool get(const std::vector<std::uint8_t>& p, F fields) {
 
 }  // namespace
 
+models::Planet entry_problem_planet(const models::Planet& tracker_planet, const UpdateSetup& u) {
+  models::Planet p = tracker_planet;
+  p.rotation = u.planet_rotation;
+  p.j2_on = u.planet_j2;
+  return p;
+}
+
 const char* update_status_text(UpdateStatus s) {
   switch (s) {
     case UpdateStatus::Ok: return "ok";

@@ -18,6 +18,7 @@
 #include "gnc/nodes/guidance_model_factory.hpp"
 #include "gnc/nodes/reference_design.hpp"
 #include "gnc/nodes/run_scenario.hpp"
+#include "leon2_predictor_rows.hpp"
 #include "leon2_theta_rows.hpp"
 #include "leon2_tools.hpp"
 
@@ -131,6 +132,9 @@ Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::stri
     b.rows = t.rows;
     b.guest += "\n" + t.summary;
   }
+  const detail::PredictorRows pc = detail::predictor_rows(s, theta_samples);
+  b.rows.insert(b.rows.end(), pc.rows.begin(), pc.rows.end());
+  b.guest += "\n" + pc.summary;
   b.rows.push_back(step);
   return b;
 }

@@ -7,10 +7,10 @@
 
 #include "gnc/bench/theta_on_guest.hpp"
 #include "gnc/bridge/tracker_setup.hpp"
+#include "gnc/bridge/update_setup.hpp"
 #include "gnc/feedback_analysis/problem_registry.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/feedback_law/host_clock.hpp"
-#include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/nodes/run_scenario.hpp"
 
 namespace gnc::bench::detail {
@@ -89,7 +89,9 @@ ThetaRows theta_rows(const std::string& scenario_path, const std::string& catalo
   if (c.problem.rfind("mars_entry/time/", 0) == 0) {
     const scenario::Scenario s = nodes::load_run_scenario(scenario_path);
     wire::TrackerSetup setup = bridge::make_tracker_setup(s);
-    setup.planet = nodes::catalog_planet(s);  // the entry problem's planet (nodes::make_entry_problem)
+    // The bench guest builds the entry problem on the TrackerSetup's planet: the guidance guest's.
+    setup.planet = wire::entry_problem_planet(
+        setup.planet, bridge::make_update_setup(s, catalog_path, wire::CatalogSource::Link, 0));
     in.setup = wire::encode(setup);
     in.target_velocity = s.target.velocity_mps;  // nodes::make_entry_problem
   }

@@ -157,6 +157,10 @@ struct PredictorSetup {
   std::uint32_t latency_ticks = 0;                // Planner: valid_from_tick = k + latency_ticks
 };
 
+// The entry problem's planet on the guest: the TrackerSetup's planet (tracker_planet) with the
+// UpdateSetup's rotation and J2 (nodes::catalog_planet on the host).
+models::Planet entry_problem_planet(const models::Planet& tracker_planet, const UpdateSetup& u);
+
 enum class UpdateStatus : std::uint8_t {
   Ok = 0, Malformed = 1, NoTracker = 2, BadCatalog = 3, WrongProblem = 4, BadSetup = 5
 };

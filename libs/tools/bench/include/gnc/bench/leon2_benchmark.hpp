@@ -5,7 +5,9 @@
 // Measured: one drag-tracking step (the guest's whole handling of a StepRequest frame: decode,
 // reference selection, DragTracker::step, reply encode) on the mpl_nominal reference with a 3 %
 // drag offset; with a catalog, one Theta update with 15 corrector iterations (tolerance 0,
-// contraction/defect criteria off) and its parts, on the guest (theta_on_guest.hpp).
+// contraction/defect criteria off) and its parts, on the guest (theta_on_guest.hpp); one
+// predictor-corrector re-plan (mode predictor_corrector, and the hybrid's fallback) on the
+// guidance guest with the scenario's predictor keys.
 #pragma once
 
 #include <string>
@@ -29,7 +31,7 @@ struct Leon2Benchmark {
 };
 
 // scenario: the scenario whose tracker, reference (and entry problem) are measured; calls: steps
-// measured; theta_samples: Theta updates measured (catalog given).
+// measured; theta_samples: Theta updates (catalog given) and predictor-corrector re-plans measured.
 Leon2Benchmark benchmark_leon2(const std::string& scenario_path, const std::string& catalog, int calls,
                                int theta_samples = 5);
 std::string to_text(const Leon2Benchmark& b);
