@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,12 +55,13 @@ PredictorRows predictor_rows(scenario::Scenario s, int updates) {
   const std::vector<msg::NavEstimate> states = update_states(host.initial().reference, updates, period);
   // Host: thread CPU time of each update, in sequence (each warm-started from the last plan).
   std::vector<double> host_us;
-  std::vector<int> iterations;
+  std::vector<int> iterations, flights;
   for (const msg::NavEstimate& e : states) {
     const double t0 = feedback_law::thread_cpu_seconds(nullptr);
     const trajectory_update::PredictorPlan p = host.update(e);
     host_us.push_back(1e6 * (feedback_law::thread_cpu_seconds(nullptr) - t0));
     iterations.push_back(p.iterations);
+    flights.push_back(p.flights + 1);  // the corrector's flights and the recorded one
   }
   // Guest: the same set-up and updates, one counted interval per UpdateRequest.
   bridge::GuestCommand c = bridge::guest_command(bridge::GuestMode::User);
@@ -94,14 +96,17 @@ PredictorRows predictor_rows(scenario::Scenario s, int updates) {
   }
   std::ostringstream note, worst;
   note << "mean of " << states.size() << " re-plans (" << *std::min_element(iterations.begin(), iterations.end()) << " to "
-       << *std::max_element(iterations.begin(), iterations.end()) << " iterations); also the hybrid's fallback";
-  worst << iterations[slowest] << " iterations";
+       << *std::max_element(iterations.begin(), iterations.end()) << " iterations, "
+       << std::accumulate(flights.begin(), flights.end(), 0) << " predicted flights); also the hybrid's fallback";
+  worst << iterations[slowest] << " iterations, " << flights[slowest] << " predicted flights";
   PredictorRows r;
   r.rows = {{"Predictor-corrector update (frame in, re-plan, frame out)", host_mean, ins, us / 1e3, -1.0, note.str()},
             {"Predictor-corrector update, slowest", host_us[slowest], guest[slowest].first, guest[slowest].second / 1e3,
              -1.0, worst.str()}};
-  r.summary = "predictor-corrector: " + c.image + ", step " + std::to_string(s.guidance.trajectory_update.predictor_corrector.step_s) +
-              " s, drag factor 1.10, lift factor 0.95; guest heap " + std::to_string(heap) + " bytes";
+  std::ostringstream summary;
+  summary << "predictor-corrector: " << c.image << ", step " << s.guidance.trajectory_update.predictor_corrector.step_s
+          << " s, estimates with drag factor 1.10, lift factor 0.95; guest heap " << heap << " bytes";
+  r.summary = summary.str();
   return r;
 }
 
