@@ -90,27 +90,6 @@ WindProfile make_wind(const scenario::Scenario& s) {
   return WindProfile();
 }
 
-guidance::AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a) {
-  guidance::AttitudeLoopConfig c;
-  c.kp = a.kp;
-  c.ki = a.ki;
-  c.kd = a.kd;
-  c.max_rate = a.max_rate_deg_s * kDeg;
-  c.max_accel = a.max_accel_deg_s2 * kDeg;
-  c.through_lift_up = a.reversal == scenario::ReversalPath::LiftUp;
-  return c;
-}
-
-models::StateVector<double> entry_state(const scenario::Scenario& s) {
-  models::StateVector<double> x;
-  const scenario::Entry& e = s.entry;
-  const scenario::Perturbations& p = s.perturbations;
-  x << e.altitude_m + p.altitude_m, (e.longitude_deg + p.longitude_deg) * kDeg,
-      (e.latitude_deg + p.latitude_deg) * kDeg, e.velocity_mps + p.velocity_mps,
-      (e.flight_path_deg + p.flight_path_deg) * kDeg, (e.heading_deg + p.heading_deg) * kDeg;
-  return x;
-}
-
 EnvironmentSimulation::EnvironmentSimulation(const scenario::Scenario& s)
     : model_(make_truth_model(s)),
       wind_(make_wind(s)),
