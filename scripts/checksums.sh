@@ -22,12 +22,10 @@
 #       two_dof,fixed_reference,open_loop,predictor_corrector,hybrid --jobs 2 --no-plots`
 #       (the campaign's default modes, every mode but the opt-in ones).
 #   rocket_car.json            `gnc example rocket-car --json`.
-#   catalogs/prepare.gnccat.masked   `gnc prepare scenarios/mpl_montecarlo.yaml --jobs 2`,
-#   catalogs/cache-KEY.gnccat.masked every catalog the runs prepared into the fresh cache
-#       OUT_DIR/cache (GNC_CACHE_DIR). A catalog's metadata records wall times (per sub-problem
-#       `solve_s`, the `timing_s` block), so its raw bytes differ from one preparation to the
-#       next: the masked file is the catalog with its length and CRC header fields left out
-#       and those wall-time values replaced by "wall"; every other byte is kept.
+#   catalogs/prepare.gnccat    `gnc prepare scenarios/mpl_montecarlo.yaml --jobs 2 --no-plots`,
+#   cache/catalog-KEY.gnccat   every catalog the runs prepared into the fresh cache OUT_DIR/cache
+#       (GNC_CACHE_DIR). A catalog holds no wall time (its report CATALOG.json does), so its
+#       raw bytes are a function of the problem (docs/entry_ocp.md).
 # Every command runs at nice 10 with 2 workers at most; its output goes to OUT_DIR/logs/ and its
 # exit status to OUT_DIR/status.txt. Exit status: 0 every command succeeded, 1 otherwise (the
 # table is printed either way), 2 bad arguments.
@@ -64,25 +62,6 @@ run() {
   ((rc == 0)) || { echo "checksums: $log: exit $rc (logs/$log)" >&2; failed=1; }
 }
 
-# mask CATALOG MASKED: the catalog without its size and CRC fields and with the metadata's wall
-# times replaced (the header is magic u32, version u16, flags u16, size 2 x u32, CRC u32; the
-# payload starts with the problem string and the metadata string, each a big-endian u32 length
-# and the bytes; catalog_encode.cpp).
-u32_at() { od -An -tu1 -j"$2" -N4 "$1" | awk '{print (($1 * 256 + $2) * 256 + $3) * 256 + $4}'; }
-mask() {
-  local f=$1 p m
-  p=$(u32_at "$f" 20)
-  m=$(u32_at "$f" $((24 + p)))
-  {
-    head -c 8 "$f"
-    tail -c +21 "$f" | head -c $((4 + p))
-    tail -c +$((29 + p)) "$f" | head -c "$m" |
-      sed -E -e 's/^( *"solve_s": )[-+.0-9eE]+/\1"wall"/' \
-        -e '/^ *"timing_s": \{/,/^ *\}/ s/^( *"(nominal|subproblems|total)": )[-+.0-9eE]+/\1"wall"/'
-    tail -c +$((29 + p + m)) "$f"
-  } >"$2"
-}
-
 # shellcheck disable=SC2016  # $0 and $1 are the inner shell's
 run rocket_car.log bash -c '"$0" example rocket-car --json >"$1"' "$gnc" "$out/rocket_car.json"
 run prepare.log "$gnc" prepare scenarios/mpl_montecarlo.yaml --out "$out/catalogs/prepare.gnccat" --jobs 2 --no-plots
@@ -93,13 +72,9 @@ done
 run mc.log "$gnc" mc scenarios/mpl_montecarlo.yaml --cases "$cases" \
   --modes two_dof,fixed_reference,open_loop,predictor_corrector,hybrid --jobs 2 --no-plots --out "$out/mc"
 
-[[ -f $out/catalogs/prepare.gnccat ]] && mask "$out/catalogs/prepare.gnccat" "$out/catalogs/prepare.gnccat.masked"
-for c in "$out"/cache/catalog-*.gnccat; do
-  [[ -f $c ]] && mask "$c" "$out/catalogs/cache-$(basename "$c" .gnccat | sed 's/^catalog-//').gnccat.masked"
-done
 cd "$out" || exit 2
 {
-  for a in rocket_car.json mc/cases.csv catalogs/*.masked; do
+  for a in rocket_car.json mc/cases.csv catalogs/prepare.gnccat cache/catalog-*.gnccat; do
     [[ -f $a ]] && sha256sum "$a" || echo "missing  $a"
   done
   for s in "$src"/scenarios/*.yaml; do

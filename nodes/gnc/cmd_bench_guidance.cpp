@@ -32,8 +32,9 @@ gnc::cli::Registrar reg{"bench guidance", [](CLI::App& app, int& rc) {
     rc = gnc::cli::run_verb("bench guidance " + o->catalog, [&] {
       const gnc::feedback_law::Catalog c = gnc::cli::input([&] { return gnc::feedback_law::read_catalog_file(o->catalog); });
       const auto constraints = gnc::cli::input([&] { return gnc::feedback_analysis::constraints_for(c, o->context); });
-      const auto b = gnc::feedback_analysis::benchmark_theta(
+      auto b = gnc::feedback_analysis::benchmark_theta(
           c, *constraints, static_cast<std::size_t>(std::filesystem::file_size(o->catalog)), o->bench);
+      b.prepare_wall_time = gnc::feedback_analysis::prepare_wall_time(o->catalog, c);
       std::cout << (o->json ? gnc::feedback_analysis::to_json(b) : gnc::feedback_analysis::to_text(b));
       return gnc::cli::kSuccess;
     });

@@ -2,7 +2,7 @@
 //              [--refine K] [--references N] [--tnom-end T] [--no-plots] [--no-multipliers]
 // Algorithm 2: solves the nominal entry problem (Problem 6.15) of the scenario on the refined
 // grid, the sub-problems along it, their sensitivities, and writes the sensitivity catalog
-// CATALOG (feedback_law format), CATALOG.json (metadata) and nominal_*.png next to it
+// CATALOG (feedback_law format), CATALOG.json (the report: metadata and wall times) and nominal_*.png next to it
 // (docs/entry_ocp.md).
 #include <CLI/CLI.hpp>
 
@@ -55,7 +55,7 @@ int run(const PrepareCli& c) {
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   fs::create_directories(dir);
   feedback_law::write_catalog_file(out, prep.catalog);
-  std::ofstream(out.string() + ".json") << prep.catalog.metadata << "\n";
+  std::ofstream(out.string() + ".json") << entry_ocp::report_json(pb, p0, prep, o) << "\n";
   std::vector<fs::path> plots;
   if (!c.no_plots) plots = entry_ocp::write_nominal_plots(pb, prep.nominal.solved, p0, dir);
   const entry_ocp::NominalFigures f = entry_ocp::nominal_figures(pb, prep.nominal.solved, p0);
@@ -64,7 +64,7 @@ int run(const PrepareCli& c) {
               f.split.percent(2), f.split.percent(3));
   std::printf("path margins: heat flux %.1f %%, dynamic pressure %.1f %%, load factor %.1f %%\n",
               100 * f.heat_margin, 100 * f.pressure_margin, 100 * f.load_margin);
-  std::printf("catalog: %s, %zu bytes, %d references; metadata %s.json\n", out.c_str(),
+  std::printf("catalog: %s, %zu bytes, %d references; report %s.json\n", out.c_str(),
               static_cast<size_t>(fs::file_size(out)), prep.catalog.lp(), out.c_str());
   for (const fs::path& p : plots) std::printf("plot: %s\n", p.c_str());
   std::printf("wall time: %.1f s (nominal %.1f s, sub-problems %.1f s, %d jobs)\n", prep.wall_s, prep.nominal_s,

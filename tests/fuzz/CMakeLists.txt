@@ -20,10 +20,12 @@ set(GNC_SANITIZED_TESTS
   gnc_models_tests
   gnc_navigation_tests
   gnc_plot_tests
+  gnc_predictor_corrector_tests
   gnc_random_tests
   gnc_scenario_tests
   gnc_sensitivity_tests
   gnc_sim_tests
+  gnc_trajectory_update_tests
   gnc_wire_tests)
 # The sanitizers' run-time options, for the tests here and (sanitizer_env.sh in the build tree)
 # for scripts/fuzz.sh.

@@ -1,7 +1,7 @@
 // Catalog cache (catalog_cache.hpp): the key depends on what the catalog depends on and on
 // nothing else; the cache folder; a named catalog is used as it is; an `auto` catalog already in
 // the cache is checked and not prepared again, a cached one that fails its check is moved aside
-// and prepared again, and the resolving loader hands it on.
+// and prepared again (the same bytes), and the resolving loader hands it on.
 #include "gnc/catalog_cache/catalog_cache.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +15,7 @@
 #include <string>
 
 #include "gnc/entry_ocp/preparation.hpp"
+#include "gnc/entry_ocp/preparation_report.hpp"
 #include "gnc/feedback_law/catalog_file.hpp"
 #include "gnc/nodes/entry_problem_factory.hpp"
 #include "gnc/nodes/shared_catalog.hpp"
@@ -103,6 +104,7 @@ TEST(CatalogCache, AutoCatalogIsPreparedOnceAndABadOneIsMovedAsideAndPreparedAga
   EXPECT_EQ(resolve_catalog(s, &log, tiny()), file);
   EXPECT_NE(log.str().find("preparing the sensitivity catalog " + file.string()), std::string::npos) << log.str();
   ASSERT_GT(fs::file_size(file), 1000u);
+  const std::string prepared = slurp(file);
   std::ostringstream again;
   EXPECT_EQ(resolve_catalog(s, &again, tiny()), file);
   EXPECT_TRUE(again.str().empty()) << again.str();  // checked and used as it is
@@ -125,13 +127,15 @@ TEST(CatalogCache, AutoCatalogIsPreparedOnceAndABadOneIsMovedAsideAndPreparedAga
   second += ".rejected-2";
   EXPECT_EQ(slurp(first), nan_bytes);
   EXPECT_EQ(slurp(second), "not a catalog");
+  // Each preparation wrote the same bytes: the catalog holds no wall time (docs/entry_ocp.md).
+  EXPECT_TRUE(slurp(file) == prepared) << "a preparation of the same problem wrote other bytes";
 }
 
 // The catalog of the rotating planet (catalog_planet rotating_j2): prepared on that model (its
 // problem identifier says so, and its nominal differs from the thesis form's), in its own cache
 // file; a catalog of one model is refused for a scenario of the other, with the key named. The
 // default, written or not, prepares the same bytes as before the option (problem identifier
-// without suffix; the metadata's wall times aside).
+// without suffix).
 TEST(CatalogCache, EachPlanetModelHasItsOwnCatalogAndTheOtherIsRefused) {
   TempCache cache;
   const scenario::Scenario flat = parsed("guidance: {trajectory_update: {mode: sensitivity}}\n");
@@ -157,13 +161,12 @@ TEST(CatalogCache, EachPlanetModelHasItsOwnCatalogAndTheOtherIsRefused) {
   EXPECT_NE(nodes::catalog_mismatch(b, flat).find("prepared on the rotating_j2 planet"), std::string::npos);
   // Another model, another optimum: the nominal durations differ.
   EXPECT_GT(std::fabs(a.nominal_duration - b.nominal_duration), 0.1);
-  // The default written out prepares the same bytes (metadata with its wall times aside).
-  feedback_law::Catalog c = entry_ocp::prepare(nodes::make_entry_problem(named_flat),
-                                               nodes::nominal_entry_parameters(named_flat), o, nullptr)
-                                .catalog;
-  a.metadata.clear();
-  c.metadata.clear();
-  EXPECT_EQ(feedback_law::encode(a), feedback_law::encode(c));
+  // The default written out prepares the same bytes, its metadata included.
+  const entry::TimeProblem problem = nodes::make_entry_problem(named_flat);
+  const Eigen::VectorXd p0 = nodes::nominal_entry_parameters(named_flat);
+  entry_ocp::Preparation prep = entry_ocp::prepare(problem, p0, o, nullptr);
+  prep.catalog.metadata = entry_ocp::metadata_json(problem, p0, prep, o);
+  EXPECT_TRUE(feedback_law::encode(a) == feedback_law::encode(prep.catalog));
 }
 
 TEST(CatalogCache, ResolvedScenarioNamesTheCheckedCacheFile) {

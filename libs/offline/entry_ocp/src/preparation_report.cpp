@@ -60,8 +60,11 @@ NominalFigures nominal_figures(const entry::TimeProblem& pb, const Solved& s, co
   return f;
 }
 
-std::string metadata_json(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, const Preparation& prep,
-                          const PrepareOptions& o) {
+namespace {
+
+// The catalog's metadata: a function of the problem and of the preparation's results only.
+nlohmann::json metadata(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, const Preparation& prep,
+                        const PrepareOptions& o) {
   using nlohmann::json;
   const Solved& nom = prep.nominal.solved;
   const sensitivity::Layout& L = nom.nlp.layout();
@@ -108,7 +111,6 @@ std::string metadata_json(const entry::TimeProblem& pb, const Eigen::VectorXd& p
                     {"ipopt_iterations", sp.solution.iterations},
                     {"status", sp.solution.status_name},
                     {"objective", sp.solution.f},
-                    {"solve_s", sp.solve_s},
                     {"active", sp.analysis.data.na()},
                     {"weakly_active", sp.analysis.weakly_active},
                     {"kkt_rcond", sp.analysis.kkt_rcond}});
@@ -121,7 +123,26 @@ std::string metadata_json(const entry::TimeProblem& pb, const Eigen::VectorXd& p
   j["norm_weights"] = prep.catalog.weights;
   j["multipliers"] = o.multipliers;
   j["references"] = prep.catalog.lp();
-  j["timing_s"] = {{"nominal", prep.nominal_s}, {"subproblems", prep.subproblems_s}, {"total", prep.wall_s}, {"jobs", o.jobs}};
+  return j;
+}
+
+}  // namespace
+
+std::string metadata_json(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, const Preparation& prep,
+                          const PrepareOptions& o) {
+  return metadata(pb, p0, prep, o).dump(2);
+}
+
+std::string report_json(const entry::TimeProblem& pb, const Eigen::VectorXd& p0, const Preparation& prep,
+                        const PrepareOptions& o) {
+  nlohmann::json j = metadata(pb, p0, prep, o);
+  nlohmann::json solve = nlohmann::json::array();
+  for (const SubProblem& sp : prep.subproblems) solve.push_back(sp.solve_s);
+  j["timing_s"] = {{"nominal", prep.nominal_s},
+                   {"subproblems", prep.subproblems_s},
+                   {"total", prep.wall_s},
+                   {"jobs", o.jobs},
+                   {"subproblem_solve", solve}};
   return j.dump(2);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -36,20 +37,30 @@ std::string metadata_value(const std::string& metadata, const std::string& key) 
   return {};
 }
 
-// The preparation wall time: "timing_s": {"total": ...} of gnc prepare's JSON metadata, or a
-// line "prepare_wall_s: ..." of a text metadata.
-std::string prepare_wall_time(const std::string& metadata) {
-  const nlohmann::json j = nlohmann::json::parse(metadata, nullptr, false);
+// The preparation wall time in TEXT: "timing_s": {"total": ...} of a JSON report, or a line
+// "prepare_wall_s: ..." of a text metadata; empty when neither is there.
+std::string wall_time_in(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (!j.is_discarded() && j.contains("timing_s") && j["timing_s"].contains("total") && j["timing_s"]["total"].is_number()) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.1f", j["timing_s"]["total"].get<double>());
     return buf;
   }
-  return metadata_value(metadata, "prepare_wall_s");
+  return metadata_value(text, "prepare_wall_s");
 }
 
-
 }  // namespace
+
+std::string prepare_wall_time(const std::string& catalog_file, const feedback_law::Catalog& c) {
+  std::ifstream report(catalog_file + ".json");
+  if (report) {
+    std::ostringstream text;
+    text << report.rdbuf();
+    const std::string t = wall_time_in(text.str());
+    if (!t.empty()) return t;
+  }
+  return wall_time_in(c.metadata);  // catalogs prepared before the report held the wall times
+}
 
 ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity::ConstraintFunction& g,
                                std::size_t catalog_bytes, const ThetaBenchmarkOptions& o) {
@@ -107,7 +118,6 @@ ThetaBenchmark benchmark_theta(const feedback_law::Catalog& c, const sensitivity
   b.dense_points = nd;
   b.problem = c.problem;
   b.cpu_time = o.cpu_time;
-  b.prepare_wall_time = prepare_wall_time(c.metadata);
   return b;
 }
 
@@ -127,7 +137,7 @@ std::string to_text(const ThetaBenchmark& b) {
                 "  corrector iterations: median %d, mean %.2f, max %d; converged %d of %d\n",
                 b.problem.c_str(), b.references, b.nz, b.na_max, b.np, b.dense_points, b.catalog_bytes,
                 static_cast<double>(b.catalog_bytes) / 1e6,
-                b.prepare_wall_time.empty() ? "not recorded in the catalog" : (b.prepare_wall_time + " s").c_str(),
+                b.prepare_wall_time.empty() ? "not recorded (no gnc prepare report CATALOG.json beside the catalog)" : (b.prepare_wall_time + " s").c_str(),
                 b.samples, b.cpu_time ? "thread CPU time" : "wall-clock time", b.corrector_iterations,
                 b.full_iteration_samples, b.update_median_ms, b.update_p99_ms, b.nearest_search_ms,
                 b.interpolation_ms, b.p_step_ms, b.q_step_ms, b.constraints_ms, b.flown_median_ms, b.flown_p99_ms,

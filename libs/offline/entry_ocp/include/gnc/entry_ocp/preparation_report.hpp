@@ -1,5 +1,5 @@
-// Readable outputs of Algorithm 2: the metadata JSON (problem, grid, weights, nominal figures,
-// solver statistics, timings) and PNG plots of the nominal like thesis Figures 6.2-6.4
+// Readable outputs of Algorithm 2: the catalog's metadata JSON (problem, grid, weights, nominal
+// figures, solver statistics), the preparation report (the metadata and the wall times) and PNG plots of the nominal like thesis Figures 6.2-6.4
 // (control sigma_dot and bank sigma; states; path constraints against their limits).
 #pragma once
 
@@ -22,8 +22,15 @@ struct NominalFigures {
 
 NominalFigures nominal_figures(const entry::TimeProblem& problem, const Solved& nominal, const Eigen::VectorXd& p0);
 
+// The metadata stored in the catalog: a function of the problem and the preparation's results
+// only (no wall time, no worker count), so that one scenario's catalog is the same bytes on every
+// preparation (docs/entry_ocp.md).
 std::string metadata_json(const entry::TimeProblem& problem, const Eigen::VectorXd& p0, const Preparation& prep,
                           const PrepareOptions& options);
+// The report gnc prepare writes beside the catalog (CATALOG.json): the metadata plus "timing_s"
+// {nominal, subproblems, total [s of wall time], jobs, subproblem_solve [s, one per sub-problem]}.
+std::string report_json(const entry::TimeProblem& problem, const Eigen::VectorXd& p0, const Preparation& prep,
+                        const PrepareOptions& options);
 
 // Writes nominal_control.png, nominal_states.png, nominal_path.png into dir; returns the files.
 // Throws plot::PlotError (e.g. gnuplot missing).

@@ -34,11 +34,17 @@ struct ThetaBenchmark {
   double flown_iterations_mean = 0;
   std::size_t catalog_bytes = 0;
   int references = 0, nz = 0, na_max = 0, np = 0, dense_points = 0;
-  std::string problem, prepare_wall_time;  // from the catalog metadata ("prepare_wall_s"), if present
+  std::string problem;
+  std::string prepare_wall_time;  // [s] prepare_wall_time(), set by the caller; empty: not recorded
 };
 
 ThetaBenchmark benchmark_theta(const feedback_law::Catalog& catalog, const sensitivity::ConstraintFunction& g,
                                std::size_t catalog_bytes, const ThetaBenchmarkOptions& options = {});
+
+// gnc prepare's wall time [s, as text] for the catalog in catalog_file: from its report
+// (catalog_file + ".json", "timing_s.total"), else from the catalog's metadata (catalogs prepared
+// before the wall times left it); empty when neither records it.
+std::string prepare_wall_time(const std::string& catalog_file, const feedback_law::Catalog& catalog);
 
 std::string to_text(const ThetaBenchmark& b);
 std::string to_json(const ThetaBenchmark& b);
