@@ -28,8 +28,6 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kDefaultAltitudeWeight = 1.0;  // docs/scenario.md
 constexpr double kDefaultRatioHeight_m = 5000.0;
-constexpr std::size_t kWeightCaseTime_s = 100;     // AltitudeWeightTradesAltitudeForRange
-constexpr double kWeightCaseLongitude_deg = -1.0;
 
 // The estimate at sample i of a plan: its time, state and bank (factors 1).
 msg::NavEstimate estimate_at(const msg::ReferenceTrajectory& r, std::size_t i) {
