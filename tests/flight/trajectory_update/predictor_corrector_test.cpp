@@ -12,6 +12,7 @@
 #include "gnc/guidance/lateral_logic.hpp"
 #include "gnc/guidance/reference_profile.hpp"
 #include "gnc/models/energy.hpp"
+#include "gnc/msg/reference_sample.hpp"
 #include "gnc/guidance/miss_distance.hpp"
 #include "gnc/nodes/predictor_config_factory.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
@@ -29,20 +30,7 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kDefaultAltitudeWeight = 1.0;  // docs/scenario.md
 constexpr double kDefaultRatioHeight_m = 5000.0;
 
-// The estimate at sample i of a plan: its time, state and bank (factors 1).
-msg::NavEstimate estimate_at(const msg::ReferenceTrajectory& r, std::size_t i) {
-  msg::NavEstimate n;
-  n.time_s = r.time_s[i];
-  n.altitude_m = r.altitude_m[i];
-  n.longitude_rad = r.longitude_rad[i];
-  n.latitude_rad = r.latitude_rad[i];
-  n.velocity_mps = r.velocity_mps[i];
-  n.flight_path_rad = r.flight_path_rad[i];
-  n.heading_rad = r.heading_rad[i];
-  n.bank_rad = r.bank_rad[i];
-  n.energy_jkg = r.energy_jkg[i];
-  return n;
-}
+using msg::estimate_at;  // the estimate at sample i of a plan (factors 1)
 
 // The scenario's predictor flying the tracker configuration lateral, and its planner.
 tu::Predictor predictor(const scenario::Scenario& s, const guidance::DragTrackerConfig& lateral) {

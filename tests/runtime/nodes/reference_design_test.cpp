@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gnc/guidance/reference_profile.hpp"
+#include "gnc/msg/reference_sample.hpp"
 #include "gnc/nodes/guidance_model_factory.hpp"
 #include "gnc/nodes/tracker_config_factory.hpp"
 #include "gnc/scenario/load.hpp"
@@ -53,14 +54,7 @@ TEST(ReferenceDesign, TrackerOnReferenceStateSeesNoError) {
   guidance::DragTracker tracker(nodes::make_tracker_config(s), nodes::make_guidance_model(s));
   ASSERT_EQ(tracker.set_reference(d.reference), guidance::ReferenceError::None);
   const std::size_t i = d.reference.energy_jkg.size() / 2;
-  msg::NavEstimate n;
-  n.altitude_m = d.reference.altitude_m[i];
-  n.velocity_mps = d.reference.velocity_mps[i];
-  n.flight_path_rad = d.reference.flight_path_rad[i];
-  n.heading_rad = d.reference.heading_rad[i];
-  n.longitude_rad = d.reference.longitude_rad[i];
-  n.latitude_rad = d.reference.latitude_rad[i];
-  n.energy_jkg = d.reference.energy_jkg[i];
+  msg::NavEstimate n = msg::estimate_at(d.reference, i);
   n.drag_mps2 = d.reference.drag_mps2[i];
   const msg::BankCommand c = tracker.step(n);
   EXPECT_NEAR(c.drag_ref_mps2, d.reference.drag_mps2[i], 1e-9);

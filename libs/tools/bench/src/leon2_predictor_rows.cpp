@@ -13,6 +13,7 @@
 #include "gnc/bridge/tracker_setup.hpp"
 #include "gnc/bridge/update_setup.hpp"
 #include "gnc/feedback_law/host_clock.hpp"
+#include "gnc/msg/reference_sample.hpp"
 #include "gnc/nodes/predictor_config_factory.hpp"
 #include "gnc/scenario/derived.hpp"
 #include "leon2_tools.hpp"
@@ -28,17 +29,8 @@ std::vector<msg::NavEstimate> update_states(const msg::ReferenceTrajectory& plan
   std::vector<msg::NavEstimate> v;
   for (int k = 0; k < n; ++k) {
     const std::size_t i = std::min<std::size_t>(40 + 15 * static_cast<std::size_t>(k), plan.time_s.size() - 1);
-    msg::NavEstimate e;
+    msg::NavEstimate e = msg::estimate_at(plan, i);
     e.tick = static_cast<std::uint32_t>(k + 1) * period_ticks;
-    e.time_s = plan.time_s[i];
-    e.altitude_m = plan.altitude_m[i];
-    e.longitude_rad = plan.longitude_rad[i];
-    e.latitude_rad = plan.latitude_rad[i];
-    e.velocity_mps = plan.velocity_mps[i];
-    e.flight_path_rad = plan.flight_path_rad[i];
-    e.heading_rad = plan.heading_rad[i];
-    e.bank_rad = plan.bank_rad[i];
-    e.energy_jkg = plan.energy_jkg[i];
     e.drag_factor = 1.10;
     e.lift_factor = 0.95;
     v.push_back(e);
