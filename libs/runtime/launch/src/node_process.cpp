@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <cstdlib>
 #include <iostream>
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <thread>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -28,6 +31,29 @@ namespace {
 
 std::atomic<int> g_stop_signal{0};
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// A node told to stop ends within kStopTeardown_s. Its teardown after the stop (the node's and
+// the DDS participant's destructors) once kept an orphaned node alive for over a minute after
+// SIGTERM, in a CI run of RecordCrash.SigkillOfTheRecordingLauncherLosesAtMostTheLastSecond
+// (all four nodes had printed their stop; not reproduced in 20 runs under load): past the limit SIGALRM ends
+// the process, naming it on stderr. Stale shared-memory files are the launcher's clean-up.
+constexpr unsigned kStopTeardown_s = 10;
+char g_teardown_message[200];
+std::size_t g_teardown_length = 0;
+extern "C" void on_teardown_alarm(int) {
+  if (::write(STDERR_FILENO, g_teardown_message, g_teardown_length) < 0) {
+  }
+  ::_exit(1);
+}
+void bound_the_teardown(const std::string& prefix) {
+  std::snprintf(g_teardown_message, sizeof g_teardown_message,
+                "%steardown did not end within %u s of the stop signal: exiting\n", prefix.c_str(), kStopTeardown_s);
+  g_teardown_length = std::strlen(g_teardown_message);
+  struct sigaction sa {};
+  sa.sa_handler = on_teardown_alarm;
+  ::sigaction(SIGALRM, &sa, nullptr);
+  ::alarm(kStopTeardown_s);
+}
 
 // GNC_FAULT=<kill|stop>:<node name>@<N>: the signal to raise after N dispatched messages.
 struct Fault {
@@ -162,6 +188,7 @@ int node_process_main(msg::NodeId id, int argc, char** argv, NodeMaker make, Nod
       }
       if (g_stop_signal) {
         std::cerr << prefix << "stopped by " << ::strsignal(g_stop_signal) << " while waiting for " << node->waiting_for() << "\n";
+        bound_the_teardown(prefix);
         return 1;
       }
       if (!bus.poll(0.1)) {
