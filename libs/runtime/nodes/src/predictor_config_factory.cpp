@@ -31,9 +31,7 @@ trajectory_update::PredictorConfig predictor_config(const scenario::Scenario& s)
   const scenario::PredictorCorrector& pc = s.guidance.trajectory_update.predictor_corrector;
   trajectory_update::PredictorConfig c;
   c.model = make_guidance_model(s);
-  c.model.planet = models::Planet::simulation();  // as fly_design: the scenario's rotation and J2
-  c.model.planet.rotation = s.planet.rotation;
-  c.model.planet.j2_on = s.planet.j2;
+  c.model.planet = sim::scenario_planet(s);  // as fly_design: the scenario's rotation and J2
   c.stop_energy_jkg = scenario::stop_energy_jkg(s);
   c.step_s = pc.step_s;
   c.ratio_height_m = pc.ratio_height_m;

@@ -31,9 +31,7 @@ Eigen::Vector2d clamped(Eigen::Vector2d q, double lo, double hi) {
 trajectory_update::DesignFlight fly_design(const scenario::Scenario& s, const guidance::GuidanceModel& g,
                                            const guidance::DragTrackerConfig& lateral, double bank_start,
                                            double bank_end, bool record) {
-  models::Planet planet = models::Planet::simulation();
-  planet.rotation = s.planet.rotation;
-  planet.j2_on = s.planet.j2;
+  const models::Planet planet = sim::scenario_planet(s);
   const auto m = models::make_entry_model(planet, g.vehicle, g.atmosphere, g.aero);
   const guidance::AttitudeLoopConfig att = sim::make_attitude_config(s.attitude);
   const models::Planet energy_planet = models::Planet::guidance();  // as the navigation computes E

@@ -25,9 +25,7 @@ Eigen::VectorXd atol_scales() {
 }  // namespace
 
 TruthModel make_truth_model(const scenario::Scenario& s) {
-  models::Planet planet = models::Planet::simulation();
-  planet.rotation = s.planet.rotation;
-  planet.j2_on = s.planet.j2;
+  const models::Planet planet = scenario_planet(s);
   models::Vehicle vehicle;
   vehicle.mass = s.vehicle.mass_kg + s.perturbations.mass_kg;
   vehicle.area = s.vehicle.reference_area_m2;

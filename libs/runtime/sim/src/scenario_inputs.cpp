@@ -1,4 +1,4 @@
-// The scenario's attitude loop and entry state (environment_simulation.hpp), apart from the
+// The scenario's attitude loop, entry state and planet (environment_simulation.hpp), apart from the
 // integrator: the on-board configuration factories (nodes::predictor_config) use them without
 // linking CVODE into the executables that do not integrate the truth.
 #include "gnc/sim/environment_simulation.hpp"
@@ -10,6 +10,13 @@ namespace gnc::sim {
 namespace {
 constexpr double kDeg = models::kDegToRad;
 }  // namespace
+
+models::Planet scenario_planet(const scenario::Scenario& s) {
+  models::Planet planet = models::Planet::simulation();
+  planet.rotation = s.planet.rotation;
+  planet.j2_on = s.planet.j2;
+  return planet;
+}
 
 guidance::AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a) {
   guidance::AttitudeLoopConfig c;

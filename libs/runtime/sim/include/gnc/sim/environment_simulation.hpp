@@ -29,6 +29,8 @@ WindProfile make_wind(const scenario::Scenario& s);
 guidance::AttitudeLoopConfig make_attitude_config(const scenario::Attitude& a);
 // Entry state of the scenario with its perturbation offsets, SI units.
 models::StateVector<double> entry_state(const scenario::Scenario& s);
+// The scenario's planet: Planet::simulation() with the scenario's rotation and J2 switches.
+models::Planet scenario_planet(const scenario::Scenario& s);
 
 class EnvironmentSimulation {
  public:
